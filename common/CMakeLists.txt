@@ -1,0 +1,16 @@
+# Pure libraries shared by several processes (no DDS).
+add_library(rp_common STATIC
+  src/geometry.cpp
+  src/scenario.cpp
+  src/traffic.cpp)
+target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rp_common PUBLIC Eigen3::Eigen PRIVATE rp_options yaml-cpp)
+
+# The DDS glue: participant from the XML profile, RAII endpoints, WaitSet,
+# signal routing, per-topic byte accounting.
+add_library(rp_dds STATIC
+  src/participant.cpp
+  src/stop_signal.cpp)
+target_include_directories(rp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rp_dds PUBLIC rp_common rp_idl fastrtps fastcdr PRIVATE rp_options)
+target_compile_definitions(rp_dds PRIVATE RP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/rigorpush_qos.xml")

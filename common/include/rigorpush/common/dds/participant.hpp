@@ -1,0 +1,247 @@
+#pragma once
+// The DDS glue every rigorpush node uses: one participant per process built
+// from the XML QoS profile, RAII typed writers and readers, a WaitSet that a
+// guard condition wakes for shutdown, and per-topic accounting of the
+// serialized bytes each writer sends.
+
+#include "rigorpush/common/traffic.hpp"
+
+#include <fastdds/dds/core/condition/GuardCondition.hpp>
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace rp::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+enum class Transport { Shm, Udp };
+
+/// Parses "shm" or "udp"; throws std::invalid_argument otherwise.
+Transport parse_transport(const std::string& s);
+std::string to_string(Transport t);
+
+/// QoS roles, each an XML profile in config/rigorpush_qos.xml (with a "_udp"
+/// twin that turns data-sharing off).
+enum class Qos {
+  Step,     ///< per-step traffic: reliable, volatile, keep-last
+  Latched,  ///< state that late joiners need: reliable, transient-local, keep-last 1
+  Keyed,    ///< per-step many-to-one keyed topics (commands, requests)
+};
+
+struct ParticipantOptions {
+  int domain = 0;
+  Transport transport = Transport::Shm;
+  std::string name = "rigorpush";
+  std::string qos_file;  ///< empty: $RP_QOS_FILE, else the repository's config/rigorpush_qos.xml
+};
+
+class Participant;
+
+template <typename T>
+struct PubSubOf;  // specialised in messages.hpp
+
+/// A typed DataWriter owned for its lifetime; counts bytes of every write.
+template <typename T>
+class Writer {
+ public:
+  Writer() = default;
+  Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class = "");
+  Writer(Writer&& o) noexcept { *this = std::move(o); }
+  Writer& operator=(Writer&& o) noexcept {
+    if (this != &o) {
+      reset();
+      std::swap(participant_, o.participant_);
+      std::swap(writer_, o.writer_);
+      std::swap(type_, o.type_);
+      traffic_class_ = std::move(o.traffic_class_);
+    }
+    return *this;
+  }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+  ~Writer() { reset(); }
+
+  /// Writes one sample; returns false if Fast DDS refused it.
+  bool write(const T& sample);
+  /// Number of matched readers.
+  int matched() const;
+  bool valid() const { return writer_ != nullptr; }
+  void reset();
+
+ private:
+  Participant* participant_ = nullptr;
+  fdds::DataWriter* writer_ = nullptr;
+  fdds::TopicDataType* type_ = nullptr;
+  std::string traffic_class_;
+};
+
+/// A typed DataReader owned for its lifetime.
+template <typename T>
+class Reader {
+ public:
+  Reader() = default;
+  Reader(Participant& p, const std::string& topic, Qos qos);
+  Reader(Reader&& o) noexcept { *this = std::move(o); }
+  Reader& operator=(Reader&& o) noexcept {
+    if (this != &o) {
+      reset();
+      std::swap(participant_, o.participant_);
+      std::swap(reader_, o.reader_);
+    }
+    return *this;
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+  ~Reader() { reset(); }
+
+  /// Takes the next valid sample; false when none is left.
+  bool take(T& out);
+  int matched() const;
+  fdds::DataReader* get() const { return reader_; }
+  void reset();
+
+ private:
+  Participant* participant_ = nullptr;
+  fdds::DataReader* reader_ = nullptr;
+};
+
+class Participant {
+ public:
+  explicit Participant(const ParticipantOptions& opts);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  fdds::DomainParticipant* get() const { return participant_; }
+  fdds::Publisher* publisher() const { return publisher_; }
+  fdds::Subscriber* subscriber() const { return subscriber_; }
+  Transport transport() const { return transport_; }
+
+  /// Finds or creates the topic, registering the type on first use.
+  template <typename T>
+  fdds::Topic* topic(const std::string& name) {
+    if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+    return create_topic(name, fdds::TypeSupport(new typename PubSubOf<T>::type()));
+  }
+  /// XML profile name for a role on this participant's transport.
+  std::string profile(Qos qos, bool writer) const;
+
+  TrafficCounter& traffic() { return traffic_; }
+  const TrafficCounter& traffic() const { return traffic_; }
+
+ private:
+  fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport type);
+
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+  Transport transport_;
+  std::map<std::string, fdds::Topic*> topics_;
+  TrafficCounter traffic_;
+};
+
+/// Blocks the calling thread until one of the attached readers has data, the
+/// timeout passes, or stop() is called. One per node main loop.
+class Waiter {
+ public:
+  Waiter();
+  ~Waiter();
+  template <typename T>
+  void attach(const Reader<T>& r) {
+    attach_reader(r.get());
+  }
+  void attach_reader(fdds::DataReader* r);
+  /// Returns false once stop() was called.
+  bool wait(std::chrono::microseconds timeout);
+  /// Thread- and signal-thread-safe: wakes wait() for good.
+  void stop();
+  bool stopped() const;
+
+ private:
+  fdds::WaitSet waitset_;
+  fdds::GuardCondition guard_;
+  std::vector<fdds::DataReader*> readers_;
+};
+
+// ---- implementation of the templates ------------------------------------
+
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos);
+fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos);
+void delete_writer(Participant& p, fdds::DataWriter* w);
+void delete_reader(Participant& p, fdds::DataReader* r);
+
+template <typename T>
+Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class)
+    : participant_(&p), traffic_class_(traffic_class.empty() ? topic : traffic_class) {
+  fdds::Topic* t = p.template topic<T>(topic);
+  writer_ = create_writer(p, t, qos);
+  if (!writer_) throw std::runtime_error("cannot create DataWriter on " + topic);
+  type_ = p.get()->find_type(t->get_type_name()).get();
+}
+
+template <typename T>
+bool Writer<T>::write(const T& sample) {
+  const uint32_t bytes = type_->getSerializedSizeProvider(const_cast<T*>(&sample))();
+  if (!writer_->write(const_cast<T*>(&sample))) return false;
+  participant_->traffic().add(traffic_class_, bytes);
+  return true;
+}
+
+template <typename T>
+int Writer<T>::matched() const {
+  fdds::PublicationMatchedStatus st;
+  writer_->get_publication_matched_status(st);
+  return st.current_count;
+}
+
+template <typename T>
+void Writer<T>::reset() {
+  if (writer_ && participant_) delete_writer(*participant_, writer_);
+  writer_ = nullptr;
+}
+
+template <typename T>
+Reader<T>::Reader(Participant& p, const std::string& topic, Qos qos) : participant_(&p) {
+  fdds::Topic* t = p.template topic<T>(topic);
+  reader_ = create_reader(p, t, qos);
+  if (!reader_) throw std::runtime_error("cannot create DataReader on " + topic);
+}
+
+template <typename T>
+bool Reader<T>::take(T& out) {
+  fdds::SampleInfo info;
+  while (reader_->take_next_sample(&out, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) return true;
+  }
+  return false;
+}
+
+template <typename T>
+int Reader<T>::matched() const {
+  fdds::SubscriptionMatchedStatus st;
+  reader_->get_subscription_matched_status(st);
+  return st.current_count;
+}
+
+template <typename T>
+void Reader<T>::reset() {
+  if (reader_ && participant_) delete_reader(*participant_, reader_);
+  reader_ = nullptr;
+}
+
+}  // namespace rp::dds

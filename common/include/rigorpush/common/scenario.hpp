@@ -1,0 +1,118 @@
+#pragma once
+// Scenario files (YAML, schema in DESIGN.md "Scenario files") loaded into one
+// validated struct that every process shares.
+//
+// Units: lengths in scenario units (px), angles in radians in this struct
+// (degrees in the file), masses in kg, forces in N, speeds in px/s.
+
+#include "rigorpush/common/geometry.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rp::scenario {
+
+/// A rejected scenario. what() is one line: "FILE: FIELD: PROBLEM".
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, std::string field, std::string problem);
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string file_, field_, problem_;
+};
+
+struct Workspace {
+  double width = 0.0;   ///< px, origin at the bottom-left corner
+  double height = 0.0;  ///< px
+};
+
+struct ObjectSpec {
+  geom::Polygon vertices;      ///< convex, CCW, relative to the centre C (its centroid)
+  double mass = 2.0;           ///< kg
+  double floor_friction = 0.3; ///< Coulomb coefficient against the floor (friction joint)
+  double contact_friction = 0.2;  ///< robot-object surface friction
+  double restitution = 0.0;    ///< the thesis keeps restitution minimal
+};
+
+struct RobotSpec {
+  int count = 3;
+  double diameter = 10.0;     ///< px
+  geom::Vec2 entrance{0, 0};  ///< h, px
+  double mass = 0.5;          ///< kg
+  double max_speed = 50.0;    ///< px/s, thesis MAX_SPEED
+  double max_force = 10.0;    ///< N, thesis MAX_FORCE
+  double boost_factor = 2.0;  ///< force multiplier of the avoiding behaviour's boost
+  double spin_rate = 12.0;    ///< rad/s of the avoiding behaviour's spin
+  double linear_damping = 1.0;  ///< 1/s, rolling resistance on the floor
+};
+
+struct PlannerSpec {
+  double grid_spacing = 10.0;   ///< d, px
+  double angle_step = 0.0;      ///< a, radians (degrees in the file); divides 360
+  double rotation_cost = 10.0;  ///< weight of a layer-interconnecting edge (thesis: 10)
+  double buffer = -1.0;         ///< px added on every side of M to make M'; <0: 3 robot diameters
+  std::string algorithm = "dijkstra";
+};
+
+struct PhysicsSpec {
+  double px_per_metre = 100.0;  ///< Box2D runs in metres; 100 px = 1 m keeps bodies in 0.1-10 m
+  double gravity = 9.81;        ///< m/s², only to turn friction coefficients into forces
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+};
+
+struct ControllerSpec {
+  double align_epsilon = 0.5;         ///< px of lateral offset that starts a realignment
+  double orient_epsilon = 0.0087266;  ///< rad (0.5°) of heading error that starts a reorientation
+  double rotation_recentre = 10.0;    ///< px from p_i that starts the temporary push (Alg. 4.6)
+  double rotation_gamma = 0.349066;   ///< rad (20°), thesis γ
+  double rest_distance = -1.0;        ///< px from a balance point to its rest point; <0: 2.5 diameters
+  double push_end_tolerance = 0.5;    ///< px: a push ends when C is this close to its segment end
+  double angle_tolerance = 0.0087266; ///< rad (0.5°): a rotation ends this close to its target
+  int ready_timeout_steps = 1200;     ///< a reposition ends after this many steps regardless
+  int max_steps = 100000;             ///< a run that has not completed by then fails
+};
+
+struct Scenario {
+  std::string file;  ///< where it was loaded from, for messages
+  std::string name;
+  Workspace workspace;
+  std::vector<geom::Polygon> obstacles;  ///< absolute coordinates, convex, CCW
+  ObjectSpec object;
+  geom::Pose start;
+  geom::Pose goal;
+  RobotSpec robots;
+  PlannerSpec planner;
+  PhysicsSpec physics;
+  ControllerSpec controller;
+
+  /// Diameter of M's smallest enclosing circle, px.
+  double object_diameter() const;
+  /// The planning buffer per side, px (resolves the default).
+  double buffer() const;
+  /// Distance of a rest point beyond its balance point, px.
+  double rest_distance() const;
+  /// M' = M ⊕ square(buffer): the shape the planner moves (thesis §3.4).
+  geom::Polygon buffered_object() const;
+  /// Workspace boundary as a CCW rectangle.
+  geom::Polygon workspace_polygon() const;
+};
+
+/// Loads and validates a scenario file. Throws ScenarioError naming the file,
+/// the field and the problem (DESIGN.md "Bad input").
+Scenario load_scenario(const std::string& path);
+/// Same, from YAML text; `file` is only used in messages.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& file);
+
+/// Applies a command-line robot count / seed override and revalidates it.
+void override_robot_count(Scenario& s, int count);
+
+/// True if M placed at pose lies inside the workspace and overlaps no obstacle.
+bool object_pose_free(const Scenario& s, const geom::Polygon& shape, const geom::Pose& pose);
+
+}  // namespace rp::scenario

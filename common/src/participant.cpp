@@ -1,0 +1,142 @@
+#include "rigorpush/common/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+
+#ifndef RP_DEFAULT_QOS_FILE
+#define RP_DEFAULT_QOS_FILE "config/rigorpush_qos.xml"
+#endif
+
+namespace rp::dds {
+
+using eprosima::fastrtps::types::ReturnCode_t;
+
+Transport parse_transport(const std::string& s) {
+  if (s == "shm") return Transport::Shm;
+  if (s == "udp") return Transport::Udp;
+  throw std::invalid_argument("--transport: must be shm or udp, got '" + s + "'");
+}
+
+std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp"; }
+
+namespace {
+
+std::string resolve_qos_file(const std::string& requested) {
+  if (!requested.empty()) return requested;
+  if (const char* env = std::getenv("RP_QOS_FILE"); env && *env) return env;
+  return RP_DEFAULT_QOS_FILE;
+}
+
+// The XML must be loaded before the first participant's QoS is read, or its
+// participant part is silently ignored (TOOLCHAIN.md). Once per process.
+void load_profiles_once(const std::string& file) {
+  static std::once_flag once;
+  static std::string loaded;
+  std::call_once(once, [&] {
+    if (!std::filesystem::exists(file)) throw std::runtime_error(file + ": QoS profile file not found");
+    if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error(file + ": Fast DDS could not load this QoS profile file");
+    }
+    loaded = file;
+  });
+  if (loaded != file) throw std::runtime_error(file + ": a different QoS file (" + loaded + ") is already loaded");
+}
+
+}  // namespace
+
+Participant::Participant(const ParticipantOptions& opts) : transport_(opts.transport) {
+  load_profiles_once(resolve_qos_file(opts.qos_file));
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  const std::string profile = opts.transport == Transport::Shm ? "rp_participant_shm" : "rp_participant_udp";
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("QoS profile '" + profile + "' missing from the QoS file");
+  }
+  qos.name(opts.name);
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos);
+  if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSupport type) {
+  type.register_type(participant_);
+  fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw std::runtime_error("cannot create topic " + name);
+  topics_[name] = t;
+  return t;
+}
+
+std::string Participant::profile(Qos qos, bool writer) const {
+  std::string base;
+  switch (qos) {
+    case Qos::Step: base = "step"; break;
+    case Qos::Latched: base = "latched"; break;
+    case Qos::Keyed: base = "keyed"; break;
+  }
+  return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (transport_ == Transport::Udp ? "_udp" : "");
+}
+
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos) {
+  fdds::DataWriterQos wq;
+  const std::string name = p.profile(qos, true);
+  if (p.publisher()->get_datawriter_qos_from_profile(name, wq) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
+  }
+  return p.publisher()->create_datawriter(topic, wq);
+}
+
+fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos) {
+  fdds::DataReaderQos rq;
+  const std::string name = p.profile(qos, false);
+  if (p.subscriber()->get_datareader_qos_from_profile(name, rq) != ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
+  }
+  return p.subscriber()->create_datareader(topic, rq);
+}
+
+void delete_writer(Participant& p, fdds::DataWriter* w) { p.publisher()->delete_datawriter(w); }
+void delete_reader(Participant& p, fdds::DataReader* r) {
+  r->delete_contained_entities();
+  p.subscriber()->delete_datareader(r);
+}
+
+Waiter::Waiter() { waitset_.attach_condition(guard_); }
+
+Waiter::~Waiter() {
+  for (auto* r : readers_) waitset_.detach_condition(r->get_statuscondition());
+  waitset_.detach_condition(guard_);
+}
+
+void Waiter::attach_reader(fdds::DataReader* r) {
+  r->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
+  waitset_.attach_condition(r->get_statuscondition());
+  readers_.push_back(r);
+}
+
+bool Waiter::wait(std::chrono::microseconds timeout) {
+  if (stopped()) return false;
+  fdds::ConditionSeq active;
+  const auto us = timeout.count();
+  eprosima::fastrtps::Duration_t d(static_cast<int32_t>(us / 1000000), static_cast<uint32_t>((us % 1000000) * 1000));
+  waitset_.wait(active, d);
+  return !stopped();
+}
+
+void Waiter::stop() { guard_.set_trigger_value(true); }
+
+bool Waiter::stopped() const { return guard_.get_trigger_value(); }
+
+}  // namespace rp::dds
