@@ -10,7 +10,8 @@ target_link_libraries(rp_common PUBLIC Eigen3::Eigen PRIVATE rp_options yaml-cpp
 # signal routing, per-topic byte accounting.
 add_library(rp_dds STATIC
   src/participant.cpp
-  src/stop_signal.cpp)
+  src/stop_signal.cpp
+  src/node_report.cpp)
 target_include_directories(rp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rp_dds PUBLIC rp_common rp_idl fastrtps fastcdr PRIVATE rp_options)
+target_link_libraries(rp_dds PUBLIC rp_common rp_idl fastrtps fastcdr CLI11::CLI11 spdlog::spdlog PRIVATE rp_options)
 target_compile_definitions(rp_dds PRIVATE RP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/rigorpush_qos.xml")

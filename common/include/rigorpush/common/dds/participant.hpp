@@ -52,6 +52,9 @@ struct ParticipantOptions {
 
 class Participant;
 
+/// Traffic class of writers whose bytes are tooling, not system traffic.
+inline constexpr const char* kUncounted = "(uncounted)";
+
 template <typename T>
 struct PubSubOf;  // specialised in messages.hpp
 
@@ -80,6 +83,8 @@ class Writer {
   bool write(const T& sample);
   /// Number of matched readers.
   int matched() const;
+  /// Blocks until every matched reliable reader acknowledged all samples.
+  bool wait_for_acks(std::chrono::milliseconds timeout);
   bool valid() const { return writer_ != nullptr; }
   void reset();
 
@@ -198,8 +203,15 @@ template <typename T>
 bool Writer<T>::write(const T& sample) {
   const uint32_t bytes = type_->getSerializedSizeProvider(const_cast<T*>(&sample))();
   if (!writer_->write(const_cast<T*>(&sample))) return false;
-  participant_->traffic().add(traffic_class_, bytes);
+  if (traffic_class_ != kUncounted) participant_->traffic().add(traffic_class_, bytes);
   return true;
+}
+
+template <typename T>
+bool Writer<T>::wait_for_acks(std::chrono::milliseconds timeout) {
+  const auto ms = timeout.count();
+  const eprosima::fastrtps::Duration_t d(static_cast<int32_t>(ms / 1000), static_cast<uint32_t>((ms % 1000) * 1000000));
+  return writer_->wait_for_acknowledgments(d) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 template <typename T>

@@ -1,0 +1,48 @@
+#pragma once
+// Flags every rigorpush executable shares, and its logger.
+
+#include "rigorpush/common/dds/participant.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <string>
+
+namespace rp::dds {
+
+struct CommonFlags {
+  int domain = 0;
+  std::string transport = "shm";
+  std::string qos_file;
+  std::string log_level = "info";
+
+  void add_to(CLI::App& app) {
+    app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
+        ->check(CLI::Range(0, 232))
+        ->capture_default_str();
+    app.add_option("--transport", transport, "shm: shared memory + data-sharing; udp: all user data on UDPv4")
+        ->check(CLI::IsMember({"shm", "udp"}))
+        ->capture_default_str();
+    app.add_option("--qos", qos_file, "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
+    app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
+        ->capture_default_str();
+  }
+
+  ParticipantOptions participant(const std::string& name) const {
+    ParticipantOptions o;
+    o.domain = domain;
+    o.transport = parse_transport(transport);
+    o.name = name;
+    o.qos_file = qos_file;
+    return o;
+  }
+
+  /// One line per event: "[time] [node] [level] message" on stderr.
+  void setup_logging(const std::string& node) const {
+    spdlog::set_pattern("[%H:%M:%S.%e] [" + node + "] [%l] %v");
+    spdlog::set_level(spdlog::level::from_str(log_level));
+  }
+};
+
+}  // namespace rp::dds

@@ -1,0 +1,31 @@
+#pragma once
+// rp_physics: owns the lockstep clock (DESIGN.md "Time-steps"). Publishes
+// rp/world and each robot's rp/robot_<id>/state for step k, waits for every
+// registered robot's rp/robot_command of step k (or its timeout), steps.
+
+#include "rigorpush/common/dds/node_options.hpp"
+
+#include <memory>
+#include <string>
+
+namespace rp::physics {
+
+struct PhysicsNodeOptions {
+  dds::CommonFlags common;
+  std::string scenario_file;
+  double robot_timeout_s = 5.0;  ///< a robot silent this long for one step is lost
+};
+
+class PhysicsNode {
+ public:
+  explicit PhysicsNode(const PhysicsNodeOptions& opts);
+  ~PhysicsNode();
+  int run();
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rp::physics

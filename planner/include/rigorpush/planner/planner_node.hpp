@@ -1,0 +1,32 @@
+#pragma once
+// rp_planner: answers rp/plan_request with rp/plan_reply for one scenario.
+
+#include "rigorpush/common/dds/node_options.hpp"
+#include "rigorpush/common/scenario.hpp"
+
+#include <memory>
+#include <string>
+
+namespace rp::planner {
+
+struct PlannerNodeOptions {
+  dds::CommonFlags common;
+  std::string scenario_file;
+  /// Search budget per request: the wall-clock ceiling of a service call.
+  int budget_ms = 30000;
+};
+
+class PlannerNode {
+ public:
+  explicit PlannerNode(const PlannerNodeOptions& opts);
+  ~PlannerNode();
+  /// Serves requests until stop() or the run ends. Returns the exit code.
+  int run();
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rp::planner

@@ -1,0 +1,122 @@
+#include "rigorpush/planner/planner_node.hpp"
+
+#include "rigorpush/common/dds/convert.hpp"
+#include "rigorpush/common/dds/messages.hpp"
+#include "rigorpush/common/dds/node_report.hpp"
+#include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/planner/planner.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <map>
+
+namespace rp::planner {
+
+struct PlannerNode::Impl {
+  PlannerNodeOptions opts;
+  scenario::Scenario scenario;
+  dds::Participant participant;
+  dds::Reader<msg::PlanRequest> requests;
+  dds::Reader<msg::RunStatus> status;
+  dds::Writer<msg::PlanReply> replies;
+  dds::NodeReporter reporter;
+  dds::Waiter waiter;
+  DropCounter drops;
+  std::map<std::uint32_t, msg::PlanReply> answered;
+
+  explicit Impl(const PlannerNodeOptions& o)
+      : opts(o),
+        scenario(scenario::load_scenario(o.scenario_file)),
+        participant(o.common.participant("rp_planner")),
+        requests(participant, topics::kPlanRequest, dds::Qos::Latched),
+        status(participant, topics::kRunStatus, dds::Qos::Latched),
+        replies(participant, topics::kPlanReply, dds::Qos::Latched),
+        reporter(participant) {
+    waiter.attach(requests);
+    waiter.attach(status);
+  }
+
+  // The one place this boundary converts a reply into its sample.
+  static msg::PlanReply to_reply(std::uint32_t id, const PlanResult& r) {
+    msg::PlanReply m;
+    m.request_id(id);
+    m.ok(r.ok);
+    m.error(r.error.substr(0, 255));
+    m.planner(r.planner.substr(0, 31));
+    for (const geom::Pose& p : r.poses) m.poses().push_back(dds::to_msg(p));
+    m.cost(r.cost);
+    m.length(r.length);
+    m.segments(static_cast<std::uint32_t>(r.segments));
+    m.rotations(static_cast<std::uint32_t>(r.rotations));
+    m.planning_ms(r.planning_ms);
+    m.vertices(static_cast<std::uint32_t>(r.vertices));
+    return m;
+  }
+
+  PlanResult answer(const msg::PlanRequest& q) {
+    PlanResult bad;
+    auto finite = [](const msg::Pose2D& p) {
+      return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
+    };
+    if (q.scenario().to_string() != scenario.name) {
+      bad.error = "unknown scenario '" + q.scenario().to_string() + "' (this planner serves '" + scenario.name + "')";
+      return bad;
+    }
+    if (!finite(q.start()) || !finite(q.goal()) || !std::isfinite(q.grid_spacing()) ||
+        !std::isfinite(q.angle_step()) || !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
+      bad.error = "request has a non-finite pose or parameter";
+      return bad;
+    }
+    scenario::Scenario s = scenario;
+    if (q.buffer() >= 0.0) s.planner.buffer = q.buffer();
+    PlanParams params;
+    params.grid_spacing = q.grid_spacing() > 0.0 ? q.grid_spacing() : s.planner.grid_spacing;
+    params.angle_step = q.angle_step() > 0.0 ? q.angle_step() : s.planner.angle_step;
+    params.rotation_cost = q.rotation_cost() > 0.0 ? q.rotation_cost() : s.planner.rotation_cost;
+    const std::string name = q.planner().size() == 0 ? s.planner.algorithm : q.planner().to_string();
+    auto planner = make_planner(name, s, params, s.buffered_object());
+    if (!planner) {
+      bad.error = "unknown planner '" + name + "'";
+      return bad;
+    }
+    Termination budget = Termination::deadline(std::chrono::milliseconds(opts.budget_ms));
+    return planner->plan(dds::from_msg(q.start()), dds::from_msg(q.goal()), budget);
+  }
+
+  int run() {
+    spdlog::info("serving plans for scenario '{}' on domain {} ({})", scenario.name, opts.common.domain,
+                 opts.common.transport);
+    bool run_over = false;
+    while (!run_over && waiter.wait(std::chrono::milliseconds(200))) {
+      msg::RunStatus st;
+      while (status.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+      msg::PlanRequest q;
+      while (requests.take(q)) {
+        auto it = answered.find(q.request_id());
+        if (it == answered.end()) {
+          const PlanResult r = answer(q);
+          if (r.ok) {
+            spdlog::info("request {}: {} segments, {} rotations, length {:.1f}, cost {:.1f}, {:.1f} ms",
+                         q.request_id(), r.segments, r.rotations, r.length, r.cost, r.planning_ms);
+          } else {
+            spdlog::warn("request {}: {}", q.request_id(), r.error);
+          }
+          it = answered.emplace(q.request_id(), to_reply(q.request_id(), r)).first;
+        }
+        replies.write(it->second);  // a retried request gets the same answer again
+      }
+    }
+    reporter.publish(dds::make_node_report("planner", kNoRobot, participant.traffic(), drops.total()));
+    spdlog::info("stopped");
+    return 0;
+  }
+};
+
+PlannerNode::PlannerNode(const PlannerNodeOptions& opts) : impl_(std::make_unique<Impl>(opts)) {}
+PlannerNode::~PlannerNode() = default;
+int PlannerNode::run() { return impl_->run(); }
+void PlannerNode::stop() { impl_->waiter.stop(); }
+
+}  // namespace rp::planner
