@@ -1,1 +1,17 @@
-# placeholder
+add_library(rp_controller_core STATIC
+  src/task_list.cpp
+  src/stabilizer.cpp
+  src/path_monitor.cpp
+  src/fleet.cpp
+  src/navigation.cpp
+  src/target_provider.cpp
+  src/metrics.cpp)
+target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rp_controller_core PUBLIC rp_common nlohmann_json::nlohmann_json PRIVATE rp_options)
+
+add_library(rp_controller_node STATIC
+  src/controller_node.cpp)
+target_link_libraries(rp_controller_node PUBLIC rp_controller_core rp_dds PRIVATE rp_options)
+
+add_executable(rp_controller src/main.cpp)
+target_link_libraries(rp_controller PRIVATE rp_controller_node rp_options)

@@ -434,6 +434,13 @@ Vec2 closest_boundary_point(const Vec2& p, const Polygon& poly) {
   return out;
 }
 
+double distance_segment_convex(const Vec2& p, const Vec2& q, const Polygon& poly) {
+  if (segment_intersects_convex(p, q, poly)) return 0.0;
+  double best = std::min(distance_point_boundary(p, poly), distance_point_boundary(q, poly));
+  for (const Vec2& v : poly) best = std::min(best, distance_point_segment(v, p, q));
+  return best;
+}
+
 double distance_convex(const Polygon& a, const Polygon& b) {
   if (convex_penetration(a, b) >= 0.0) return 0.0;
   double best = std::numeric_limits<double>::infinity();

@@ -1,0 +1,57 @@
+#pragma once
+// Paths for robots: the taxiing path from the entrance to M through a
+// visibility graph around the obstacles (thesis Figure 23), the repositioning
+// path around M inside its buffer zone (Figures 22 and 24), and the
+// visibility test that decides when a robot must reposition.
+// Units: px.
+
+#include "rigorpush/common/geometry.hpp"
+
+#include <vector>
+
+namespace rp::controller {
+
+struct NavigationParams {
+  double robot_radius = 5.0;         ///< px
+  double obstacle_clearance = 3.0;   ///< px kept between a taxiing robot and obstacles
+  double reposition_clearance = 14.0;///< px from M's boundary to the repositioning lane's centre line
+  double width = 0.0, height = 0.0;  ///< workspace, px
+};
+
+class Navigator {
+ public:
+  Navigator(std::vector<geom::Polygon> obstacles, NavigationParams params);
+
+  /// Shortest collision-free polyline for a robot from `from` to `to`
+  /// around the obstacles and `object` (M where it is now). The first point
+  /// is the first waypoint after `from`; the last is `to`. Falls back to the
+  /// straight line when no path exists.
+  std::vector<geom::Vec2> taxi_path(const geom::Vec2& from, const geom::Vec2& to, const geom::Polygon& object) const;
+
+  /// Waypoints around M's repositioning lane from the lane point nearest the
+  /// robot to the lane point nearest `target`, the shorter way round unless
+  /// an obstacle blocks it, ending at `target`.
+  std::vector<geom::Vec2> reposition_path(const geom::Vec2& robot, const geom::Vec2& target,
+                                          const geom::Polygon& object) const;
+
+  /// True if a robot can drive straight from `robot` to `target` without
+  /// touching M. `target_normal` is M's outward normal where the target
+  /// lies on its boundary, or zero for a target off M.
+  bool visible(const geom::Vec2& robot, const geom::Vec2& target, const geom::Vec2& target_normal,
+               const geom::Polygon& object) const;
+
+  /// The lane point behind M opposite the first push (thesis q0).
+  geom::Vec2 lane_point_behind(const geom::Polygon& object, const geom::Vec2& center, const geom::Vec2& axis) const;
+
+  const NavigationParams& params() const { return params_; }
+
+ private:
+  bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks,
+                     int skip_a, int skip_b) const;
+
+  std::vector<geom::Polygon> obstacles_;
+  std::vector<geom::Polygon> grown_;
+  NavigationParams params_;
+};
+
+}  // namespace rp::controller

@@ -1,0 +1,105 @@
+#pragma once
+// The path monitor of thesis Algorithm 4.2 with the push/rotation stability
+// checks of Algorithms 4.5 and 4.6 (errata of DESIGN.md applied: a sub-task
+// starts when the deviation *exceeds* its threshold; 4.5 line 6 is c - d).
+//
+// It watches M each time-step, completes tasks, raises the realignment,
+// reorientation and temporary-push sub-tasks, and measures the deviation.
+// Units: px, radians, steps.
+
+#include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/controller/stabilizer.hpp"
+#include "rigorpush/controller/task_list.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace rp::controller {
+
+struct MonitorParams {
+  double align_epsilon = 0.5;        ///< px lateral offset that starts a realignment
+  double orient_epsilon = 0.0087;    ///< rad heading error that starts a reorientation
+  double release_fraction = 0.3;     ///< a sub-task ends when its error falls below this share of its threshold
+  double rotation_recentre = 10.0;   ///< px from p_i that starts the temporary push
+  double push_end_tolerance = 0.5;   ///< px
+  double angle_tolerance = 0.0087;   ///< rad
+  double slow_distance = 30.0;       ///< px before a segment end where the pushers slow down
+  double min_speed_scale = 0.1;      ///< slowest push, as a share of MAX_SPEED
+  int ready_timeout_steps = 1200;
+  double robot_diameter = 10.0;
+  double settle_speed = 0.2;         ///< px/s: M counts as at rest below this
+  int settle_max_steps = 240;
+
+  static MonitorParams from_scenario(const scenario::Scenario& s);
+};
+
+/// What the monitor saw of one robot this step.
+struct RobotView {
+  std::uint16_t id = 0;
+  Specialty specialty = Specialty::Pusher;
+  geom::Vec2 position{0, 0};
+  bool lost = false;
+};
+
+class PathMonitor {
+ public:
+  PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp);
+
+  /// Applies the overhead camera's view of step k.
+  void update(std::uint32_t step, const geom::Pose& object, const geom::Vec2& velocity, double omega,
+              const std::vector<RobotView>& robots);
+
+  bool finished() const { return finished_; }
+  /// True while the last task is done and M is settling to rest.
+  bool settling() const { return index_ >= tasks_.size() && !finished_; }
+  std::size_t task_index() const { return index_; }
+  std::size_t task_count() const { return tasks_.size(); }
+  /// The current task; a Done task once all are complete.
+  const Task& task() const;
+  SubTask subtask() const { return subtask_; }
+  /// Task whose frame the robots use now: the next task during a reposition.
+  const Task& frame_task() const;
+  const Stabilizer& stabilizer() const { return stabilizer_; }
+
+  /// Rest point a robot of this specialty waits at in the current frame.
+  PointType rest_point(Specialty s) const;
+  /// Share of MAX_SPEED a robot seeking a balance point should use now
+  /// (slows the pushers near a segment end, gentle small corrections).
+  double speed_scale(Specialty s) const;
+
+  /// Deviation of C this step and which measure it belongs to.
+  double deviation() const { return deviation_; }
+  bool deviation_is_rotate() const { return deviation_rotate_; }
+  /// Progress along the whole path, 0..1.
+  double progress() const;
+
+ private:
+  void begin_task(std::uint32_t step);
+  void update_stabilizer();
+  bool robots_ready(const std::vector<RobotView>& robots) const;
+
+  std::vector<Task> tasks_;
+  Stabilizer stabilizer_;
+  MonitorParams params_;
+  std::size_t index_ = 0;
+  SubTask subtask_ = SubTask::None;
+  std::uint32_t task_started_ = 0;
+  bool started_ = false;
+  bool finished_ = false;
+  std::uint32_t settle_started_ = 0;
+  geom::Pose object_{};
+  double deviation_ = 0.0;
+  bool deviation_rotate_ = false;
+  double lateral_ = 0.0;        ///< signed px, + left of the segment
+  double heading_error_ = 0.0;  ///< rad, + counter-clockwise
+  double remaining_ = 0.0;      ///< px to the segment end
+  Task done_task_{};
+  double total_length_ = 0.0;
+  double done_length_ = 0.0;
+};
+
+}  // namespace rp::controller

@@ -1,0 +1,66 @@
+#pragma once
+// The controller's side of the robot conversation (thesis Algorithm 4.4 and
+// §4.3.1): current task, target points by type, visibility, repositioning
+// and taxiing paths, collision check. Answers depend only on the world of
+// the step being answered and the request, so a run is deterministic.
+
+#include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/controller/fleet.hpp"
+#include "rigorpush/controller/navigation.hpp"
+#include "rigorpush/controller/path_monitor.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace rp::controller {
+
+struct Query {
+  std::uint16_t robot_id = 0;
+  std::uint32_t step = 0;
+  std::uint8_t queries = 0;  ///< rp::query bits
+  geom::Vec2 position{0, 0};
+  std::vector<PointType> targets;
+  PointType visibility_target = PointType::PushRest;
+};
+
+struct Answer {
+  ReplyStatus status = ReplyStatus::Ok;
+  std::optional<Specialty> specialty;
+  geom::Vec2 spawn{0, 0};
+  std::uint16_t task_index = 0;
+  TaskType task_type = TaskType::None;
+  SubTask subtask = SubTask::None;
+  int rotation_dir = 0;
+  double object_theta = 0.0;
+  double axis_angle = 0.0;
+  double speed_scale = 1.0;
+  std::vector<std::pair<PointType, geom::Vec2>> points;
+  bool visible = false;
+  bool collision = false;
+  std::vector<geom::Vec2> path;
+};
+
+/// Where every robot is this step (id -> position), from rp/world.
+using RobotPositions = std::map<std::uint16_t, geom::Vec2>;
+
+class TargetProvider {
+ public:
+  TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav, double robot_diameter);
+
+  /// Answers one request for the current step. `object` is M's placed polygon.
+  Answer answer(const Query& q, const geom::Polygon& object, const geom::Pose& object_pose,
+                const RobotPositions& robots) const;
+
+ private:
+  geom::Vec2 outward_normal(PointType t, const geom::Pose& pose) const;
+
+  const Fleet& fleet_;
+  const PathMonitor& monitor_;
+  const Navigator& nav_;
+  double robot_diameter_;
+};
+
+}  // namespace rp::controller

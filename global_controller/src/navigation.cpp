@@ -1,0 +1,165 @@
+#include "rigorpush/controller/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace rp::controller {
+
+using geom::Polygon;
+using geom::Vec2;
+
+Navigator::Navigator(std::vector<Polygon> obstacles, NavigationParams params)
+    : obstacles_(std::move(obstacles)), params_(params) {
+  for (const Polygon& o : obstacles_) {
+    grown_.push_back(geom::offset_convex(o, params_.robot_radius + params_.obstacle_clearance));
+  }
+}
+
+bool Navigator::segment_clear(const Vec2& a, const Vec2& b, const std::vector<Polygon>& blocks, int skip_a,
+                              int skip_b) const {
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    if (static_cast<int>(i) == skip_a || static_cast<int>(i) == skip_b) continue;
+    if (geom::segment_crosses_interior(a, b, blocks[i], 1e-6)) return false;
+  }
+  return true;
+}
+
+std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object) const {
+  std::vector<Polygon> blocks = grown_;
+  blocks.push_back(geom::offset_convex(object, params_.robot_radius + params_.obstacle_clearance));
+  auto containing = [&](const Vec2& p) {
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  struct Node {
+    Vec2 p;
+    int inside;  // block the node sits in (start or goal may), or -1
+  };
+  std::vector<Node> nodes{{from, containing(from)}, {to, containing(to)}};
+  const double r = params_.robot_radius;
+  for (const Polygon& b : blocks) {
+    for (const Vec2& v : b) {
+      if (v.x() < r || v.y() < r || v.x() > params_.width - r || v.y() > params_.height - r) continue;
+      if (containing(v) >= 0) continue;
+      nodes.push_back({v, -1});
+    }
+  }
+  const std::size_t n = nodes.size();
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(n, -1);
+  std::vector<bool> done(n, false);
+  dist[0] = 0.0;
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
+  q.emplace(0.0, 0);
+  while (!q.empty()) {
+    const auto [d, u] = q.top();
+    q.pop();
+    if (done[u]) continue;
+    done[u] = true;
+    if (u == 1) break;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (done[v]) continue;
+      const double nd = d + (nodes[u].p - nodes[v].p).norm();
+      if (nd >= dist[v]) continue;
+      if (!segment_clear(nodes[u].p, nodes[v].p, blocks, nodes[u].inside, nodes[v].inside)) continue;
+      dist[v] = nd;
+      parent[v] = static_cast<int>(u);
+      q.emplace(nd, v);
+    }
+  }
+  if (parent[1] < 0) return {to};
+  std::vector<Vec2> path;
+  for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)]) path.push_back(nodes[static_cast<std::size_t>(v)].p);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+namespace {
+
+// Position along a closed polyline's perimeter of the point nearest p.
+double perimeter_param(const Polygon& loop, const Vec2& p, const std::vector<double>& cum) {
+  double best = std::numeric_limits<double>::infinity(), param = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2& a = loop[i];
+    const Vec2 ab = loop[(i + 1) % loop.size()] - a;
+    const double l2 = ab.squaredNorm();
+    const double t = l2 < 1e-18 ? 0.0 : std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+    const double d = (p - (a + ab * t)).norm();
+    if (d < best) {
+      best = d;
+      param = cum[i] + t * std::sqrt(l2);
+    }
+  }
+  return param;
+}
+
+Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param) {
+  const double total = cum.back();
+  param = std::fmod(std::fmod(param, total) + total, total);
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    if (param <= cum[i + 1]) {
+      const double len = cum[i + 1] - cum[i];
+      const double t = len > 0.0 ? (param - cum[i]) / len : 0.0;
+      return loop[i] + (loop[(i + 1) % loop.size()] - loop[i]) * t;
+    }
+  }
+  return loop[0];
+}
+
+}  // namespace
+
+std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object) const {
+  const Polygon lane = geom::offset_convex(object, params_.reposition_clearance);
+  const std::size_t n = lane.size();
+  std::vector<double> cum(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + (lane[(i + 1) % n] - lane[i]).norm();
+  const double total = cum[n];
+  const double s = perimeter_param(lane, robot, cum);
+  const double e = perimeter_param(lane, target, cum);
+  const double ccw = std::fmod(e - s + total, total);  // along the vertex order
+  auto build = [&](int dir) {
+    std::vector<Vec2> out{point_at(lane, cum, s)};
+    const double span = dir > 0 ? ccw : total - ccw;
+    // Lane vertices strictly between entry and exit, in travel order.
+    std::vector<std::pair<double, Vec2>> corners;
+    for (std::size_t i = 0; i < n; ++i) {
+      double along = dir > 0 ? std::fmod(cum[i] - s + total, total) : std::fmod(s - cum[i] + total, total);
+      if (along > 1e-9 && along < span - 1e-9) corners.emplace_back(along, lane[i]);
+    }
+    std::sort(corners.begin(), corners.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& c : corners) out.push_back(c.second);
+    out.push_back(point_at(lane, cum, e));
+    out.push_back(target);
+    return std::make_pair(span, out);
+  };
+  auto blocked = [&](const std::vector<Vec2>& path) {
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      for (const Polygon& o : obstacles_) {
+        if (geom::distance_segment_convex(path[i], path[i + 1], o) < params_.robot_radius) return true;
+      }
+    }
+    return false;
+  };
+  auto a = build(+1), b = build(-1);
+  if (b.first < a.first) std::swap(a, b);
+  if (blocked(a.second) && !blocked(b.second)) return b.second;
+  return a.second;
+}
+
+bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& target_normal, const Polygon& object) const {
+  const Vec2 stop = target + target_normal * params_.robot_radius;
+  return geom::distance_segment_convex(robot, stop, object) >= 0.8 * params_.robot_radius;
+}
+
+Vec2 Navigator::lane_point_behind(const Polygon& object, const Vec2& center, const Vec2& axis) const {
+  const Polygon lane = geom::offset_convex(object, params_.reposition_clearance);
+  const auto hit = geom::ray_exit(center, -axis, lane);
+  return hit ? hit->point : center;
+}
+
+}  // namespace rp::controller

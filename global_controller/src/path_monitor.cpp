@@ -1,0 +1,195 @@
+#include "rigorpush/controller/path_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
+  MonitorParams p;
+  p.align_epsilon = s.controller.align_epsilon;
+  p.orient_epsilon = s.controller.orient_epsilon;
+  p.rotation_recentre = s.controller.rotation_recentre;
+  p.push_end_tolerance = s.controller.push_end_tolerance;
+  p.angle_tolerance = s.controller.angle_tolerance;
+  p.ready_timeout_steps = s.controller.ready_timeout_steps;
+  p.robot_diameter = s.robots.diameter;
+  p.slow_distance = 3.0 * s.robots.diameter;
+  return p;
+}
+
+PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
+    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp) {
+  for (const Task& t : tasks_) {
+    if (t.type == TaskType::Push) total_length_ += t.length();
+  }
+  done_task_.type = TaskType::Done;
+  if (!tasks_.empty()) {
+    // After the last task robots keep the last frame.
+    const Task& last = tasks_.back();
+    done_task_.from = done_task_.to = last.to;
+    done_task_.axis = last.type == TaskType::Rotate ? geom::rotate(last.axis, last.target_theta - last.theta) : last.axis;
+    done_task_.theta = done_task_.target_theta = last.target_theta;
+  }
+}
+
+const Task& PathMonitor::task() const { return index_ < tasks_.size() ? tasks_[index_] : done_task_; }
+
+const Task& PathMonitor::frame_task() const {
+  if (index_ < tasks_.size() && tasks_[index_].type == TaskType::Reposition && index_ + 1 < tasks_.size()) {
+    return tasks_[index_ + 1];
+  }
+  return task();
+}
+
+PointType PathMonitor::rest_point(Specialty s) const {
+  switch (s) {
+    case Specialty::Pusher: return PointType::PushRest;
+    case Specialty::LeftAdjuster: return PointType::LeftRest;
+    case Specialty::RightAdjuster: return PointType::RightRest;
+  }
+  return PointType::PushRest;
+}
+
+double PathMonitor::speed_scale(Specialty s) const {
+  const Task& t = task();
+  auto ramp = [&](double err, double full) {
+    return std::clamp(err / full, params_.min_speed_scale, 1.0);
+  };
+  if (t.type != TaskType::Push) return 1.0;
+  switch (subtask_) {
+    case SubTask::TurnedCw:
+    case SubTask::TurnedCcw:
+      return s == Specialty::LeftAdjuster ? ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon) : 1.0;
+    case SubTask::DriftedLeft:
+    case SubTask::DriftedRight:
+      if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
+      break;
+    default: break;
+  }
+  return s == Specialty::Pusher ? ramp(remaining_, params_.slow_distance) : 1.0;
+}
+
+double PathMonitor::progress() const {
+  if (total_length_ <= 0.0) return finished_ ? 1.0 : 0.0;
+  double along = done_length_;
+  const Task& t = task();
+  if (t.type == TaskType::Push) along += std::clamp(t.length() - remaining_, 0.0, t.length());
+  return std::clamp(along / total_length_, 0.0, 1.0);
+}
+
+void PathMonitor::begin_task(std::uint32_t step) {
+  task_started_ = step;
+  subtask_ = SubTask::None;
+  stabilizer_.reset_memory();
+  if (index_ >= tasks_.size()) settle_started_ = step;
+}
+
+void PathMonitor::update_stabilizer() {
+  const Task& ft = frame_task();
+  stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
+}
+
+bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
+  std::map<Specialty, int> members;
+  for (const RobotView& r : robots) {
+    if (!r.lost) ++members[r.specialty];
+  }
+  for (const RobotView& r : robots) {
+    if (r.lost) continue;
+    // A team of n robots crowds its rest point in a cluster of about this radius.
+    const double radius = params_.robot_diameter * (1.0 + 0.75 * std::sqrt(static_cast<double>(members[r.specialty])));
+    if ((r.position - stabilizer_.point(rest_point(r.specialty))).norm() > radius) return false;
+  }
+  return true;
+}
+
+void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec2& velocity, double omega,
+                         const std::vector<RobotView>& robots) {
+  (void)omega;
+  object_ = object;
+  if (!started_) {
+    started_ = true;
+    begin_task(step);
+  }
+  const Vec2 c = object.position();
+  // Completing one task can complete the next in the same step (a push
+  // already at its end); a few passes settle it.
+  for (int pass = 0; pass < 4 && !finished_; ++pass) {
+    update_stabilizer();
+    if (index_ >= tasks_.size()) {
+      const Task& last = done_task_;
+      deviation_ = tasks_.empty() ? 0.0 : (c - last.to).norm();
+      deviation_rotate_ = false;
+      if (velocity.norm() < params_.settle_speed || step - settle_started_ >= static_cast<std::uint32_t>(params_.settle_max_steps)) {
+        finished_ = true;
+      }
+      return;
+    }
+    const Task& t = tasks_[index_];
+    const Task& ft = frame_task();
+    if (ft.type == TaskType::Push) {
+      lateral_ = geom::cross(ft.axis, c - ft.from);
+      remaining_ = (ft.to - c).dot(ft.axis);
+      heading_error_ = geom::wrap_angle(object.theta - ft.theta);
+      deviation_ = std::abs(lateral_);
+      deviation_rotate_ = false;
+    } else {
+      lateral_ = 0.0;
+      remaining_ = 0.0;
+      heading_error_ = geom::wrap_angle(object.theta - ft.target_theta);
+      deviation_ = (c - ft.from).norm();
+      deviation_rotate_ = ft.type == TaskType::Rotate;
+    }
+
+    bool complete = false;
+    switch (t.type) {
+      case TaskType::Push: complete = remaining_ <= params_.push_end_tolerance; break;
+      case TaskType::Rotate: complete = std::abs(heading_error_) <= params_.angle_tolerance; break;
+      case TaskType::Reposition:
+        complete = robots_ready(robots) || step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps);
+        break;
+      default: complete = true; break;
+    }
+    if (complete) {
+      if (t.type == TaskType::Push) done_length_ += t.length();
+      ++index_;
+      begin_task(step);
+      continue;
+    }
+
+    // Sub-tasks: reorientation outranks realignment (Figure 30).
+    if (t.type == TaskType::Push) {
+      const double he = heading_error_, la = lateral_;
+      const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
+      const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
+      const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
+      if (orienting && std::abs(he) > rel * oe) {
+        // keep going until the heading is well inside its threshold
+      } else if (std::abs(he) > oe) {
+        subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
+      } else if (aligning && std::abs(la) > rel * ae) {
+        subtask_ = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;
+      } else if (std::abs(la) > ae) {
+        subtask_ = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;
+      } else {
+        subtask_ = SubTask::None;
+      }
+    } else if (t.type == TaskType::Rotate) {
+      const double off = (c - t.from).norm();
+      if (subtask_ == SubTask::TemporaryPush ? off > params_.release_fraction * params_.rotation_recentre
+                                             : off > params_.rotation_recentre) {
+        subtask_ = SubTask::TemporaryPush;
+      } else {
+        subtask_ = SubTask::None;
+      }
+    } else {
+      subtask_ = SubTask::None;
+    }
+    return;
+  }
+}
+
+}  // namespace rp::controller

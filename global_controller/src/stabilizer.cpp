@@ -1,0 +1,127 @@
+#include "rigorpush/controller/stabilizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+Stabilizer::Stabilizer(geom::Polygon shape, StabilizerParams params) : shape_(std::move(shape)), params_(params) {}
+
+void Stabilizer::reset_memory() { memory_.fill(std::nullopt); }
+
+std::size_t Stabilizer::choose_edge(int ray, const Vec2& dir) {
+  const std::size_t n = shape_.size();
+  const auto hit = geom::ray_exit(Vec2{0, 0}, dir, shape_);
+  std::size_t edge = hit ? hit->edge : 0;
+  if (hit) {
+    // Figure 19: a hit on (or within a robot diameter of) the edge's end
+    // vertex counts for the next edge.
+    const Vec2& end = shape_[(edge + 1) % n];
+    if ((hit->point - end).norm() <= params_.robot_diameter) edge = (edge + 1) % n;
+    auto& mem = memory_[static_cast<std::size_t>(ray)];
+    if (mem && *mem != edge) {
+      const Vec2& a = shape_[*mem];
+      const Vec2& b = shape_[(*mem + 1) % n];
+      if (geom::distance_point_segment(hit->point, a, b) <= params_.robot_diameter) edge = *mem;
+    }
+    mem = edge;
+  }
+  return edge;
+}
+
+Vec2 Stabilizer::balance_on_edge(std::size_t edge) const {
+  // The foot of the perpendicular from C: a push there acts through C.
+  const Vec2& a = shape_[edge];
+  const Vec2& b = shape_[(edge + 1) % shape_.size()];
+  const Vec2 ab = b - a;
+  const double len = ab.norm();
+  const double t = -a.dot(ab) / (len * len);
+  // Keep it where a robot can touch the edge itself, not a corner.
+  const double margin = std::min(0.5, 0.5 * params_.robot_diameter / len);
+  return a + ab * std::clamp(t, margin, 1.0 - margin);
+}
+
+Vec2 Stabilizer::inset_vertex(std::size_t edge, bool end) const {
+  const Vec2& a = shape_[edge];
+  const Vec2& b = shape_[(edge + 1) % shape_.size()];
+  const double len = (b - a).norm();
+  const double t = std::min(0.5, 0.5 * params_.robot_diameter / len);
+  return end ? b + (a - b) * t : a + (b - a) * t;
+}
+
+Vec2 Stabilizer::rest_for(const Vec2& balance) const {
+  const double r = balance.norm();
+  if (r < 1e-9) return balance;
+  return balance * ((r + params_.rest_distance) / r);
+}
+
+void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
+  const Vec2 axis = axis_in.normalized();
+  const Vec2 left{-axis.y(), axis.x()};
+  const std::array<Vec2, 4> dirs{axis, -axis, left, -left};  // L1..L4
+  std::array<std::size_t, 4> edges{};
+  for (int i = 0; i < 4; ++i) edges[static_cast<std::size_t>(i)] = choose_edge(i, dirs[static_cast<std::size_t>(i)]);
+
+  auto set = [&](PointType t, const Vec2& p, std::size_t e) {
+    body_[static_cast<std::size_t>(t)] = p;
+    edge_[static_cast<std::size_t>(t)] = e;
+  };
+  const Vec2 pu = balance_on_edge(edges[1]);
+  const Vec2 la = balance_on_edge(edges[2]);
+  const Vec2 ra = balance_on_edge(edges[3]);
+  set(PointType::PushBalance, pu, edges[1]);
+  set(PointType::PushRest, rest_for(pu), edges[1]);
+  set(PointType::LeftBalance, la, edges[2]);
+  set(PointType::LeftRest, rest_for(la), edges[2]);
+  set(PointType::RightBalance, ra, edges[3]);
+  set(PointType::RightRest, rest_for(ra), edges[3]);
+
+  // Orientation points on the left edge, named by their effect (the thesis
+  // draws them in screen coordinates, y down): pushing the vertex ahead of C
+  // turns M clockwise (l_o), the one behind turns it counter-clockwise (r_o).
+  const std::size_t e3 = edges[2];
+  const Vec2 v_start = inset_vertex(e3, false);
+  const Vec2 v_end = inset_vertex(e3, true);
+  const bool end_ahead = v_end.dot(axis) >= v_start.dot(axis);
+  set(PointType::LeftOrientL, end_ahead ? v_end : v_start, e3);
+  set(PointType::LeftOrientR, end_ahead ? v_start : v_end, e3);
+
+  // Rotation points: L3 and L4 turned by +γ give the counter-clockwise pair
+  // (l_r behind C on the left, r_r ahead of it on the right), -γ the
+  // clockwise pair. γ shrinks until each stays on its balance point's edge,
+  // so the turn stays balanced (Figure 21b).
+  double g = params_.gamma;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    bool same = true;
+    for (double sign : {1.0, -1.0}) {
+      for (int side = 2; side <= 3; ++side) {
+        const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
+        same = same && hit && hit->edge == edges[static_cast<std::size_t>(side)];
+      }
+    }
+    if (same) break;
+    g *= 0.5;
+  }
+  gamma_used_ = g;
+  auto rot_point = [&](int side, double sign) {
+    const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
+    return hit ? std::make_pair(hit->point, hit->edge) : std::make_pair(Vec2{0, 0}, std::size_t{0});
+  };
+  const auto [lr, elr] = rot_point(2, +1.0);
+  const auto [ll, ell] = rot_point(2, -1.0);
+  const auto [rr, err] = rot_point(3, +1.0);
+  const auto [rl, erl] = rot_point(3, -1.0);
+  set(PointType::LeftRotCcw, lr, elr);
+  set(PointType::LeftRotCw, ll, ell);
+  set(PointType::RightRotCcw, rr, err);
+  set(PointType::RightRotCw, rl, erl);
+
+  for (std::size_t i = 0; i < body_.size(); ++i) {
+    world_[i] = geom::rotate(body_[i], pose.theta) + pose.position();
+  }
+  axis_angle_ = std::atan2(axis.y(), axis.x()) + pose.theta;
+}
+
+}  // namespace rp::controller

@@ -1,0 +1,81 @@
+#include "rigorpush/controller/target_provider.hpp"
+
+#include <cmath>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+TargetProvider::TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav,
+                               double robot_diameter)
+    : fleet_(fleet), monitor_(monitor), nav_(nav), robot_diameter_(robot_diameter) {}
+
+namespace {
+bool on_boundary(PointType t) {
+  switch (t) {
+    case PointType::PushRest:
+    case PointType::LeftRest:
+    case PointType::RightRest: return false;
+    default: return true;
+  }
+}
+}  // namespace
+
+Vec2 TargetProvider::outward_normal(PointType t, const geom::Pose& pose) const {
+  if (!on_boundary(t)) return {0, 0};
+  const Stabilizer& st = monitor_.stabilizer();
+  const geom::Polygon& shape = st.shape();
+  const std::size_t e = st.edge_of(t);
+  const Vec2 edge = shape[(e + 1) % shape.size()] - shape[e];
+  return geom::rotate(Vec2{edge.y(), -edge.x()}.normalized(), pose.theta);
+}
+
+Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const geom::Pose& pose,
+                              const RobotPositions& robots) const {
+  Answer a;
+  const Member* m = fleet_.find(q.robot_id);
+  if (!m) {
+    a.status = ReplyStatus::UnknownRobot;
+    return a;
+  }
+  a.specialty = m->specialty;
+  a.spawn = m->spawn;
+  if (!m->specialty) {
+    a.status = ReplyStatus::NotRegistered;  // registered, waiting for the team to be dealt
+    return a;
+  }
+  const Task& t = monitor_.task();
+  a.task_index = static_cast<std::uint16_t>(monitor_.task_index());
+  a.task_type = t.type;
+  a.subtask = monitor_.subtask();
+  a.rotation_dir = monitor_.frame_task().rotation_dir;
+  a.object_theta = pose.theta;
+  a.axis_angle = monitor_.stabilizer().axis_angle();
+  a.speed_scale = monitor_.speed_scale(*m->specialty);
+  const Stabilizer& st = monitor_.stabilizer();
+  if (q.queries & query::kTargets) {
+    for (PointType p : q.targets) a.points.emplace_back(p, st.point(p));
+  }
+  if (q.queries & query::kVisibility) {
+    a.visible = nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target, pose), object);
+  }
+  if (q.queries & query::kRepositionPath) {
+    a.path = nav_.reposition_path(q.position, st.point(q.visibility_target), object);
+  }
+  if (q.queries & query::kTaxiPath) {
+    // Taxi to q0, the lane point behind M opposite its first push.
+    const Vec2 q0 = nav_.lane_point_behind(object, pose.position(), Vec2{std::cos(a.axis_angle), std::sin(a.axis_angle)});
+    a.path = nav_.taxi_path(q.position, q0, object);
+  }
+  if (q.queries & query::kCollision) {
+    for (const auto& [id, p] : robots) {
+      if (id != q.robot_id && (p - q.position).norm() < 1.05 * robot_diameter_) {
+        a.collision = true;
+        break;
+      }
+    }
+  }
+  return a;
+}
+
+}  // namespace rp::controller
