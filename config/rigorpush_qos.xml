@@ -4,6 +4,7 @@
        step     per-step traffic: reliable, volatile, keep-last 8
        latched  state late joiners need: reliable, transient-local, keep-last 1
        keyed    many-to-one keyed per-step topics: like step, room for 512 robots
+       collect  (reader only) many writers' latched samples, all kept
      Each role has a "_udp" twin with data-sharing off, so that with
      the udp transport every user sample really crosses UDPv4 and can be captured.
      Heartbeats every 20 ms: a lost reliable sample is repaired within a step or
@@ -217,6 +218,41 @@
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>OFF</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+  <!-- collect: one reader gathers one latched sample from each of many writers
+       (end-of-run reports): keep all, or a depth of 1 would keep only the last. -->
+  <data_reader profile_name="rp_reader_collect">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>1024</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>1024</max_samples_per_instance>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
+  <data_reader profile_name="rp_reader_collect_udp">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>1024</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>1024</max_samples_per_instance>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
       <data_sharing><kind>OFF</kind></data_sharing>
     </qos>
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

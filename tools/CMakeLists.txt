@@ -1,1 +1,2 @@
-# placeholder
+add_executable(rp_scenario_check scenario_check.cpp)
+target_link_libraries(rp_scenario_check PRIVATE rp_common CLI11::CLI11 rp_options)

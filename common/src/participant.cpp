@@ -85,6 +85,7 @@ std::string Participant::profile(Qos qos, bool writer) const {
     case Qos::Step: base = "step"; break;
     case Qos::Latched: base = "latched"; break;
     case Qos::Keyed: base = "keyed"; break;
+    case Qos::Collect: base = writer ? "latched" : "collect"; break;
   }
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (transport_ == Transport::Udp ? "_udp" : "");
 }

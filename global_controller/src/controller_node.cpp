@@ -135,7 +135,7 @@ struct ControllerNode::Impl {
         world_reader(participant, topics::kWorld, dds::Qos::Step),
         contact_reader(participant, topics::kContact, dds::Qos::Step),
         request_reader(participant, topics::kGcRequest, dds::Qos::Keyed),
-        report_reader(participant, topics::kNodeReport, dds::Qos::Latched),
+        report_reader(participant, topics::kNodeReport, dds::Qos::Collect),
         plan_writer(participant, topics::kPlanRequest, dds::Qos::Latched),
         fleet_writer(participant, topics::kFleet, dds::Qos::Latched),
         status_writer(participant, topics::kRunStatus, dds::Qos::Latched),

@@ -41,6 +41,7 @@ enum class Qos {
   Step,     ///< per-step traffic: reliable, volatile, keep-last
   Latched,  ///< state that late joiners need: reliable, transient-local, keep-last 1
   Keyed,    ///< per-step many-to-one keyed topics (commands, requests)
+  Collect,  ///< reader of one latched sample from each of many writers (reports)
 };
 
 struct ParticipantOptions {

@@ -1,0 +1,150 @@
+#!/usr/bin/env bash
+# Runs one experiment as separate processes: planner, physics server,
+# controller and one rp_robot per robot, all on one DDS domain. Waits for the
+# controller to finish (or a timeout), stops exactly the processes it
+# started, and exits non-zero if the run failed.
+set -uo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+bin="${RP_BIN_DIR:-$root/build/bin}"
+
+scenario="$root/scenarios/corridor.yaml"
+robots=""
+out=""
+seed=1
+domain=0
+transport=shm
+timeout=900
+robot_timeout=5
+log_level=info
+
+usage() {
+  cat <<EOF
+usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
+                        [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
+                        [--log-level LEVEL]
+
+  --scenario FILE       scenario YAML (default: scenarios/corridor.yaml)
+  --robots N            robot processes to start (default: the scenario's robots.count)
+  --out DIR             results directory (default: results/<scenario>_<N>r_s<seed>)
+  --seed S              seed of the run (default: 1)
+  --domain D            DDS domain id (default: 0); parallel runs need different ones
+  --transport shm|udp   shm: shared memory + data-sharing; udp: all user data on UDPv4
+  --timeout SECONDS     give up on the run after this long (default: 900)
+  --robot-timeout S     a robot silent this long for one step is lost (default: 5)
+
+Writes DIR/summary.json, DIR/trace.csv and DIR/logs/<process>.log.
+EOF
+}
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --scenario) scenario="$2"; shift 2 ;;
+    --robots) robots="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --transport) transport="$2"; shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
+    --robot-timeout) robot_timeout="$2"; shift 2 ;;
+    --log-level) log_level="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+for exe in rp_scenario_check rp_planner rp_physics rp_controller rp_robot; do
+  if [ ! -x "$bin/$exe" ]; then
+    echo "run_experiment: $bin/$exe not found; build first: cmake -S . -B build && cmake --build build -j2" >&2
+    exit 2
+  fi
+done
+case "$transport" in shm|udp) ;; *) echo "run_experiment: --transport: must be shm or udp" >&2; exit 2 ;; esac
+for n in "$seed" "$domain" "$timeout"; do
+  case "$n" in ''|*[!0-9]*) echo "run_experiment: --seed, --domain and --timeout take whole numbers" >&2; exit 2 ;; esac
+done
+
+# Refuse a bad scenario before starting anything.
+count_args=()
+[ -n "$robots" ] && count_args=(--robots "$robots")
+if ! count="$("$bin/rp_scenario_check" "$scenario" "${count_args[@]}" --print-count)"; then
+  exit 2
+fi
+name="$(basename "$scenario" .yaml)"
+[ -n "$out" ] || out="$root/results/${name}_${count}r_s${seed}"
+mkdir -p "$out/logs"
+rm -f "$out/summary.json" "$out/trace.csv"
+
+common=(--domain "$domain" --transport "$transport" --log-level "$log_level")
+pids=()
+names=()
+start() {  # start NAME CMD...: one background process, its log under DIR/logs
+  local pname="$1"; shift
+  "$@" >"$out/logs/$pname.log" 2>&1 &
+  pids+=("$!")
+  names+=("$pname")
+}
+
+stop_all() {
+  local p
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for _ in $(seq 50); do
+    local alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && return
+    sleep 0.1
+  done
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  # A process killed hard leaves its shared-memory segments behind.
+  command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1
+}
+interrupted=0
+trap 'interrupted=1' INT TERM
+
+start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
+start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
+start controller "$bin/rp_controller" "${common[@]}" --scenario "$scenario" --robots "$count" --seed "$seed" --out "$out"
+controller_pid="${pids[2]}"
+for i in $(seq 1 "$count"); do
+  start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i"
+done
+echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport): ${#pids[@]} processes started"
+
+deadline=$(( $(date +%s) + timeout ))
+rc=""
+while [ -z "$rc" ]; do
+  if [ $interrupted -eq 1 ]; then
+    echo "run_experiment: interrupted; stopping the processes" >&2
+    kill -TERM "$controller_pid" 2>/dev/null
+    wait "$controller_pid"
+    rc=130
+    break
+  fi
+  if ! kill -0 "$controller_pid" 2>/dev/null; then
+    wait "$controller_pid"
+    rc=$?
+    break
+  fi
+  if [ "$(date +%s)" -ge "$deadline" ]; then
+    echo "run_experiment: timed out after ${timeout} s" >&2
+    kill -TERM "$controller_pid" 2>/dev/null
+    wait "$controller_pid"
+    rc=124
+    break
+  fi
+  sleep 0.2
+done
+stop_all
+trap - INT TERM
+
+if [ -f "$out/summary.json" ]; then
+  echo "run_experiment: results in $out/summary.json and $out/trace.csv (logs in $out/logs/)"
+else
+  echo "run_experiment: no summary written; see the logs in $out/logs/" >&2
+fi
+if [ "$rc" -ne 0 ]; then
+  reason="$(grep -o '"failure": "[^"]*"' "$out/summary.json" 2>/dev/null | head -1)"
+  echo "run_experiment: run failed (exit $rc) ${reason}" >&2
+fi
+exit "$rc"

@@ -1,0 +1,34 @@
+#pragma once
+// rp_robot --id N: one robot agent. Registers with the controller, then for
+// every rp/robot_<id>/state of step k runs its behaviour arbiter (asking the
+// controller on rp/gc_request, answered on rp/robot_<id>/gc_reply) and
+// publishes its rp/robot_command for step k.
+
+#include "rigorpush/common/dds/node_options.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace rp::robot {
+
+struct RobotNodeOptions {
+  dds::CommonFlags common;
+  std::string scenario_file;  ///< read for the robot's own hardware (robots: section) only
+  int id = 1;
+  double reply_timeout_s = 2.0;  ///< resend a request unanswered this long
+};
+
+class RobotNode {
+ public:
+  explicit RobotNode(const RobotNodeOptions& opts);
+  ~RobotNode();
+  int run();
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rp::robot

@@ -1,0 +1,215 @@
+#include "rigorpush/robot/robot_node.hpp"
+
+#include "rigorpush/common/dds/convert.hpp"
+#include "rigorpush/common/dds/messages.hpp"
+#include "rigorpush/common/dds/node_report.hpp"
+#include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/robot/robot_brain.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <optional>
+
+namespace rp::robot {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+constexpr std::uint32_t kNoStep = 0xFFFFFFFFu;
+
+RobotParams params_from(const scenario::Scenario& s) {
+  RobotParams p;
+  p.diameter = s.robots.diameter;
+  p.mass = s.robots.mass;
+  p.max_speed = s.robots.max_speed;
+  p.max_force = s.robots.max_force;
+  p.boost_factor = s.robots.boost_factor;
+  p.px_per_metre = s.physics.px_per_metre;
+  return p;
+}
+
+// ---- the one place this node converts samples <-> core types -------------
+void merge_reply(const msg::GcReply& r, const Needs& asked, ControllerInfo& info) {
+  if (asked.queries & query::kTask) {
+    info.have_task = true;
+    info.task = static_cast<TaskType>(r.task_type());
+    info.subtask = static_cast<SubTask>(r.subtask());
+    info.rotation_dir = r.rotation_dir();
+    info.speed_scale = r.speed_scale();
+  }
+  for (const auto& tp : r.targets()) {
+    if (tp.type() < static_cast<std::uint8_t>(PointType::Count)) {
+      info.points[static_cast<PointType>(tp.type())] = dds::from_msg(tp.point());
+    }
+  }
+  if (asked.queries & query::kVisibility) {
+    info.visibility_of = asked.visibility_target;
+    info.visible = r.visible();
+  }
+  std::vector<geom::Vec2> path;
+  for (const auto& p : r.path()) path.push_back(dds::from_msg(p));
+  if (asked.queries & query::kRepositionPath) info.reposition_path = path;
+  if (asked.queries & query::kTaxiPath) info.taxi_path = path;
+  if (asked.queries & query::kCollision) info.collision = r.collision();
+}
+
+msg::GcRequest to_request(std::uint16_t id, std::uint32_t step, std::uint32_t seq, const Needs& n,
+                          const geom::Vec2& pos) {
+  msg::GcRequest q;
+  q.robot_id(id);
+  q.step(step);
+  q.seq(seq);
+  q.queries(n.queries);
+  q.position(dds::to_msg(pos));
+  for (PointType t : n.targets) q.target_types().push_back(static_cast<std::uint8_t>(t));
+  q.visibility_target(static_cast<std::uint8_t>(n.visibility_target));
+  return q;
+}
+}  // namespace
+
+struct RobotNode::Impl {
+  RobotNodeOptions opts;
+  std::uint16_t id;
+  scenario::Scenario scenario;
+  dds::Participant participant;
+  dds::Reader<msg::RobotState> state_reader;
+  dds::Reader<msg::GcReply> reply_reader;
+  dds::Reader<msg::RunStatus> status_reader;
+  dds::Writer<msg::GcRequest> request_writer;
+  dds::Writer<msg::RobotCommand> command_writer;
+  dds::NodeReporter reporter;
+  dds::Waiter waiter;
+  DropCounter drops;
+  std::optional<RobotBrain> brain;
+  std::uint32_t seq = 0;
+  bool run_over = false;
+  std::optional<std::uint32_t> last_step;
+  std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
+
+  explicit Impl(const RobotNodeOptions& o)
+      : opts(o),
+        id(static_cast<std::uint16_t>(o.id)),
+        scenario(scenario::load_scenario(o.scenario_file)),
+        participant(o.common.participant("rp_robot_" + std::to_string(o.id))),
+        state_reader(participant, topics::robot_state(id), dds::Qos::Latched),
+        reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Latched),
+        status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
+        request_writer(participant, topics::kGcRequest, dds::Qos::Keyed),
+        command_writer(participant, topics::kRobotCommand, dds::Qos::Keyed),
+        reporter(participant) {
+    waiter.attach(state_reader);
+    waiter.attach(reply_reader);
+    waiter.attach(status_reader);
+  }
+
+  void drop(const std::string& reason, const std::string& detail) {
+    if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
+  }
+
+  void poll_status() {
+    msg::RunStatus st;
+    while (status_reader.take(st)) {
+      if (is_terminal(static_cast<RunPhase>(st.phase()))) run_over = true;
+    }
+  }
+
+  // Sends a request and waits for its reply (resending if unanswered).
+  std::optional<msg::GcReply> ask(std::uint32_t step, const Needs& n, const geom::Vec2& pos) {
+    const std::uint32_t my_seq = ++seq;
+    const msg::GcRequest q = to_request(id, step, my_seq, n, pos);
+    request_writer.write(q);
+    auto sent = Clock::now();
+    while (!run_over) {
+      if (!waiter.wait(std::chrono::milliseconds(100))) return std::nullopt;
+      msg::GcReply r;
+      while (reply_reader.take(r)) {
+        if (r.seq() == my_seq) return r;  // older replies were for earlier rounds
+      }
+      poll_status();
+      if (std::chrono::duration<double>(Clock::now() - sent).count() > opts.reply_timeout_s) {
+        request_writer.write(q);
+        sent = Clock::now();
+      }
+    }
+    return std::nullopt;
+  }
+
+  bool register_with_controller() {
+    Needs n;
+    n.queries = query::kRegister;
+    while (!run_over && !waiter.stopped()) {
+      auto r = ask(kNoStep, n, geom::Vec2{0, 0});
+      if (!r) return false;
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Ok) && r->specialty() < 3) {
+        brain.emplace(static_cast<Specialty>(r->specialty()), params_from(scenario));
+        spdlog::info("registered as {} (spawn {:.1f}, {:.1f})", to_string(brain->specialty()), r->spawn().x(),
+                     r->spawn().y());
+        return true;
+      }
+      // Registered but the team is not dealt yet: ask again shortly.
+      waiter.wait(std::chrono::milliseconds(100));
+      poll_status();
+    }
+    return false;
+  }
+
+  void on_state(const msg::RobotState& s) {
+    if (last_step && s.step() <= *last_step) {
+      drop("state for an old step", "step " + std::to_string(s.step()));
+      return;
+    }
+    last_step = s.step();
+    const SelfState self{s.step(), dds::from_msg(s.position()), dds::from_msg(s.velocity())};
+    ControllerInfo info;
+    Needs needs = brain->initial_needs();
+    std::optional<Decision> decision;
+    for (int round = 0; round < 4 && !run_over; ++round) {
+      auto r = ask(s.step(), needs, self.position);
+      if (!r) return;
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::RunOver)) {
+        run_over = true;
+        return;
+      }
+      merge_reply(*r, needs, info);
+      auto out = brain->decide(self, info);
+      if (auto* d = std::get_if<Decision>(&out)) {
+        decision = *d;
+        break;
+      }
+      needs = std::get<Needs>(out);
+    }
+    if (!decision) decision = Decision{};  // no answer settled: stand still this step
+    msg::RobotCommand c;
+    c.robot_id(id);
+    c.step(s.step());
+    c.force(dds::to_msg(decision->force));
+    c.flags(decision->flags);
+    c.behavior(static_cast<std::uint8_t>(decision->behavior));
+    command_writer.write(c);
+    behavior_steps[static_cast<std::size_t>(decision->behavior)] += 1;
+  }
+
+  int run() {
+    spdlog::info("robot {} on domain {} ({})", id, opts.common.domain, opts.common.transport);
+    if (register_with_controller()) {
+      while (!run_over && waiter.wait(std::chrono::milliseconds(100))) {
+        poll_status();
+        msg::RobotState s;
+        while (!run_over && state_reader.take(s)) on_state(s);
+      }
+    }
+    reporter.publish(dds::make_node_report("robot", id, participant.traffic(), drops.total(), behavior_steps));
+    spdlog::info("stopped after step {}", last_step.value_or(0));
+    return 0;
+  }
+};
+
+RobotNode::RobotNode(const RobotNodeOptions& opts) : impl_(std::make_unique<Impl>(opts)) {}
+RobotNode::~RobotNode() = default;
+int RobotNode::run() { return impl_->run(); }
+void RobotNode::stop() { impl_->waiter.stop(); }
+
+}  // namespace rp::robot
