@@ -1,1 +1,22 @@
-# placeholder
+# Unit tests: one executable per pure library.
+function(rp_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main rp_options)
+  target_compile_definitions(${name} PRIVATE RP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+rp_unit_test(geometry_test unit/geometry_test.cpp)
+target_link_libraries(geometry_test PRIVATE rp_common)
+rp_unit_test(scenario_test unit/scenario_test.cpp)
+target_link_libraries(scenario_test PRIVATE rp_common)
+rp_unit_test(traffic_test unit/traffic_test.cpp)
+target_link_libraries(traffic_test PRIVATE rp_common)
+rp_unit_test(planner_test unit/planner_test.cpp)
+target_link_libraries(planner_test PRIVATE rp_planner_core)
+rp_unit_test(physics_world_test unit/physics_world_test.cpp)
+target_link_libraries(physics_world_test PRIVATE rp_physics_core)
+rp_unit_test(controller_core_test unit/controller_core_test.cpp)
+target_link_libraries(controller_core_test PRIVATE rp_controller_core)
+rp_unit_test(robot_brain_test unit/robot_brain_test.cpp)
+target_link_libraries(robot_brain_test PRIVATE rp_robot_core)

@@ -68,11 +68,15 @@ double mean_radius(const Polygon& poly) {
     if (tri <= 0.0) continue;
     double acc = 0.0;
     int cnt = 0;
+    // Centroids of the kN² equal sub-triangles: upright and inverted ones.
     for (int i = 0; i < kN; ++i) {
       for (int j = 0; j < kN - i; ++j) {
-        const double u = (i + 1.0 / 3.0) / kN, v = (j + 1.0 / 3.0) / kN;
-        acc += (a * u + b * v).norm();
+        acc += (a * ((i + 1.0 / 3.0) / kN) + b * ((j + 1.0 / 3.0) / kN)).norm();
         ++cnt;
+        if (i + j < kN - 1) {
+          acc += (a * ((i + 2.0 / 3.0) / kN) + b * ((j + 2.0 / 3.0) / kN)).norm();
+          ++cnt;
+        }
       }
     }
     sum += tri * acc / cnt;

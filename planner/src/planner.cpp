@@ -231,16 +231,12 @@ PlanResult GridPlanner::plan(const Pose& start, const Pose& goal, Termination& b
     return out;
   };
 
-  const double direct = std::hypot(goal.x - start.x, goal.y - start.y);
-  std::optional<double> best_direct;
-  if (direct < 1e-9) {
+  if (std::hypot(goal.x - start.x, goal.y - start.y) < 1e-9) {
     r.ok = true;
     r.poses = {start};
     finalize_path(r);
     return done(r);
   }
-  if (checker_->translation_valid(start, goal)) best_direct = direct / d;
-
   const auto starts = anchors(start);
   const auto goals = anchors(goal);
   const std::size_t nstate = ncell * 5;
@@ -291,13 +287,6 @@ PlanResult GridPlanner::plan(const Pose& start, const Pose& goal, Termination& b
     }
   }
 
-  if (best_direct && (!best || *best_direct <= best->first.cost + 1e-9)) {
-    r.ok = true;
-    r.cost = *best_direct;
-    r.poses = {start, goal};
-    finalize_path(r);
-    return done(r);
-  }
   if (!best) {
     r.error = "goal unreachable: no collision-free path for M' on the grid (spacing " + std::to_string(d) + " px)";
     return done(r);

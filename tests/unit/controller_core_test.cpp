@@ -1,0 +1,323 @@
+#include "rigorpush/controller/fleet.hpp"
+#include "rigorpush/controller/metrics.hpp"
+#include "rigorpush/controller/navigation.hpp"
+#include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/stabilizer.hpp"
+#include "rigorpush/controller/task_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rp;
+using namespace rp::controller;
+using geom::Polygon;
+using geom::Vec2;
+
+namespace {
+const Polygon kRect{{-50, -33}, {50, -33}, {50, 33}, {-50, 33}};
+
+void expect_point(const Vec2& got, double x, double y, const char* what) {
+  EXPECT_NEAR(got.x(), x, 1e-6) << what;
+  EXPECT_NEAR(got.y(), y, 1e-6) << what;
+}
+
+StabilizerParams params() {
+  StabilizerParams p;
+  p.robot_diameter = 10;
+  p.rest_distance = 25;
+  p.gamma = geom::deg_to_rad(20);
+  return p;
+}
+}  // namespace
+
+TEST(TaskList, RepositionBeforeEachNewPushDirection) {
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 50, 0}, {200, 50, 0}};
+  const auto t = build_tasks(path);
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_EQ(t[0].type, TaskType::Reposition);
+  EXPECT_EQ(t[1].type, TaskType::Push);
+  EXPECT_EQ(t[2].type, TaskType::Reposition);
+  EXPECT_EQ(t[3].type, TaskType::Push);
+  expect_point(t[3].axis, 0, 1, "second push goes up");
+  EXPECT_NEAR(t[3].length(), 50, 1e-12);
+}
+
+TEST(TaskList, RotationGetsRepositionAndDirection) {
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 80, 0.5}};
+  const auto t = build_tasks(path);
+  ASSERT_EQ(t.size(), 6u);
+  EXPECT_EQ(t[2].type, TaskType::Reposition);
+  EXPECT_EQ(t[3].type, TaskType::Rotate);
+  EXPECT_EQ(t[3].rotation_dir, +1);
+  EXPECT_NEAR(t[3].target_theta, 0.5, 1e-12);
+  EXPECT_EQ(t[4].type, TaskType::Reposition);  // after a rotation the robots stand anew
+}
+
+TEST(Stabilizer, RectanglePointsByHand) {
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  expect_point(st.point(PointType::PushBalance), -50, 0, "p_u");
+  expect_point(st.point(PointType::PushRest), -75, 0, "p_r");
+  expect_point(st.point(PointType::LeftBalance), 0, 33, "l_a");
+  expect_point(st.point(PointType::LeftRest), 0, 58, "l_ar");
+  expect_point(st.point(PointType::RightBalance), 0, -33, "r_a");
+  expect_point(st.point(PointType::RightRest), 0, -58, "r_ar");
+  // Orientation points: the left edge's vertices inset by a robot radius;
+  // l_o ahead of C turns M clockwise, r_o behind it counter-clockwise.
+  expect_point(st.point(PointType::LeftOrientL), 45, 33, "l_o");
+  expect_point(st.point(PointType::LeftOrientR), -45, 33, "r_o");
+  // Rotation points: L3/L4 turned by ±20° meet y = ±33 at x = ±33 / tan(70°).
+  const double x = 33.0 / std::tan(geom::deg_to_rad(70));
+  expect_point(st.point(PointType::LeftRotCcw), -x, 33, "l_r");
+  expect_point(st.point(PointType::LeftRotCw), x, 33, "l_l");
+  expect_point(st.point(PointType::RightRotCcw), x, -33, "r_r");
+  expect_point(st.point(PointType::RightRotCw), -x, -33, "r_l");
+  EXPECT_NEAR(st.gamma_used(), geom::deg_to_rad(20), 1e-12);
+}
+
+TEST(Stabilizer, PointsRideWithThePose) {
+  Stabilizer st(kRect, params());
+  st.update({200, 100, geom::kPi / 2}, {1, 0});  // body axis +x, M turned to face up
+  expect_point(st.point(PointType::PushBalance), 200, 50, "p_u below C");
+  expect_point(st.point(PointType::LeftBalance), 167, 100, "l_a to the left");
+  EXPECT_NEAR(st.axis_angle(), geom::kPi / 2, 1e-12);
+}
+
+TEST(Stabilizer, PushTorqueSignsMatchTheirNames) {
+  // A robot at a point pushes along the inward normal of its edge; the
+  // torque about C must turn M the way the point's name says.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  auto torque_down = [&](PointType t) { return geom::cross(st.body_point(t), Vec2{0, -1}); };
+  auto torque_up = [&](PointType t) { return geom::cross(st.body_point(t), Vec2{0, 1}); };
+  EXPECT_LT(torque_down(PointType::LeftOrientL), 0);  // clockwise
+  EXPECT_GT(torque_down(PointType::LeftOrientR), 0);  // counter-clockwise
+  EXPECT_GT(torque_down(PointType::LeftRotCcw), 0);
+  EXPECT_GT(torque_up(PointType::RightRotCcw), 0);
+  EXPECT_LT(torque_down(PointType::LeftRotCw), 0);
+  EXPECT_LT(torque_up(PointType::RightRotCw), 0);
+}
+
+TEST(Stabilizer, Figure19VertexHitTakesTheNextEdgeAndDoesNotFlipFlop) {
+  const Polygon diamond{{0, -50}, {50, 0}, {0, 50}, {-50, 0}};
+  Stabilizer st(diamond, params());
+  st.update({0, 0, 0}, {1, 0});
+  // L2 meets the corner (-50, 0): the edge after it, from (-50,0) to (0,-50).
+  EXPECT_EQ(st.edge_of(PointType::PushBalance), 3u);
+  expect_point(st.point(PointType::PushBalance), -25, -25, "p_u at the foot on e3");
+  // Tilting the axis so L2 meets e2 a little before the corner keeps e3.
+  for (double deg : {1.0, -1.0, 3.0, -3.0, 1.0}) {
+    st.update({0, 0, 0}, geom::rotate(Vec2{1, 0}, geom::deg_to_rad(deg)));
+    EXPECT_EQ(st.edge_of(PointType::PushBalance), 3u) << deg;
+  }
+  st.reset_memory();
+  st.update({0, 0, 0}, geom::rotate(Vec2{1, 0}, geom::deg_to_rad(-30)));
+  EXPECT_EQ(st.edge_of(PointType::PushBalance), 2u);  // far from the corner the ray's own edge
+}
+
+TEST(Stabilizer, GammaShrinksToStayOnTheBalanceEdge) {
+  // A narrow bar: at 20° the rotation rays would leave the long side.
+  const Polygon bar{{-50, -5}, {50, -5}, {50, 5}, {-50, 5}};
+  Stabilizer st(bar, params());
+  st.update({0, 0, 0}, {0, 1});  // axis along the short side: L3/L4 meet the short ends
+  EXPECT_LT(st.gamma_used(), geom::deg_to_rad(20));
+  EXPECT_EQ(st.edge_of(PointType::LeftRotCcw), st.edge_of(PointType::LeftBalance));
+}
+
+namespace {
+MonitorParams monitor_params() {
+  MonitorParams p;
+  p.align_epsilon = 0.5;
+  p.orient_epsilon = geom::deg_to_rad(0.5);
+  p.robot_diameter = 10;
+  return p;
+}
+
+std::vector<RobotView> robots_at(const Stabilizer& st) {
+  return {{1, Specialty::Pusher, st.point(PointType::PushRest), false},
+          {2, Specialty::LeftAdjuster, st.point(PointType::LeftRest), false},
+          {3, Specialty::RightAdjuster, st.point(PointType::RightRest), false}};
+}
+}  // namespace
+
+TEST(PathMonitor, RepositionThenPushThenSettle) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, 0, far);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
+  EXPECT_EQ(m.task().type, TaskType::Push);
+  m.update(2, {60, 0, 0}, {20, 0}, 0, {});
+  EXPECT_EQ(m.task().type, TaskType::Push);
+  EXPECT_NEAR(m.progress(), 0.6, 1e-9);
+  EXPECT_LT(m.speed_scale(Specialty::Pusher), 1.0 + 1e-12);
+  m.update(3, {99.8, 0, 0}, {5, 0}, 0, {});  // within the 0.5 px end tolerance
+  EXPECT_TRUE(m.settling());
+  EXPECT_FALSE(m.finished());
+  m.update(4, {99.9, 0, 0}, {0.01, 0}, 0, {});
+  EXPECT_TRUE(m.finished());
+}
+
+TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, 0, {});
+  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
+  m.update(2, {10, 0, 0}, {0, 0}, 0, {});
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 1.0);
+  m.update(3, {85, 0, 0}, {0, 0}, 0, {});
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
+}
+
+TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, 0, {});
+  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
+  m.update(2, {50, 0.4, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::None);  // 0.4 px is within ε = 0.5 (errata: only *more than* ε starts it)
+  m.update(3, {50, 0.6, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  m.update(4, {50, 0.3, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);  // hysteresis
+  m.update(5, {50, 0.1, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::None);
+  m.update(6, {50, -0.7, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedRight);
+  m.update(7, {50, -0.7, geom::deg_to_rad(-1)}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // reorientation outranks realignment
+  EXPECT_NEAR(m.deviation(), 0.7, 1e-9);
+}
+
+TEST(PathMonitor, RepositionTimesOut) {
+  auto p = monitor_params();
+  p.ready_timeout_steps = 10;
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), p);
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, 0, far);
+  m.update(5, {0, 0, 0}, {0, 0}, 0, far);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  m.update(10, {0, 0, 0}, {0, 0}, 0, far);
+  EXPECT_EQ(m.task().type, TaskType::Push);
+}
+
+namespace {
+scenario::Scenario fleet_scenario() {
+  scenario::Scenario s;
+  s.workspace = {1000, 800};
+  s.obstacles = {{{0, 100}, {60, 100}, {60, 160}, {0, 160}}};
+  s.object.vertices = kRect;
+  s.start = {300, 300, 0};
+  s.robots.diameter = 10;
+  s.robots.entrance = {40, 40};
+  return s;
+}
+}  // namespace
+
+TEST(Fleet, DealsSpecialtiesInIdOrderWhateverTheRegistrationOrder) {
+  const auto s = fleet_scenario();
+  Fleet a(s), b(s);
+  for (std::uint16_t id : std::vector<std::uint16_t>{5, 2, 9, 1}) a.register_robot(id);
+  for (std::uint16_t id : std::vector<std::uint16_t>{1, 9, 2, 5}) b.register_robot(id);
+  EXPECT_FALSE(a.find(5)->specialty.has_value());  // not dealt before the start
+  a.start(7);
+  b.start(7);
+  EXPECT_EQ(*a.find(1)->specialty, Specialty::Pusher);
+  EXPECT_EQ(*a.find(2)->specialty, Specialty::LeftAdjuster);
+  EXPECT_EQ(*a.find(5)->specialty, Specialty::RightAdjuster);
+  EXPECT_EQ(*a.find(9)->specialty, Specialty::Pusher);
+  for (std::uint16_t id : std::vector<std::uint16_t>{1, 2, 5, 9}) EXPECT_EQ(a.find(id)->spawn, b.find(id)->spawn);
+}
+
+TEST(Fleet, LateJoinerTakesTheSmallestTeamAndLossesAreTracked) {
+  const auto s = fleet_scenario();
+  Fleet f(s);
+  for (std::uint16_t id : std::vector<std::uint16_t>{1, 2, 3, 4}) f.register_robot(id);
+  f.start(1);
+  const Member& late = f.register_robot(12, {f.find(1)->spawn, f.find(2)->spawn});
+  EXPECT_EQ(*late.specialty, Specialty::LeftAdjuster);  // pushers 2, left 1, right 1
+  EXPECT_NE(late.spawn, f.find(1)->spawn);
+  EXPECT_FALSE(f.missing_specialty());
+  EXPECT_EQ(f.mark_lost(3), Specialty::RightAdjuster);
+  EXPECT_EQ(f.missing_specialty(), Specialty::RightAdjuster);
+  EXPECT_FALSE(f.mark_lost(3));  // once
+}
+
+TEST(Fleet, SpawnSlotsAreClearAndApart) {
+  const auto s = fleet_scenario();
+  const auto slots = Fleet::spawn_slots(s, 48);
+  ASSERT_EQ(slots.size(), 48u);
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    EXPECT_FALSE(geom::point_in_convex(slots[i], s.obstacles[0]));
+    EXPECT_GE(geom::distance_point_boundary(slots[i], s.obstacles[0]), s.robots.diameter);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE((slots[i] - slots[j]).norm(), 1.5 * s.robots.diameter - 1e-9);
+  }
+}
+
+TEST(Navigation, TaxiPathGoesAroundObstacles) {
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  const Polygon wall{{400, 0}, {500, 0}, {500, 600}, {400, 600}};
+  Navigator nav({wall}, p);
+  const Polygon far_object = geom::translate(kRect, {900, 700});
+  const auto path = nav.taxi_path({300, 100}, {600, 100}, far_object);
+  ASSERT_GE(path.size(), 2u);
+  Vec2 prev{300, 100};
+  for (const Vec2& q : path) {
+    EXPECT_GE(geom::distance_segment_convex(prev, q, wall), p.robot_radius - 1e-6);
+    prev = q;
+  }
+  EXPECT_EQ(path.back(), Vec2(600, 100));
+}
+
+TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  Navigator nav({}, p);
+  const Polygon m = geom::translate(kRect, {300, 300});
+  const Vec2 behind{225, 300}, front{375, 300};
+  EXPECT_FALSE(nav.visible(behind, {350, 300}, {1, 0}, m));
+  EXPECT_TRUE(nav.visible({300, 400}, {300, 333}, {0, 1}, m));
+  const auto path = nav.reposition_path(behind, front, m);
+  ASSERT_GE(path.size(), 3u);
+  Vec2 prev = behind;
+  for (const Vec2& q : path) {
+    EXPECT_GE(geom::distance_segment_convex(prev, q, m), p.robot_radius) << q.transpose();
+    prev = q;
+  }
+  EXPECT_EQ(path.back(), front);
+}
+
+TEST(Metrics, RunningStatsAndBehaviourShares) {
+  RunningStats s;
+  EXPECT_TRUE(s.to_json()["max"].is_null());
+  for (double v : {1.0, 2.0, 3.0, 4.0}) s.add(v);
+  EXPECT_DOUBLE_EQ(s.max(), 4.0);
+  EXPECT_DOUBLE_EQ(s.mean(), 2.5);
+  EXPECT_NEAR(s.stddev(), std::sqrt(1.25), 1e-12);
+  RunMetrics m;
+  m.add_behavior(Behavior::Pushing);
+  m.add_behavior(Behavior::Waiting);
+  m.add_behavior(Behavior::Waiting);
+  m.add_behavior(Behavior::Taxiing);  // not among the six listed shares
+  EXPECT_NEAR(m.behavior_pct()["waiting"].get<double>(), 200.0 / 3.0, 1e-9);
+  m.add_contact({ContactKind::RobotRobot, Behavior::Repositioning, Behavior::Waiting});
+  m.add_contact({ContactKind::RobotObject, Behavior::Pushing, Behavior::Waiting});
+  m.add_contact({ContactKind::RobotObject, Behavior::Repositioning, Behavior::Waiting});
+  EXPECT_EQ(m.reposition_robot_robot(), 1u);
+  EXPECT_EQ(m.reposition_robot_object(), 1u);
+}
+
+TEST(Metrics, TraceRowsAreFixedFormat) {
+  TraceRow r;
+  r.step = 12;
+  r.task_index = 3;
+  r.task_type = TaskType::Push;
+  r.subtask = SubTask::DriftedLeft;
+  r.x = 1.0 / 3.0;
+  r.y = 2;
+  r.theta = geom::kPi / 2;
+  r.deviation = 0.25;
+  EXPECT_EQ(format_trace_row(r), "12,3,push,drifted_left,0.3333,2.0000,90.0000,0.2500\n");
+}

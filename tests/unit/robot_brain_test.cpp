@@ -1,0 +1,150 @@
+#include "rigorpush/robot/robot_brain.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace rp;
+using namespace rp::robot;
+using geom::Vec2;
+
+namespace {
+RobotParams params() {
+  RobotParams p;
+  p.diameter = 10;
+  p.mass = 0.5;
+  p.max_speed = 50;
+  p.max_force = 10;
+  return p;
+}
+
+ControllerInfo working_info(TaskType task, SubTask sub = SubTask::None) {
+  ControllerInfo i;
+  i.have_task = true;
+  i.task = task;
+  i.subtask = sub;
+  i.collision = false;
+  return i;
+}
+
+// Walks a fresh brain through its (empty) taxi path so it is working.
+RobotBrain working_brain(Specialty s) {
+  RobotBrain b(s, params());
+  ControllerInfo i = working_info(TaskType::Reposition);
+  i.taxi_path = std::vector<Vec2>{};
+  auto out = b.decide({0, {0, 0}, {0, 0}}, i);
+  EXPECT_TRUE(std::holds_alternative<Needs>(out));  // it now needs its target
+  return b;
+}
+}  // namespace
+
+TEST(RobotBrain, WantedPointsFollowTheThesisBehaviours) {
+  using W = RobotBrain;
+  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).point, PointType::PushBalance);
+  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::PushRest);
+  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::PushBalance);
+  // Behaviour 4.13: drifted right -> right adjusters push at r_a, left ones rest.
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point, PointType::RightBalance);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point, PointType::LeftRest);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::LeftBalance);
+  // Behaviour 4.12: turned clockwise -> left adjusters push r_o (counter-clockwise).
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::LeftOrientR);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::LeftOrientL);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::RightRest);
+  // Behaviour 4.15.
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1).point, PointType::LeftRotCcw);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point, PointType::RightRotCw);
+  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Rotate, SubTask::None, +1).point, PointType::PushRest);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Reposition, SubTask::None, 0).point, PointType::RightRest);
+  EXPECT_TRUE(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).balance);
+  EXPECT_FALSE(W::wanted_point(Specialty::Pusher, TaskType::Reposition, SubTask::None, 0).balance);
+}
+
+TEST(RobotBrain, FirstAsksForTheTaxiPathThenTaxis) {
+  RobotBrain b(Specialty::Pusher, params());
+  EXPECT_TRUE(b.initial_needs().queries & query::kTaxiPath);
+  ControllerInfo i = working_info(TaskType::Reposition);
+  auto out = b.decide({0, {0, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  EXPECT_TRUE(std::get<Needs>(out).queries & query::kTaxiPath);
+  i.taxi_path = std::vector<Vec2>{{100, 0}, {100, 100}};
+  out = b.decide({0, {0, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  const Decision d = std::get<Decision>(out);
+  EXPECT_EQ(d.behavior, Behavior::Taxiing);
+  EXPECT_GT(d.force.x(), 0.0);
+  EXPECT_NEAR(d.force.y(), 0.0, 1e-9);
+  EXPECT_LE(d.force.norm(), 10.0 + 1e-9);  // MAX_FORCE
+  EXPECT_TRUE(b.taxiing());
+  EXPECT_FALSE(b.initial_needs().queries & query::kTaxiPath);  // it keeps its path
+}
+
+TEST(RobotBrain, AsksAgainWhenTheTaskNeedsAnotherPoint) {
+  RobotBrain b = working_brain(Specialty::LeftAdjuster);
+  ControllerInfo i = working_info(TaskType::Push, SubTask::DriftedLeft);
+  i.points[PointType::LeftRest] = {0, 58};  // predicted from last step, now the wrong point
+  i.visibility_of = PointType::LeftRest;
+  i.visible = true;
+  auto out = b.decide({1, {0, 60}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  const Needs n = std::get<Needs>(out);
+  ASSERT_EQ(n.targets.size(), 1u);
+  EXPECT_EQ(n.targets[0], PointType::LeftBalance);
+  EXPECT_EQ(n.visibility_target, PointType::LeftBalance);
+  i.points[PointType::LeftBalance] = {0, 33};
+  i.visibility_of = PointType::LeftBalance;
+  out = b.decide({1, {0, 60}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Realignment);
+  EXPECT_LT(std::get<Decision>(out).force.y(), 0.0);  // towards M
+  EXPECT_EQ(b.initial_needs().targets[0], PointType::LeftBalance);  // predicted next step
+}
+
+TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push);
+  i.points[PointType::PushBalance] = {-50, 0};
+  i.visibility_of = PointType::PushBalance;
+  i.visible = false;
+  auto out = b.decide({5, {80, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  EXPECT_TRUE(std::get<Needs>(out).queries & query::kRepositionPath);
+  i.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}, {-80, 0}, {-50, 0}};
+  out = b.decide({5, {80, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  const Decision d = std::get<Decision>(out);
+  EXPECT_EQ(d.behavior, Behavior::Repositioning);
+  ASSERT_TRUE(d.target);
+  EXPECT_EQ(*d.target, Vec2(80, 50));
+}
+
+TEST(RobotBrain, ParkedAtItsRestPointIsWaitingAndCrowdsMakeItSpin) {
+  RobotBrain b = working_brain(Specialty::RightAdjuster);
+  ControllerInfo i = working_info(TaskType::Push);
+  i.points[PointType::RightRest] = {0, -58};
+  i.visibility_of = PointType::RightRest;
+  i.visible = true;
+  i.collision = true;
+  auto out = b.decide({9, {1, -57}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Waiting);
+  EXPECT_TRUE(std::get<Decision>(out).flags & command_flags::kSpin);
+}
+
+TEST(RobotBrain, DriveHoldsSpeedAgainstALoad) {
+  // Pressed against M (velocity stays 0), the integral term raises the force
+  // step by step up to MAX_FORCE instead of settling at the proportional part.
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push);
+  i.points[PointType::PushBalance] = {100, 0};
+  i.visibility_of = PointType::PushBalance;
+  i.visible = true;
+  i.speed_scale = 0.1;  // 5 px/s: a slow, precise push
+  double last = 0.0;
+  for (std::uint32_t k = 10; k < 200; ++k) {
+    auto out = b.decide({k, {0, 0}, {0, 0}}, i);
+    ASSERT_TRUE(std::holds_alternative<Decision>(out));
+    const double f = std::get<Decision>(out).force.x();
+    EXPECT_GE(f, last - 1e-9);
+    last = f;
+  }
+  EXPECT_NEAR(last, 10.0, 1e-6);
+}
