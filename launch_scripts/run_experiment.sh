@@ -102,6 +102,14 @@ stop_all() {
 interrupted=0
 trap 'interrupted=1' INT TERM
 
+# spawn_robot.sh finds the running experiment of a domain through this file.
+run_dir="${RP_RUN_DIR:-/tmp/rigorpush}"
+mkdir -p "$run_dir"
+run_file="$run_dir/domain_${domain}.env"
+scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
+out_abs="$(cd "$out" && pwd)"
+printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\n' "$scenario_abs" "$transport" "$out_abs" "$log_level" >"$run_file"
+
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
 start controller "$bin/rp_controller" "${common[@]}" --scenario "$scenario" --robots "$count" --seed "$seed" --out "$out"
@@ -136,6 +144,7 @@ while [ -z "$rc" ]; do
   sleep 0.2
 done
 stop_all
+rm -f "$run_file" "$run_file.lock"
 trap - INT TERM
 
 if [ -f "$out/summary.json" ]; then

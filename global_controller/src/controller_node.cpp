@@ -124,6 +124,7 @@ struct ControllerNode::Impl {
   RobotPositions positions;
   std::map<std::uint16_t, msg::GcRequest> pending;  // requests for a step not applied yet
   std::vector<std::uint16_t> lost_robots;
+  std::map<std::uint16_t, std::uint32_t> joined_step;  // robots that joined a running experiment
   std::map<std::string, msg::NodeReport> reports;  // "physics", "planner", "robot_7"
   std::ofstream trace;
 
@@ -290,7 +291,10 @@ struct ControllerNode::Impl {
       if (!known) {
         spdlog::info("robot {} registered ({} of {}){}", id, fleet.size(), scenario.robots.count,
                      m.specialty ? " as " + std::string(to_string(*m.specialty)) : "");
-        if (fleet.started()) publish_fleet();
+        if (fleet.started()) {
+          joined_step[id] = applied_step.value_or(0);
+          publish_fleet();
+        }
       }
       msg::GcReply rep;
       rep.step(r.step());
@@ -421,10 +425,19 @@ struct ControllerNode::Impl {
     reports[key] = r;
   }
 
-  std::size_t expected_reports() const {
-    std::size_t n = 2;  // planner and physics
-    for (const auto& [id, m] : fleet.members()) n += m.lost ? 0 : 1;
-    return n;
+  std::vector<std::string> expected_reports() const {
+    std::vector<std::string> keys{"planner", "physics"};
+    for (const auto& [id, m] : fleet.members()) {
+      if (!m.lost) keys.push_back("robot_" + std::to_string(id));
+    }
+    return keys;
+  }
+
+  bool all_reports_in() const {
+    for (const auto& k : expected_reports()) {
+      if (!reports.count(k)) return false;
+    }
+    return true;
   }
 
   void drain() {
@@ -468,8 +481,10 @@ struct ControllerNode::Impl {
     j["payload_bytes_per_topic"] = per_topic;
     j["thesis_model"] = {{"per_behavior", nullptr}, {"bytes_per_step_per_robot", nullptr}, {"bytes_per_step_all", nullptr}};
     j["rtps_bytes"] = nullptr;
-    j["reports_received"] = reports.size();
-    j["reports_expected"] = expected_reports();
+    std::size_t received = 0;
+    for (const auto& k : expected_reports()) received += reports.count(k);
+    j["reports_received"] = received;
+    j["reports_expected"] = expected_reports().size();
     return j;
   }
 
@@ -507,6 +522,31 @@ struct ControllerNode::Impl {
                    {"length", nullptr},  {"cost", nullptr},     {"planning_ms", nullptr}};
     }
     s["lost_robots"] = lost_robots;
+    json members = json::array();
+    for (const auto& [id, m] : fleet.members()) {
+      json e = {{"id", id},
+                {"specialty", m.specialty ? json(std::string(to_string(*m.specialty))) : json(nullptr)},
+                {"spawn", {m.spawn.x(), m.spawn.y()}},
+                {"lost", m.lost},
+                {"joined_step", joined_step.count(id) ? json(joined_step.at(id)) : json(0)}};
+      const auto rep = reports.find("robot_" + std::to_string(id));
+      if (rep != reports.end()) {
+        json steps = json::object();
+        std::uint64_t total = 0;
+        for (std::size_t b = 0; b < rep->second.behavior_steps().size(); ++b) {
+          steps[std::string(to_string(static_cast<Behavior>(b)))] = rep->second.behavior_steps()[b];
+          total += rep->second.behavior_steps()[b];
+        }
+        e["behavior_steps"] = steps;
+        e["steps"] = total;
+      } else {
+        e["behavior_steps"] = nullptr;
+        e["steps"] = nullptr;
+      }
+      members.push_back(e);
+    }
+    s["fleet"] = members;
+    s["robots_joined"] = joined_step.size();
     json dropped = json::object();
     for (const auto& [reason, n] : drops.by_reason()) dropped[reason] = n;
     std::uint64_t others = 0;
@@ -552,7 +592,7 @@ struct ControllerNode::Impl {
     trace.flush();
     // The other nodes stop on the terminal status and report their traffic.
     const auto wait_from = Clock::now();
-    while (reports.size() < expected_reports() && seconds_since(wait_from) < opts.report_timeout_s) {
+    while (!all_reports_in() && seconds_since(wait_from) < opts.report_timeout_s) {
       if (waiter.stopped()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       } else {

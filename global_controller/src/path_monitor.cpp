@@ -66,10 +66,11 @@ double PathMonitor::speed_scale(Specialty s) const {
     case SubTask::DriftedLeft:
     case SubTask::DriftedRight:
       if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
-      break;
+      return std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
     default: break;
   }
-  return s == Specialty::Pusher ? ramp(remaining_, params_.slow_distance) : 1.0;
+  if (s != Specialty::Pusher) return 1.0;
+  return std::min(params_.cruise_speed_scale, ramp(remaining_, params_.slow_distance));
 }
 
 double PathMonitor::progress() const {

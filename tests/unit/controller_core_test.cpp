@@ -164,9 +164,13 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   m.update(0, {0, 0, 0}, {0, 0}, 0, {});
   m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
   m.update(2, {10, 0, 0}, {0, 0}, 0, {});
-  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 1.0);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.6);  // cruise
   m.update(3, {85, 0, 0}, {0, 0}, 0, {});
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
+  m.update(4, {90, 0.7, 0}, {0, 0}, 0, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3, 1e-9);  // slowed while the adjusters correct
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.35);  // 0.7 px of a 2 px ramp
 }
 
 TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {

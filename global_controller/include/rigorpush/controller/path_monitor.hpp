@@ -29,6 +29,12 @@ struct MonitorParams {
   double angle_tolerance = 0.0087;   ///< rad
   double slow_distance = 30.0;       ///< px before a segment end where the pushers slow down
   double min_speed_scale = 0.1;      ///< slowest push, as a share of MAX_SPEED
+  /// Cruise speed of the pushers as a share of MAX_SPEED: the adjusters ride
+  /// along beside M and need speed to spare to push it sideways.
+  double cruise_speed_scale = 0.6;
+  /// Pushers' share while a realignment or reorientation is under way, so
+  /// the adjusters' correction is not outrun.
+  double correcting_speed_scale = 0.3;
   int ready_timeout_steps = 1200;
   double robot_diameter = 10.0;
   double settle_speed = 0.2;         ///< px/s: M counts as at rest below this
