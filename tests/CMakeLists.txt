@@ -20,3 +20,20 @@ rp_unit_test(controller_core_test unit/controller_core_test.cpp)
 target_link_libraries(controller_core_test PRIVATE rp_controller_core)
 rp_unit_test(robot_brain_test unit/robot_brain_test.cpp)
 target_link_libraries(robot_brain_test PRIVATE rp_robot_core)
+
+# Integration tests: real processes on private DDS domains, one at a time so
+# their lockstep runs do not compete for the two cores.
+add_executable(inject_bad_samples integration/inject_bad_samples.cpp)
+target_link_libraries(inject_bad_samples PRIVATE rp_dds rp_options)
+
+add_executable(system_test integration/system_test.cpp)
+target_link_libraries(system_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rp_options)
+target_compile_definitions(system_test PRIVATE
+  RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
+  RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
+add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check inject_bad_samples)
+gtest_discover_tests(system_test
+  DISCOVERY_TIMEOUT 30
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

@@ -1,0 +1,11 @@
+# A wall from floor to ceiling: no path exists.
+name: unreachable
+workspace: {width: 1000, height: 800}
+obstacles:
+  - [[480, 0], [520, 0], [520, 800], [480, 800]]
+object:
+  vertices: [[-50, -33], [50, -33], [50, 33], [-50, 33]]
+start: {x: 150, y: 150, theta: 0}
+goal:  {x: 850, y: 150, theta: 0}
+robots: {count: 3, diameter: 10, entrance: {x: 40, y: 40}}
+planner: {grid_spacing: 10, angle_step: 10}

@@ -1,0 +1,268 @@
+// Integration tests: the real executables, started by the real launch
+// scripts as separate processes, each test on its own DDS domain.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <optional>
+#include <algorithm>
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using namespace std::chrono_literals;
+
+namespace {
+
+const std::string kSource = RP_SOURCE_DIR;
+const std::string kRuns = RP_RUNS_DIR;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string out_dir(const std::string& name) {
+  const fs::path d = fs::path(kRuns) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d.string();
+}
+
+std::string launcher(const std::string& args, const std::string& out) {
+  return "cd '" + kSource + "' && launch_scripts/run_experiment.sh --out '" + out + "' " + args;
+}
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // the launcher's stdout + stderr
+  json summary;
+};
+
+RunResult finish(int status, const std::string& out, const std::string& log) {
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.output = read_file(log);
+  if (fs::exists(fs::path(out) / "summary.json")) r.summary = json::parse(read_file(fs::path(out) / "summary.json"));
+  return r;
+}
+
+RunResult run_experiment(const std::string& name, const std::string& args) {
+  const std::string out = out_dir(name);
+  const std::string log = out + ".launcher.log";
+  const int status = std::system((launcher(args, out) + " >'" + log + "' 2>&1").c_str());
+  return finish(status, out, log);
+}
+
+// A launcher running in the background, for tests that act during the run.
+class BackgroundRun {
+ public:
+  BackgroundRun(const std::string& name, const std::string& args) : out_(out_dir(name)), log_(out_ + ".launcher.log") {
+    fs::create_directories(out_);
+    const std::string cmd = launcher(args, out_) + " >'" + log_ + "' 2>&1";
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl("/bin/bash", "bash", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~BackgroundRun() {
+    if (pid_ > 0 && !done_) {
+      kill(pid_, SIGINT);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  const std::string& out() const { return out_; }
+
+  /// Waits until the controller logs that the run started.
+  bool wait_for_start(std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+      if (read_file(fs::path(out_) / "logs" / "controller.log").find("run starts") != std::string::npos) return true;
+      std::this_thread::sleep_for(50ms);
+    }
+    return false;
+  }
+
+  /// Waits for the launcher to exit, at most `limit`.
+  std::optional<RunResult> wait(std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        done_ = true;
+        return finish(status, out_, log_);
+      }
+      std::this_thread::sleep_for(100ms);
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::string out_, log_;
+  pid_t pid_ = -1;
+  bool done_ = false;
+};
+
+std::string shell(const std::string& cmd) {
+  std::string out;
+  if (FILE* f = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (fgets(buf, sizeof buf, f)) out += buf;
+    pclose(f);
+  }
+  return out;
+}
+
+std::size_t count_lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(System, CorridorWithThreeRobotsReachesTheGoal) {
+  const RunResult r = run_experiment("corridor3", "--scenario scenarios/corridor.yaml --robots 3 --domain 71");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json& s = r.summary;
+  EXPECT_TRUE(s["completed"].get<bool>());
+  EXPECT_TRUE(s["failure"].is_null());
+  const double diameter = s["object_diameter"].get<double>();
+  EXPECT_LT(s["final_error"]["position"].get<double>(), 0.02 * diameter);
+  for (const char* key : {"scenario", "robots", "seed", "time_steps", "taxi_steps", "wall_seconds", "steps_per_second"}) {
+    EXPECT_TRUE(s.contains(key)) << key;
+  }
+  for (const char* key : {"max", "mean", "std"}) EXPECT_TRUE(s["deviation"]["push"][key].is_number()) << key;
+  for (const char* key : {"planner", "segments", "rotations", "length", "cost", "planning_ms"}) {
+    EXPECT_FALSE(s["plan"][key].is_null()) << key;
+  }
+  EXPECT_GE(s["plan"]["segments"].get<int>(), 3);  // the corridor turns
+  const json& bytes = s["traffic"]["payload_bytes"];
+  EXPECT_GT(bytes["robot_controller"].get<double>(), 0);
+  EXPECT_GT(bytes["robot_physics"].get<double>(), 0);
+  EXPECT_GE(bytes["total"].get<double>(), bytes["robot_controller"].get<double>() + bytes["robot_physics"].get<double>());
+  EXPECT_EQ(s["traffic"]["reports_received"], s["traffic"]["reports_expected"]);
+  // One trace row per time-step, plus the header.
+  const std::string trace = read_file(fs::path(kRuns) / "corridor3" / "trace.csv");
+  EXPECT_EQ(count_lines(trace), s["time_steps"].get<std::size_t>() + 1);
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_TRUE(fs::exists(fs::path(kRuns) / "corridor3" / "logs" / ("robot_" + std::to_string(i) + ".log")));
+  }
+}
+
+TEST(System, TwoIdenticalRunsGiveByteIdenticalTraces) {
+  const RunResult a = run_experiment("determinism_a", "--robots 3 --seed 5 --domain 72");
+  const RunResult b = run_experiment("determinism_b", "--robots 3 --seed 5 --domain 72");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const std::string ta = read_file(fs::path(kRuns) / "determinism_a" / "trace.csv");
+  const std::string tb = read_file(fs::path(kRuns) / "determinism_b" / "trace.csv");
+  ASSERT_GT(ta.size(), 1000u);
+  EXPECT_TRUE(ta == tb) << "traces of the same scenario, robot count and seed differ";
+  EXPECT_EQ(a.summary["final_error"], b.summary["final_error"]);
+  // A different seed jitters the spawn points: a different run.
+  const RunResult c = run_experiment("determinism_c", "--robots 3 --seed 6 --domain 72");
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_FALSE(ta == read_file(fs::path(kRuns) / "determinism_c" / "trace.csv"));
+}
+
+TEST(System, KilledRobotDoesNotHangTheRun) {
+  BackgroundRun run("killed_robot", "--robots 3 --domain 73 --robot-timeout 2");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  std::this_thread::sleep_for(500ms);
+  const std::string pid = shell("pgrep -f '[r]p_robot --domain 73 .*--id 2$' | head -1");
+  ASSERT_FALSE(pid.empty()) << "robot 2 not found";
+  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  const auto r = run.wait(60s);
+  ASSERT_TRUE(r.has_value()) << "the run hung after a robot was killed";
+  EXPECT_NE(r->exit_code, 0);
+  const json& s = r->summary;
+  ASSERT_TRUE(s.is_object()) << r->output;
+  EXPECT_FALSE(s["completed"].get<bool>());
+  EXPECT_NE(s["failure"].get<std::string>().find("robot 2 lost"), std::string::npos) << s["failure"];
+  EXPECT_EQ(s["lost_robots"], json::array({2}));
+  // Nothing of that run is left running.
+  EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 73 ' || true").empty());
+}
+
+TEST(System, BadScenarioIsRefusedBeforeAnythingStarts) {
+  const std::string out = out_dir("bad_scenario");
+  const RunResult r = run_experiment("bad_scenario", "--scenario tests/integration/scenarios/bad_nonconvex.yaml --domain 74");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("bad_nonconvex.yaml: obstacles[0]: polygon is not convex"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "logs"));  // no process was started
+}
+
+TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
+  const RunResult r = run_experiment("unreachable", "--scenario tests/integration/scenarios/unreachable.yaml --domain 75");
+  EXPECT_NE(r.exit_code, 0);
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  EXPECT_FALSE(r.summary["completed"].get<bool>());
+  EXPECT_NE(r.summary["failure"].get<std::string>().find("unreachable"), std::string::npos) << r.summary["failure"];
+  EXPECT_EQ(r.summary["time_steps"].get<int>(), 0);
+}
+
+TEST(System, SpawnedRobotJoinsARunningExperiment) {
+  BackgroundRun run("spawned", "--robots 6 --domain 76");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 76 2>&1");
+  EXPECT_NE(said.find("robot 7 started"), std::string::npos) << said;
+  const auto r = run.wait(300s);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  const json& s = r->summary;
+  EXPECT_EQ(s["robots_joined"].get<int>(), 1);
+  bool found = false;
+  for (const json& m : s["fleet"]) {
+    if (m["id"] != 7) continue;
+    found = true;
+    EXPECT_TRUE(m["specialty"].is_string());
+    EXPECT_GT(m["joined_step"].get<int>(), 0);
+    ASSERT_TRUE(m["steps"].is_number()) << "robot 7 sent no report";
+    EXPECT_GT(m["steps"].get<int>(), 0);
+  }
+  EXPECT_TRUE(found) << s["fleet"].dump();
+}
+
+TEST(System, BadSamplesAreDroppedCountedAndTheRunGoesOn) {
+  BackgroundRun run("bad_samples", "--robots 3 --domain 77");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  const std::string said = shell(std::string(RP_INJECT) + " --domain 77 2>&1");
+  EXPECT_NE(said.find("5 bad samples written"), std::string::npos) << said;
+  const auto r = run.wait(300s);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  const json& d = r->summary["dropped_samples"];
+  EXPECT_EQ(d["controller"]["gc_request from an unregistered robot"].get<int>(), 1) << d.dump();
+  EXPECT_EQ(d["controller"]["malformed gc_request"].get<int>(), 1) << d.dump();
+  EXPECT_GE(d["other_nodes"].get<int>(), 3) << d.dump();  // physics: unknown id, past step, future step
+  const std::string physics_log = read_file(fs::path(run.out()) / "logs" / "physics.log");
+  EXPECT_NE(physics_log.find("dropped sample: unknown robot id"), std::string::npos);
+  EXPECT_NE(physics_log.find("dropped sample: command for a past step"), std::string::npos);
+  EXPECT_NE(physics_log.find("dropped sample: command for a future step"), std::string::npos);
+}
+
+TEST(System, UdpTransportRunCompletes) {
+  const RunResult r = run_experiment("udp", "--robots 3 --domain 78 --transport udp");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.summary["completed"].get<bool>());
+}
+
+TEST(System, EveryExecutableHasHelp) {
+  for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check"}) {
+    const std::string out = shell(std::string(RP_BIN_DIR) + "/" + exe + " --help 2>&1");
+    EXPECT_NE(out.find("--"), std::string::npos) << exe;
+  }
+  EXPECT_NE(shell("'" + kSource + "/launch_scripts/run_experiment.sh' --help").find("--scenario"), std::string::npos);
+  EXPECT_NE(shell("'" + kSource + "/launch_scripts/spawn_robot.sh' --help").find("--domain"), std::string::npos);
+}
