@@ -18,12 +18,13 @@ transport=shm
 timeout=900
 robot_timeout=5
 log_level=info
+max_steps=""
 
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
                         [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
-                        [--log-level LEVEL]
+                        [--log-level LEVEL] [--max-steps N]
 
   --scenario FILE       scenario YAML (default: scenarios/corridor.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -33,6 +34,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --transport shm|udp   shm: shared memory + data-sharing; udp: all user data on UDPv4
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
+  --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
 
 Writes DIR/summary.json, DIR/trace.csv and DIR/logs/<process>.log.
 EOF
@@ -49,6 +51,7 @@ while [ $# -gt 0 ]; do
     --timeout) timeout="$2"; shift 2 ;;
     --robot-timeout) robot_timeout="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
+    --max-steps) max_steps="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -112,7 +115,9 @@ printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\n' "$scenari
 
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
-start controller "$bin/rp_controller" "${common[@]}" --scenario "$scenario" --robots "$count" --seed "$seed" --out "$out"
+controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
+[ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
+start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
 controller_pid="${pids[2]}"
 for i in $(seq 1 "$count"); do
   start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i"

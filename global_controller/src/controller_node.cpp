@@ -157,6 +157,7 @@ struct ControllerNode::Impl {
     scenario::Scenario s = scenario::load_scenario(o.scenario_file);
     if (o.robots > 0) scenario::override_robot_count(s, o.robots);
     if (!o.planner.empty()) s.planner.algorithm = o.planner;
+    if (o.max_steps > 0) s.controller.max_steps = o.max_steps;
     return s;
   }
 

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.add_option("--robots", opts.robots, "robot count (overrides the scenario)")->check(CLI::Range(3, 250));
   app.add_option("--seed", opts.seed, "seed of the run's random choices")->capture_default_str();
   app.add_option("--planner", opts.planner, "planner name (overrides the scenario)");
+  app.add_option("--max-steps", opts.max_steps, "end the run after this many time-steps (overrides the scenario)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--register-timeout", opts.register_timeout_s, "seconds to wait for every robot to register")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
