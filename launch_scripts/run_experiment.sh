@@ -19,12 +19,13 @@ timeout=900
 robot_timeout=5
 log_level=info
 max_steps=""
+capture=0
 
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
                         [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
-                        [--log-level LEVEL] [--max-steps N]
+                        [--log-level LEVEL] [--max-steps N] [--capture]
 
   --scenario FILE       scenario YAML (default: scenarios/corridor.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -35,6 +36,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
+  --capture             with --transport udp: capture the run on lo with tshark and add the bytes
+                        on the wire per topic to summary.json (traffic.rtps_bytes); needs root
 
 Writes DIR/summary.json, DIR/trace.csv and DIR/logs/<process>.log.
 EOF
@@ -52,6 +55,7 @@ while [ $# -gt 0 ]; do
     --robot-timeout) robot_timeout="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
     --max-steps) max_steps="$2"; shift 2 ;;
+    --capture) capture=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -64,6 +68,16 @@ for exe in rp_scenario_check rp_planner rp_physics rp_controller rp_robot; do
   fi
 done
 case "$transport" in shm|udp) ;; *) echo "run_experiment: --transport: must be shm or udp" >&2; exit 2 ;; esac
+if [ $capture -eq 1 ]; then
+  if [ "$transport" != udp ]; then
+    echo "run_experiment: --capture needs --transport udp (shared-memory traffic never reaches lo)" >&2
+    exit 2
+  fi
+  if ! command -v tshark >/dev/null; then
+    echo "run_experiment: --capture needs tshark (launch_scripts/install_deps.sh installs it)" >&2
+    exit 2
+  fi
+fi
 for n in "$seed" "$domain" "$timeout"; do
   case "$n" in ''|*[!0-9]*) echo "run_experiment: --seed, --domain and --timeout take whole numbers" >&2; exit 2 ;; esac
 done
@@ -113,6 +127,17 @@ scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 out_abs="$(cd "$out" && pwd)"
 printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\n' "$scenario_abs" "$transport" "$out_abs" "$log_level" >"$run_file"
 
+capture_pid=""
+if [ $capture -eq 1 ]; then
+  # One line per user DATA submessage: topic (learnt from discovery, so the
+  # capture starts first) and frame length. Discovery and acknacks are
+  # counted apart, as all RTPS frames on the domain's ports.
+  pb=$((7400 + 250 * domain))
+  tshark -i lo -f "udp portrange $pb-$((pb + 249))" -w "$out/capture.pcapng" >"$out/logs/tshark.log" 2>&1 &
+  capture_pid=$!
+  for _ in $(seq 50); do grep -q "Capturing on" "$out/logs/tshark.log" 2>/dev/null && break; sleep 0.1; done
+fi
+
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
@@ -151,6 +176,18 @@ done
 stop_all
 rm -f "$run_file" "$run_file.lock"
 trap - INT TERM
+
+if [ -n "$capture_pid" ]; then
+  sleep 0.5
+  kill -INT "$capture_pid" 2>/dev/null
+  wait "$capture_pid" 2>/dev/null
+  if [ -f "$out/summary.json" ]; then
+    tshark -r "$out/capture.pcapng" -Y 'rtps.sm.id == 0x15 && !(rtps.sm.wrEntityId.entityKind & 0xc0)' \
+      -T fields -E occurrence=f -e rtps.param.topicName -e frame.len >"$out/capture_data.tsv" 2>/dev/null
+    tshark -r "$out/capture.pcapng" -T fields -e frame.len >"$out/capture_all.tsv" 2>/dev/null
+    python3 "$here/add_wire_bytes.py" "$out/summary.json" "$out/capture_data.tsv" "$out/capture_all.tsv"
+  fi
+fi
 
 if [ -f "$out/summary.json" ]; then
   echo "run_experiment: results in $out/summary.json and $out/trace.csv (logs in $out/logs/)"

@@ -258,6 +258,47 @@ TEST(System, UdpTransportRunCompletes) {
   EXPECT_TRUE(r.summary["completed"].get<bool>());
 }
 
+namespace {
+bool can_capture() { return getuid() == 0 && !shell("command -v tshark").empty(); }
+}  // namespace
+
+TEST(System, UdpTransportPutsEveryUserTopicOnTheWire) {
+  if (!can_capture()) GTEST_SKIP() << "needs root and tshark";
+  const RunResult r = run_experiment("udp_capture", "--robots 3 --domain 79 --transport udp --max-steps 200 --capture");
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  const json& wire = r.summary["traffic"]["rtps_bytes"];
+  ASSERT_TRUE(wire.is_object()) << r.output;
+  for (const char* topic : {"rp/world", "rp/robot_*/state", "rp/robot_command", "rp/gc_request", "rp/robot_*/gc_reply"}) {
+    ASSERT_TRUE(wire["per_topic"].contains(topic)) << topic << " never reached the wire";
+    EXPECT_GE(wire["per_topic"][topic]["frames"].get<int>(), 200) << topic;
+  }
+  EXPECT_GT(wire["robot_controller"].get<double>(), r.summary["traffic"]["payload_bytes"]["robot_controller"].get<double>());
+}
+
+TEST(System, ShmTransportKeepsUserDataOffTheWire) {
+  if (!can_capture()) GTEST_SKIP() << "needs root and tshark";
+  const std::string out = out_dir("shm_capture");
+  fs::create_directories(out);
+  const std::string pcap = out + ".pcapng";
+  // Domain 80's ports: 7400 + 250 * 80 onwards.
+  const std::string cap = "tshark -i lo -f 'udp portrange 27400-27649' -w '" + pcap + "' >'" + out + ".tshark.log' 2>&1 &";
+  std::system(cap.c_str());
+  for (int i = 0; i < 50 && read_file(out + ".tshark.log").find("Capturing on") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(100ms);
+  }
+  const RunResult r = run_experiment("shm_capture", "--robots 3 --domain 80 --transport shm --max-steps 200");
+  std::this_thread::sleep_for(500ms);
+  std::system(("pkill -INT -f '[t]shark -i lo -f udp portrange 27400-27649'; sleep 1"));
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  const std::string data = shell("tshark -r '" + pcap +
+                                 "' -Y 'rtps.sm.id == 0x15 && !(rtps.sm.wrEntityId.entityKind & 0xc0)' -T fields "
+                                 "-E occurrence=f -e rtps.param.topicName 2>/dev/null");
+  const std::string all = shell("tshark -r '" + pcap + "' -Y rtps -T fields -e frame.number 2>/dev/null");
+  EXPECT_GT(count_lines(all), 10u) << "the capture saw no discovery either: it did not work";
+  EXPECT_EQ(data.find("rp/world"), std::string::npos) << "user data went over UDP with --transport shm";
+  EXPECT_EQ(data.find("rp/robot_command"), std::string::npos);
+}
+
 TEST(System, EveryExecutableHasHelp) {
   for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check"}) {
     const std::string out = shell(std::string(RP_BIN_DIR) + "/" + exe + " --help 2>&1");
