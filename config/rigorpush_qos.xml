@@ -1,14 +1,24 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- rigorpush QoS, loaded by every node before its participant is made.
      Roles (see common/include/rigorpush/common/dds/participant.hpp):
-       step     per-step traffic: reliable, volatile, keep-last 8
-       latched  state late joiners need: reliable, transient-local, keep-last 1
-       keyed    many-to-one keyed per-step topics: like step, room for 512 robots
-       collect  (reader only) many writers' latched samples, all kept
-     Each role has a "_udp" twin with data-sharing off, so that with
-     the udp transport every user sample really crosses UDPv4 and can be captured.
-     Heartbeats every 20 ms: a lost reliable sample is repaired within a step or
-     two instead of after Fast DDS's default 3 s. -->
+       lockstep        the per-step barrier traffic (world, each robot's state
+                       and gc_reply): best-effort, volatile, keep-last 8
+       lockstep_keyed  the same for the many-to-one keyed topics (commands,
+                       gc_request), readers sized for 512 robots
+       step            other per-step traffic (contacts): reliable, volatile
+       latched         state late joiners need (fleet, run status, plans,
+                       reports): reliable, transient-local, keep-last 1
+       collect         (reader only) one latched sample from each of many
+                       writers, all kept
+     The lockstep roles are best-effort on purpose: the lockstep protocol
+     repairs a lost sample itself (physics re-sends a stalled step, a robot
+     re-sends an unanswered request, both idempotent), which costs nothing
+     while nothing is lost, whereas reliable endpoints pay heartbeats and
+     acknacks on every sample (measured: 48 robots 51 -> 68 steps/s).
+     Reliable writers heartbeat every 20 ms, so a lost reliable sample is
+     repaired within a step or two instead of after Fast DDS's default 3 s.
+     Each role has a "_udp" twin with data-sharing off, so that with the udp
+     transport every user sample really crosses UDPv4 and can be captured. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
 <profiles>
   <transport_descriptors>
@@ -44,6 +54,61 @@
       </userTransports>
     </rtps>
   </participant>
+
+  <!-- ===== shared memory + data-sharing ===== -->
+
+  <data_writer profile_name="rp_writer_lockstep">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_writer>
+
+  <data_reader profile_name="rp_reader_lockstep">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
+  <data_writer profile_name="rp_writer_lockstep_keyed">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_writer>
+
+  <data_reader profile_name="rp_reader_lockstep_keyed">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+      <resourceLimitsQos>
+        <max_samples>4096</max_samples>
+        <max_instances>512</max_instances>
+        <max_samples_per_instance>8</max_samples_per_instance>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
 
   <data_writer profile_name="rp_writer_step">
     <topic>
@@ -101,23 +166,62 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_writer profile_name="rp_writer_keyed">
+  <data_reader profile_name="rp_reader_collect">
+    <topic>
+      <historyQos><kind>KEEP_ALL</kind></historyQos>
+      <resourceLimitsQos>
+        <max_samples>1024</max_samples>
+        <max_instances>1</max_instances>
+        <max_samples_per_instance>1024</max_samples_per_instance>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>RELIABLE</kind></reliability>
+      <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
+  <!-- ===== UDPv4 only ===== -->
+
+  <data_writer profile_name="rp_writer_lockstep_udp">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
     <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
-      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      <data_sharing><kind>OFF</kind></data_sharing>
     </qos>
-    <times>
-      <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
-      <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
-    </times>
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
 
-  <data_reader profile_name="rp_reader_keyed">
+  <data_reader profile_name="rp_reader_lockstep_udp">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>OFF</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_reader>
+
+  <data_writer profile_name="rp_writer_lockstep_keyed_udp">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>OFF</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+  </data_writer>
+
+  <data_reader profile_name="rp_reader_lockstep_keyed_udp">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
       <resourceLimitsQos>
@@ -127,9 +231,9 @@
       </resourceLimitsQos>
     </topic>
     <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
       <durability><kind>VOLATILE</kind></durability>
-      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      <data_sharing><kind>OFF</kind></data_sharing>
     </qos>
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
@@ -186,57 +290,6 @@
       <reliability><kind>RELIABLE</kind></reliability>
       <durability><kind>TRANSIENT_LOCAL</kind></durability>
       <data_sharing><kind>OFF</kind></data_sharing>
-    </qos>
-    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-  </data_reader>
-
-  <data_writer profile_name="rp_writer_keyed_udp">
-    <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-    </topic>
-    <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
-      <data_sharing><kind>OFF</kind></data_sharing>
-    </qos>
-    <times>
-      <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
-      <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
-    </times>
-    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-  </data_writer>
-
-  <data_reader profile_name="rp_reader_keyed_udp">
-    <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-      <resourceLimitsQos>
-        <max_samples>4096</max_samples>
-        <max_instances>512</max_instances>
-        <max_samples_per_instance>8</max_samples_per_instance>
-      </resourceLimitsQos>
-    </topic>
-    <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
-      <data_sharing><kind>OFF</kind></data_sharing>
-    </qos>
-    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-  </data_reader>
-  <!-- collect: one reader gathers one latched sample from each of many writers
-       (end-of-run reports): keep all, or a depth of 1 would keep only the last. -->
-  <data_reader profile_name="rp_reader_collect">
-    <topic>
-      <historyQos><kind>KEEP_ALL</kind></historyQos>
-      <resourceLimitsQos>
-        <max_samples>1024</max_samples>
-        <max_instances>1</max_instances>
-        <max_samples_per_instance>1024</max_samples_per_instance>
-      </resourceLimitsQos>
-    </topic>
-    <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>TRANSIENT_LOCAL</kind></durability>
-      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
     </qos>
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>

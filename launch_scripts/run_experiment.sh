@@ -91,7 +91,8 @@ fi
 name="$(basename "$scenario" .yaml)"
 [ -n "$out" ] || out="$root/results/${name}_${count}r_s${seed}"
 mkdir -p "$out/logs"
-rm -f "$out/summary.json" "$out/trace.csv"
+# A results directory holds one run: clear what an earlier run left there.
+rm -f "$out/summary.json" "$out/trace.csv" "$out"/capture* "$out"/logs/*.log
 
 common=(--domain "$domain" --transport "$transport" --log-level "$log_level")
 pids=()

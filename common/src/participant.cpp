@@ -82,9 +82,10 @@ fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSuppor
 std::string Participant::profile(Qos qos, bool writer) const {
   std::string base;
   switch (qos) {
+    case Qos::Lockstep: base = "lockstep"; break;
+    case Qos::LockstepKeyed: base = "lockstep_keyed"; break;
     case Qos::Step: base = "step"; break;
     case Qos::Latched: base = "latched"; break;
-    case Qos::Keyed: base = "keyed"; break;
     case Qos::Collect: base = writer ? "latched" : "collect"; break;
   }
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (transport_ == Transport::Udp ? "_udp" : "");

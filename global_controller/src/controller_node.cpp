@@ -133,9 +133,9 @@ struct ControllerNode::Impl {
         scenario(load(o)),
         participant(o.common.participant("rp_controller")),
         plan_reader(participant, topics::kPlanReply, dds::Qos::Latched),
-        world_reader(participant, topics::kWorld, dds::Qos::Step),
+        world_reader(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_reader(participant, topics::kContact, dds::Qos::Step),
-        request_reader(participant, topics::kGcRequest, dds::Qos::Keyed),
+        request_reader(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
         report_reader(participant, topics::kNodeReport, dds::Qos::Collect),
         plan_writer(participant, topics::kPlanRequest, dds::Qos::Latched),
         fleet_writer(participant, topics::kFleet, dds::Qos::Latched),
@@ -259,7 +259,7 @@ struct ControllerNode::Impl {
     auto it = reply_writers.find(id);
     if (it == reply_writers.end()) {
       it = reply_writers
-               .emplace(id, dds::Writer<msg::GcReply>(participant, topics::robot_gc_reply(id), dds::Qos::Latched,
+               .emplace(id, dds::Writer<msg::GcReply>(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep,
                                                       topics::kRobotGcReplyClass))
                .first;
     }
@@ -333,7 +333,8 @@ struct ControllerNode::Impl {
 
   void on_world(const msg::World& w) {
     const std::uint32_t k = w.step();
-    if (applied_step && k <= *applied_step) {
+    if (applied_step && k == *applied_step) return;  // physics re-sent a stalled step
+    if (applied_step && k < *applied_step) {
       drop("world sample for an old step", "step " + std::to_string(k));
       return;
     }

@@ -38,7 +38,11 @@ struct PhysicsNode::Impl {
   std::map<std::uint16_t, msg::FleetMember> fleet;  // latest fleet
   std::set<std::uint16_t> answered;                 // robots whose command for the current step is in
   std::map<std::uint16_t, std::uint8_t> behavior;   // per robot: behaviour of its last command
+  msg::World last_world;                            // the step's samples, kept to re-send
+  std::map<std::uint16_t, msg::RobotState> last_states;
+  std::uint64_t resent = 0;
   Clock::time_point step_published{};
+  Clock::time_point last_send{};
   Clock::time_point start_requested{};
 
   explicit Impl(const PhysicsNodeOptions& o)
@@ -48,8 +52,8 @@ struct PhysicsNode::Impl {
         participant(o.common.participant("rp_physics")),
         fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        command_reader(participant, topics::kRobotCommand, dds::Qos::Keyed),
-        world_writer(participant, topics::kWorld, dds::Qos::Step),
+        command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
+        world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_writer(participant, topics::kContact, dds::Qos::Step),
         reporter(participant) {
     waiter.attach(fleet_reader);
@@ -66,7 +70,7 @@ struct PhysicsNode::Impl {
     for (const auto& [id, m] : fleet) {
       if (world.has_robot(id)) continue;
       world.add_robot(id, dds::from_msg(m.spawn()));
-      state_writers.emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Latched,
+      state_writers.emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Lockstep,
                                                              topics::kRobotStateClass));
       behavior[id] = static_cast<std::uint8_t>(Behavior::Waiting);
       spdlog::info("robot {} added at ({:.1f}, {:.1f}) at step {}", id, m.spawn().x(), m.spawn().y(),
@@ -103,6 +107,7 @@ struct PhysicsNode::Impl {
       w.robots().push_back(rk);
     }
     world_writer.write(w);
+    last_world = w;
     if (!world.contacts().empty()) {
       msg::Contacts c;
       c.step(k);
@@ -126,9 +131,22 @@ struct PhysicsNode::Impl {
       s.velocity(dds::to_msg(r.velocity));
       s.omega(static_cast<float>(r.omega));
       state_writers.at(id).write(s);
+      last_states[id] = s;
     }
     answered.clear();
-    step_published = Clock::now();
+    step_published = last_send = Clock::now();
+  }
+
+  // A stalled step: its samples again to whoever has not answered (a lost
+  // state, command or world sample is repaired this way; repeats are
+  // ignored by everyone who already has them).
+  void resend_step() {
+    world_writer.write(last_world);
+    for (std::uint16_t id : active_robots()) {
+      if (!answered.count(id)) state_writers.at(id).write(last_states.at(id));
+    }
+    ++resent;
+    last_send = Clock::now();
   }
 
   void take_commands() {
@@ -147,10 +165,7 @@ struct PhysicsNode::Impl {
         drop("command for a future step", "robot " + std::to_string(id) + " step " + std::to_string(c.step()));
         continue;
       }
-      if (answered.count(id)) {
-        drop("second command for one step", "robot " + std::to_string(id));
-        continue;
-      }
+      if (answered.count(id)) continue;  // a repeat after a re-sent state
       const CommandError err = world.set_command(id, dds::from_msg(c.force()), c.flags());
       if (err == CommandError::LostRobot) {
         drop("command from a lost robot", "robot " + std::to_string(id));
@@ -177,6 +192,7 @@ struct PhysicsNode::Impl {
     spdlog::info("physics for scenario '{}' on domain {} ({}), robot timeout {:.1f} s", scenario.name,
                  opts.common.domain, opts.common.transport, opts.robot_timeout_s);
     const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.robot_timeout_s));
+    const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.resend_s));
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(started ? 2 : 50))) break;
       msg::RunStatus st;
@@ -215,14 +231,18 @@ struct PhysicsNode::Impl {
         }
         complete = true;
       }
-      if (!complete) continue;
+      if (!complete) {
+        if (Clock::now() - last_send > resend) resend_step();
+        continue;
+      }
       world.step();
       add_new_members();  // robots that joined mid-run enter at a step boundary
       publish_step();
     }
     std::vector<std::uint32_t> none;
     reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total(), none));
-    spdlog::info("stopped at step {} ({} samples dropped)", world.step_count(), drops.total());
+    spdlog::info("stopped at step {} ({} samples dropped, {} stalled steps re-sent)", world.step_count(), drops.total(),
+                 resent);
     return 0;
   }
 };

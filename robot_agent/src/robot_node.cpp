@@ -87,6 +87,7 @@ struct RobotNode::Impl {
   std::uint32_t seq = 0;
   bool run_over = false;
   std::optional<std::uint32_t> last_step;
+  std::optional<msg::RobotCommand> last_command;
   std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
 
   explicit Impl(const RobotNodeOptions& o)
@@ -94,11 +95,11 @@ struct RobotNode::Impl {
         id(static_cast<std::uint16_t>(o.id)),
         scenario(scenario::load_scenario(o.scenario_file)),
         participant(o.common.participant("rp_robot_" + std::to_string(o.id))),
-        state_reader(participant, topics::robot_state(id), dds::Qos::Latched),
-        reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Latched),
+        state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
+        reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        request_writer(participant, topics::kGcRequest, dds::Qos::Keyed),
-        command_writer(participant, topics::kRobotCommand, dds::Qos::Keyed),
+        request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
+        command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
         reporter(participant) {
     waiter.attach(state_reader);
     waiter.attach(reply_reader);
@@ -157,7 +158,12 @@ struct RobotNode::Impl {
   }
 
   void on_state(const msg::RobotState& s) {
-    if (last_step && s.step() <= *last_step) {
+    if (last_step && s.step() == *last_step) {
+      // Physics re-sent a stalled step: our command may have been lost.
+      if (last_command) command_writer.write(*last_command);
+      return;
+    }
+    if (last_step && s.step() < *last_step) {
       drop("state for an old step", "step " + std::to_string(s.step()));
       return;
     }
@@ -189,6 +195,7 @@ struct RobotNode::Impl {
     c.flags(decision->flags);
     c.behavior(static_cast<std::uint8_t>(decision->behavior));
     command_writer.write(c);
+    last_command = c;
     behavior_steps[static_cast<std::size_t>(decision->behavior)] += 1;
   }
 

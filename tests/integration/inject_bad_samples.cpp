@@ -20,9 +20,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   using namespace std::chrono_literals;
   rp::dds::Participant p(flags.participant("rp_inject"));
-  rp::dds::Reader<rp::msg::World> world(p, rp::topics::kWorld, rp::dds::Qos::Step);
-  rp::dds::Writer<rp::msg::RobotCommand> commands(p, rp::topics::kRobotCommand, rp::dds::Qos::Keyed);
-  rp::dds::Writer<rp::msg::GcRequest> requests(p, rp::topics::kGcRequest, rp::dds::Qos::Keyed);
+  rp::dds::Reader<rp::msg::World> world(p, rp::topics::kWorld, rp::dds::Qos::Lockstep);
+  rp::dds::Writer<rp::msg::RobotCommand> commands(p, rp::topics::kRobotCommand, rp::dds::Qos::LockstepKeyed);
+  rp::dds::Writer<rp::msg::GcRequest> requests(p, rp::topics::kGcRequest, rp::dds::Qos::LockstepKeyed);
   // Wait until the run is well under way, so step 0 is in the past.
   std::uint32_t step = 0;
   const auto deadline = std::chrono::steady_clock::now() + 60s;

@@ -280,6 +280,8 @@ TEST(System, ShmTransportKeepsUserDataOffTheWire) {
   const std::string out = out_dir("shm_capture");
   fs::create_directories(out);
   const std::string pcap = out + ".pcapng";
+  fs::remove(pcap);
+  fs::remove(out + ".tshark.log");
   // Domain 80's ports: 7400 + 250 * 80 onwards.
   const std::string cap = "tshark -i lo -f 'udp portrange 27400-27649' -w '" + pcap + "' >'" + out + ".tshark.log' 2>&1 &";
   std::system(cap.c_str());

@@ -14,6 +14,10 @@ struct PhysicsNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;
   double robot_timeout_s = 5.0;  ///< a robot silent this long for one step is lost
+  /// A step still waiting after this long is published again to the robots
+  /// that have not answered (lockstep samples are best-effort; a repeat is
+  /// idempotent), and again each interval after.
+  double resend_s = 0.2;
 };
 
 class PhysicsNode {

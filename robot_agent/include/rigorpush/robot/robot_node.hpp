@@ -16,7 +16,7 @@ struct RobotNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;  ///< read for the robot's own hardware (robots: section) only
   int id = 1;
-  double reply_timeout_s = 2.0;  ///< resend a request unanswered this long
+  double reply_timeout_s = 0.2;  ///< re-send a request unanswered this long (lockstep samples are best-effort)
 };
 
 class RobotNode {

@@ -38,10 +38,11 @@ std::string to_string(Transport t);
 /// QoS roles, each an XML profile in config/rigorpush_qos.xml (with a "_udp"
 /// twin that turns data-sharing off).
 enum class Qos {
-  Step,     ///< per-step traffic: reliable, volatile, keep-last
-  Latched,  ///< state that late joiners need: reliable, transient-local, keep-last 1
-  Keyed,    ///< per-step many-to-one keyed topics (commands, requests)
-  Collect,  ///< reader of one latched sample from each of many writers (reports)
+  Lockstep,       ///< the barrier's per-step traffic: best-effort, repaired by the protocol
+  LockstepKeyed,  ///< the same on many-to-one keyed topics (commands, requests)
+  Step,           ///< other per-step traffic: reliable, volatile, keep-last
+  Latched,        ///< state that late joiners need: reliable, transient-local, keep-last 1
+  Collect,        ///< reader of one latched sample from each of many writers (reports)
 };
 
 struct ParticipantOptions {
