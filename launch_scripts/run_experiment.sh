@@ -20,6 +20,7 @@ robot_timeout=5
 log_level=info
 max_steps=""
 capture=0
+inject_loss=0
 
 usage() {
   cat <<EOF
@@ -36,6 +37,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
+  --inject-loss P       test aid: every process silently drops this share of its lockstep samples
   --capture             with --transport udp: capture the run on lo with tshark and add the bytes
                         on the wire per topic to summary.json (traffic.rtps_bytes); needs root
 
@@ -56,6 +58,7 @@ while [ $# -gt 0 ]; do
     --log-level) log_level="$2"; shift 2 ;;
     --max-steps) max_steps="$2"; shift 2 ;;
     --capture) capture=1; shift ;;
+    --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -94,7 +97,7 @@ mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
 rm -f "$out/summary.json" "$out/trace.csv" "$out"/capture* "$out"/logs/*.log
 
-common=(--domain "$domain" --transport "$transport" --log-level "$log_level")
+common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss")
 pids=()
 names=()
 start() {  # start NAME CMD...: one background process, its log under DIR/logs

@@ -49,7 +49,9 @@ void load_profiles_once(const std::string& file) {
 
 }  // namespace
 
-Participant::Participant(const ParticipantOptions& opts) : transport_(opts.transport) {
+Participant::Participant(const ParticipantOptions& opts)
+    : transport_(opts.transport), inject_loss_(opts.inject_loss) {
+  for (char c : opts.name) loss_state_ = (loss_state_ ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
   load_profiles_once(resolve_qos_file(opts.qos_file));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const std::string profile = opts.transport == Transport::Shm ? "rp_participant_shm" : "rp_participant_udp";
@@ -63,6 +65,17 @@ Participant::Participant(const ParticipantOptions& opts) : transport_(opts.trans
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
+}
+
+bool Participant::lose_sample() {
+  if (inject_loss_ <= 0.0) return false;
+  std::lock_guard<std::mutex> lock(loss_mutex_);
+  loss_state_ ^= loss_state_ << 13;  // xorshift64: cheap, reproducible per process
+  loss_state_ ^= loss_state_ >> 7;
+  loss_state_ ^= loss_state_ << 17;
+  const bool lose = static_cast<double>(loss_state_ >> 11) * 0x1.0p-53 < inject_loss_;
+  lost_ += lose ? 1 : 0;
+  return lose;
 }
 
 Participant::~Participant() {

@@ -175,6 +175,23 @@ TEST(System, TwoIdenticalRunsGiveByteIdenticalTraces) {
   EXPECT_FALSE(ta == read_file(fs::path(kRuns) / "determinism_c" / "trace.csv"));
 }
 
+TEST(System, LostLockstepSamplesAreRepairedWithoutChangingTheRun) {
+  // Lockstep samples are best-effort; the protocol re-sends what is lost.
+  // With 1% of every process's lockstep samples swallowed, the run must be
+  // the same run, only slower.
+  const RunResult clean = run_experiment("loss_clean", "--robots 3 --seed 5 --max-steps 600 --domain 81");
+  const RunResult lossy = run_experiment("loss_lossy", "--robots 3 --seed 5 --max-steps 600 --domain 81 --inject-loss 0.01");
+  ASSERT_TRUE(clean.summary.is_object()) << clean.output;
+  ASSERT_TRUE(lossy.summary.is_object()) << lossy.output;
+  EXPECT_EQ(lossy.summary["time_steps"].get<int>(), 601);
+  EXPECT_TRUE(read_file(fs::path(kRuns) / "loss_clean" / "trace.csv") == read_file(fs::path(kRuns) / "loss_lossy" / "trace.csv"));
+  const std::string log = read_file(fs::path(kRuns) / "loss_lossy" / "logs" / "physics.log");
+  const auto at = log.find(" stalled steps re-sent");
+  ASSERT_NE(at, std::string::npos);
+  const auto from = log.rfind(' ', at - 1) + 1;
+  EXPECT_GT(std::stoi(log.substr(from, at - from)), 0) << "no sample was lost: the test tested nothing";
+}
+
 TEST(System, KilledRobotDoesNotHangTheRun) {
   BackgroundRun run("killed_robot", "--robots 3 --domain 73 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));

@@ -15,6 +15,7 @@ struct CommonFlags {
   std::string transport = "shm";
   std::string qos_file;
   std::string log_level = "info";
+  double inject_loss = 0.0;
 
   void add_to(CLI::App& app) {
     app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
@@ -27,6 +28,9 @@ struct CommonFlags {
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
         ->capture_default_str();
+    app.add_option("--inject-loss", inject_loss, "test aid: share of lockstep samples not sent, as on a lossy network")
+        ->check(CLI::Range(0.0, 0.5))
+        ->group("Testing");
   }
 
   ParticipantOptions participant(const std::string& name) const {
@@ -35,6 +39,7 @@ struct CommonFlags {
     o.transport = parse_transport(transport);
     o.name = name;
     o.qos_file = qos_file;
+    o.inject_loss = inject_loss;
     return o;
   }
 

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -50,6 +51,9 @@ struct ParticipantOptions {
   Transport transport = Transport::Shm;
   std::string name = "rigorpush";
   std::string qos_file;  ///< empty: $RP_QOS_FILE, else the repository's config/rigorpush_qos.xml
+  /// Test aid: share of lockstep samples silently not sent, as a lossy
+  /// network would, to exercise the protocol's repair. 0 in real runs.
+  double inject_loss = 0.0;
 };
 
 class Participant;
@@ -73,6 +77,7 @@ class Writer {
       std::swap(participant_, o.participant_);
       std::swap(writer_, o.writer_);
       std::swap(type_, o.type_);
+      std::swap(lossy_, o.lossy_);
       traffic_class_ = std::move(o.traffic_class_);
     }
     return *this;
@@ -95,6 +100,7 @@ class Writer {
   fdds::DataWriter* writer_ = nullptr;
   fdds::TopicDataType* type_ = nullptr;
   std::string traffic_class_;
+  bool lossy_ = false;  ///< a lockstep writer: subject to injected loss
 };
 
 /// A typed DataReader owned for its lifetime.
@@ -150,6 +156,9 @@ class Participant {
 
   TrafficCounter& traffic() { return traffic_; }
   const TrafficCounter& traffic() const { return traffic_; }
+  /// True if the injected loss swallows this sample (see ParticipantOptions).
+  bool lose_sample();
+  std::uint64_t samples_lost() const { return lost_; }
 
  private:
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport type);
@@ -160,6 +169,10 @@ class Participant {
   Transport transport_;
   std::map<std::string, fdds::Topic*> topics_;
   TrafficCounter traffic_;
+  double inject_loss_ = 0.0;
+  std::uint64_t loss_state_ = 0x9E3779B97F4A7C15ull;
+  std::uint64_t lost_ = 0;
+  std::mutex loss_mutex_;
 };
 
 /// Blocks the calling thread until one of the attached readers has data, the
@@ -194,7 +207,9 @@ void delete_reader(Participant& p, fdds::DataReader* r);
 
 template <typename T>
 Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class)
-    : participant_(&p), traffic_class_(traffic_class.empty() ? topic : traffic_class) {
+    : participant_(&p),
+      traffic_class_(traffic_class.empty() ? topic : traffic_class),
+      lossy_(qos == Qos::Lockstep || qos == Qos::LockstepKeyed) {
   fdds::Topic* t = p.template topic<T>(topic);
   writer_ = create_writer(p, t, qos);
   if (!writer_) throw std::runtime_error("cannot create DataWriter on " + topic);
@@ -204,7 +219,7 @@ Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::
 template <typename T>
 bool Writer<T>::write(const T& sample) {
   const uint32_t bytes = type_->getSerializedSizeProvider(const_cast<T*>(&sample))();
-  if (!writer_->write(const_cast<T*>(&sample))) return false;
+  if (!(lossy_ && participant_->lose_sample()) && !writer_->write(const_cast<T*>(&sample))) return false;
   if (traffic_class_ != kUncounted) participant_->traffic().add(traffic_class_, bytes);
   return true;
 }
