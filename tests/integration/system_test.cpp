@@ -42,7 +42,8 @@ std::string out_dir(const std::string& name) {
 }
 
 std::string launcher(const std::string& args, const std::string& out) {
-  return "cd '" + kSource + "' && launch_scripts/run_experiment.sh --out '" + out + "' " + args;
+  // exec: the process the tests signal is the launcher itself.
+  return "cd '" + kSource + "' && exec launch_scripts/run_experiment.sh --out '" + out + "' " + args;
 }
 
 struct RunResult {
@@ -85,6 +86,7 @@ class BackgroundRun {
     }
   }
   const std::string& out() const { return out_; }
+  void interrupt() const { kill(pid_, SIGINT); }
 
   /// Waits until the controller logs that the run started.
   bool wait_for_start(std::chrono::seconds limit) {
@@ -209,6 +211,32 @@ TEST(System, KilledRobotDoesNotHangTheRun) {
   EXPECT_EQ(s["lost_robots"], json::array({2}));
   // Nothing of that run is left running.
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 73 ' || true").empty());
+}
+
+TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {
+  BackgroundRun run("killed_robot_6", "--robots 6 --domain 82 --robot-timeout 2");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  std::this_thread::sleep_for(500ms);
+  const std::string pid = shell("pgrep -f '[r]p_robot --domain 82 .*--id 4$' | head -1");  // one of two pushers
+  ASSERT_FALSE(pid.empty());
+  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  const auto r = run.wait(300s);
+  ASSERT_TRUE(r.has_value()) << "the run hung after a robot was killed";
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  EXPECT_TRUE(r->summary["completed"].get<bool>());
+  EXPECT_EQ(r->summary["lost_robots"], json::array({4}));
+}
+
+TEST(System, CtrlCStopsEveryProcessAndStillWritesTheSummary) {
+  BackgroundRun run("interrupted", "--robots 3 --domain 83");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  run.interrupt();
+  const auto r = run.wait(60s);
+  ASSERT_TRUE(r.has_value()) << "Ctrl-C did not stop the run";
+  EXPECT_EQ(r->exit_code, 130);
+  ASSERT_TRUE(r->summary.is_object()) << r->output;
+  EXPECT_NE(r->summary["failure"].get<std::string>().find("interrupted"), std::string::npos);
+  EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 83 ' || true").empty());
 }
 
 TEST(System, BadScenarioIsRefusedBeforeAnythingStarts) {
