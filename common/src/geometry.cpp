@@ -278,28 +278,28 @@ Polygon minkowski_sum(const Polygon& a_in, const Polygon& b_in) {
   return drop_collinear(out);
 }
 
-bool point_in_convex(const Vec2& p, const Polygon& poly, double eps) {
+namespace {
+// Smallest signed distance of p inside the lines of a CCW polygon's edges
+// (negative: outside one of them).
+double inside_margin(const Vec2& p, const Polygon& poly) {
+  double margin = std::numeric_limits<double>::infinity();
   const std::size_t n = poly.size();
-  if (n < 3) return false;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
     const Vec2& b = poly[(i + 1) % n];
     const double len = (b - a).norm();
-    if (cross(b - a, p - a) < -eps * len) return false;
+    if (len > 0.0) margin = std::min(margin, cross(b - a, p - a) / len);
   }
-  return true;
+  return margin;
+}
+}  // namespace
+
+bool point_in_convex(const Vec2& p, const Polygon& poly, double eps) {
+  return poly.size() >= 3 && inside_margin(p, poly) >= -eps;
 }
 
 bool point_strictly_in_convex(const Vec2& p, const Polygon& poly, double eps) {
-  const std::size_t n = poly.size();
-  if (n < 3) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = poly[i];
-    const Vec2& b = poly[(i + 1) % n];
-    const double len = (b - a).norm();
-    if (cross(b - a, p - a) <= eps * len) return false;
-  }
-  return true;
+  return poly.size() >= 3 && inside_margin(p, poly) > eps;
 }
 
 bool point_in_polygon(const Vec2& p, const Polygon& poly) {

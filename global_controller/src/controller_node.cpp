@@ -171,9 +171,7 @@ struct ControllerNode::Impl {
     return p;
   }
 
-  void drop(const std::string& reason, const std::string& detail) {
-    if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
-  }
+  void drop(const std::string& reason, const std::string& detail) { dds::drop_sample(drops, reason, detail); }
 
   void publish_status() {
     msg::RunStatus st;

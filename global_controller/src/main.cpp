@@ -1,13 +1,10 @@
-#include "rigorpush/common/dds/stop_signal.hpp"
-#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/common/dds/node_main.hpp"
 #include "rigorpush/controller/controller_node.hpp"
-
-#include <iostream>
 
 int main(int argc, char** argv) {
   rp::dds::StopSignal signals;  // first: DDS threads inherit the blocked mask
   rp::controller::ControllerNodeOptions opts;
-  CLI::App app{"rp_controller: the global controller (path monitor, stabilizer tool, tasks, results)"};
+  CLI::App app{"the global controller (path monitor, stabilizer tool, tasks, results)", "rp_controller"};
   opts.common.add_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
   app.add_option("--out", opts.out_dir, "directory for summary.json and trace.csv")->required();
@@ -22,17 +19,5 @@ int main(int argc, char** argv) {
   app.add_option("--plan-timeout", opts.plan_timeout_s, "seconds to wait for the planner")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  opts.common.setup_logging("controller");
-  try {
-    rp::controller::ControllerNode node(opts);
-    signals.on_stop([&node] { node.stop(); });
-    return node.run();
-  } catch (const rp::scenario::ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "rp_controller: " << e.what() << "\n";
-    return 2;
-  }
+  return rp::dds::run_node<rp::controller::ControllerNode>(argc, argv, signals, app, opts, [] { return "controller"; });
 }

@@ -150,21 +150,24 @@ PhysicsWorld::PhysicsWorld(const scenario::Scenario& s, const PhysicsWorldDef& d
   m.world.SetContactListener(&m.recorder);
   auto to_b2 = [&](const Vec2& v) { return b2Vec2(static_cast<float>(v.x() * m.k), static_cast<float>(v.y() * m.k)); };
 
-  b2BodyDef ground_def;
-  m.ground = m.world.CreateBody(&ground_def);
-  auto add_static_polygon = [&](const Polygon& poly) {
+  // A convex polygon of any size as fixtures of at most 8 vertices each.
+  auto add_polygon = [&](b2Body* body, const Polygon& poly, b2FixtureDef fd) {
     for (const Polygon& piece : split_convex(poly, b2_maxPolygonVertices)) {
       std::vector<b2Vec2> pts;
       for (const Vec2& v : piece) pts.push_back(to_b2(v));
       b2PolygonShape shape;
       shape.Set(pts.data(), static_cast<int32>(pts.size()));
-      b2FixtureDef fd;
       fd.shape = &shape;
-      fd.friction = static_cast<float>(def_.robot_friction);
-      fd.userData.pointer = tag(Tag::Static);
-      m.ground->CreateFixture(&fd);
+      body->CreateFixture(&fd);
     }
   };
+
+  b2BodyDef ground_def;
+  m.ground = m.world.CreateBody(&ground_def);
+  b2FixtureDef static_fd;
+  static_fd.friction = static_cast<float>(def_.robot_friction);
+  static_fd.userData.pointer = tag(Tag::Static);
+  auto add_static_polygon = [&](const Polygon& poly) { add_polygon(m.ground, poly, static_fd); };
   const double w = s.workspace.width, h = s.workspace.height, t = def_.wall_thickness;
   add_static_polygon({{-t, -t}, {w + t, -t}, {w + t, 0}, {-t, 0}});
   add_static_polygon({{-t, h}, {w + t, h}, {w + t, h + t}, {-t, h + t}});
@@ -179,19 +182,12 @@ PhysicsWorld::PhysicsWorld(const scenario::Scenario& s, const PhysicsWorldDef& d
   od.bullet = true;  // robots must never tunnel into M
   m.object = m.world.CreateBody(&od);
   const double area_m2 = geom::signed_area(s.object.vertices) * m.k * m.k;
-  for (const Polygon& piece : split_convex(s.object.vertices, b2_maxPolygonVertices)) {
-    std::vector<b2Vec2> pts;
-    for (const Vec2& v : piece) pts.push_back(to_b2(v));
-    b2PolygonShape shape;
-    shape.Set(pts.data(), static_cast<int32>(pts.size()));
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.density = static_cast<float>(def_.object_mass / area_m2);
-    fd.friction = static_cast<float>(def_.object_contact_friction);
-    fd.restitution = static_cast<float>(def_.object_restitution);
-    fd.userData.pointer = tag(Tag::Object);
-    m.object->CreateFixture(&fd);
-  }
+  b2FixtureDef object_fd;
+  object_fd.density = static_cast<float>(def_.object_mass / area_m2);
+  object_fd.friction = static_cast<float>(def_.object_contact_friction);
+  object_fd.restitution = static_cast<float>(def_.object_restitution);
+  object_fd.userData.pointer = tag(Tag::Object);
+  add_polygon(m.object, s.object.vertices, object_fd);
   // Floor friction: Coulomb force μ m g, and the torque of that friction
   // spread uniformly under M's footprint.
   b2FrictionJointDef fj;

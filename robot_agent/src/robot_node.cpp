@@ -106,9 +106,7 @@ struct RobotNode::Impl {
     waiter.attach(status_reader);
   }
 
-  void drop(const std::string& reason, const std::string& detail) {
-    if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
-  }
+  void drop(const std::string& reason, const std::string& detail) { dds::drop_sample(drops, reason, detail); }
 
   void poll_status() {
     msg::RunStatus st;

@@ -2,6 +2,7 @@
 // Flags every rigorpush executable shares, and its logger.
 
 #include "rigorpush/common/dds/participant.hpp"
+#include "rigorpush/common/traffic.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -49,5 +50,11 @@ struct CommonFlags {
     spdlog::set_level(spdlog::level::from_str(log_level));
   }
 };
+
+/// The bad-input policy for a node: count the dropped sample, log the first
+/// of each reason.
+inline void drop_sample(DropCounter& drops, const std::string& reason, const std::string& detail) {
+  if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
+}
 
 }  // namespace rp::dds
