@@ -128,9 +128,8 @@ Circle smallest_enclosing_circle(const std::vector<Vec2>& points) {
 }
 
 Polygon convex_hull(std::vector<Vec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
   pts.erase(std::unique(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return (a - b).norm() < kEps; }),
             pts.end());
   if (pts.size() < 3) return pts;
@@ -362,7 +361,7 @@ std::optional<std::pair<double, double>> clip_segment(const Vec2& p, const Vec2&
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
     const Vec2 e = poly[(i + 1) % n] - a;
-    const Vec2 normal{e.y(), -e.x()};  // outward, unnormalized
+    const Vec2 normal{e.y(), -e.x()};      // outward, unnormalized
     const double num = normal.dot(p - a);  // > 0: p outside this edge
     const double den = normal.dot(d);
     if (std::abs(den) < 1e-15) {

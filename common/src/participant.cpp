@@ -49,8 +49,7 @@ void load_profiles_once(const std::string& file) {
 
 }  // namespace
 
-Participant::Participant(const ParticipantOptions& opts)
-    : transport_(opts.transport), inject_loss_(opts.inject_loss) {
+Participant::Participant(const ParticipantOptions& opts) : transport_(opts.transport), inject_loss_(opts.inject_loss) {
   for (char c : opts.name) loss_state_ = (loss_state_ ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
   load_profiles_once(resolve_qos_file(opts.qos_file));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -95,11 +94,21 @@ fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSuppor
 std::string Participant::profile(Qos qos, bool writer) const {
   std::string base;
   switch (qos) {
-    case Qos::Lockstep: base = "lockstep"; break;
-    case Qos::LockstepKeyed: base = "lockstep_keyed"; break;
-    case Qos::Step: base = "step"; break;
-    case Qos::Latched: base = "latched"; break;
-    case Qos::Collect: base = writer ? "latched" : "collect"; break;
+    case Qos::Lockstep:
+      base = "lockstep";
+      break;
+    case Qos::LockstepKeyed:
+      base = "lockstep_keyed";
+      break;
+    case Qos::Step:
+      base = "step";
+      break;
+    case Qos::Latched:
+      base = "latched";
+      break;
+    case Qos::Collect:
+      base = writer ? "latched" : "collect";
+      break;
   }
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (transport_ == Transport::Udp ? "_udp" : "");
 }

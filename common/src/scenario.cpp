@@ -18,9 +18,7 @@ ScenarioError::ScenarioError(std::string file, std::string field, std::string pr
       field_(std::move(field)),
       problem_(std::move(problem)) {}
 
-double Scenario::object_diameter() const {
-  return 2.0 * geom::smallest_enclosing_circle(object.vertices).radius;
-}
+double Scenario::object_diameter() const { return 2.0 * geom::smallest_enclosing_circle(object.vertices).radius; }
 
 double Scenario::buffer() const { return planner.buffer >= 0.0 ? planner.buffer : 3.0 * robots.diameter; }
 
@@ -153,7 +151,8 @@ class Reader {
     for (std::size_t i = 0; i < n.size(); ++i) poly.push_back(point(n[i], field + "[" + std::to_string(i) + "]"));
     if (poly.size() < 3) fail(field, "a polygon needs at least 3 vertices, got " + std::to_string(poly.size()));
     if (!geom::is_simple(poly)) fail(field, "polygon is self-intersecting or repeats a vertex");
-    if (geom::signed_area(poly) <= 0.0) fail(field, "polygon is clockwise or degenerate; list its vertices counter-clockwise");
+    if (geom::signed_area(poly) <= 0.0)
+      fail(field, "polygon is clockwise or degenerate; list its vertices counter-clockwise");
     if (!geom::is_convex_ccw(poly)) fail(field, "polygon is not convex");
     return poly;
   }
@@ -176,8 +175,8 @@ void validate_geometry(const Scenario& s, const Reader& r) {
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
     for (const auto& v : s.obstacles[i]) {
       if (v.x() < 0.0 || v.y() < 0.0 || v.x() > w || v.y() > h) {
-        r.fail("obstacles[" + std::to_string(i) + "]", "vertex (" + fmt_num(v.x()) + ", " + fmt_num(v.y()) +
-                                                            ") lies outside the workspace");
+        r.fail("obstacles[" + std::to_string(i) + "]",
+               "vertex (" + fmt_num(v.x()) + ", " + fmt_num(v.y()) + ") lies outside the workspace");
       }
     }
   }
@@ -229,7 +228,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   }
   const Reader r(file);
   if (!root || !root.IsMap()) r.fail("(top level)", "must be a mapping of the scenario keys");
-  r.check_keys(root, "", {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller"});
+  r.check_keys(
+      root, "",
+      {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller"});
 
   Scenario s;
   s.file = file;
@@ -274,8 +275,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
 
   const YAML::Node rob = r.require(root, "", "robots");
   r.expect_map(rob, "robots");
-  r.check_keys(rob, "robots", {"count", "diameter", "entrance", "mass", "max_speed", "max_force", "boost_factor",
-                               "spin_rate", "linear_damping"});
+  r.check_keys(rob, "robots",
+               {"count", "diameter", "entrance", "mass", "max_speed", "max_force", "boost_factor", "spin_rate",
+                "linear_damping"});
   s.robots.count = r.integer(r.require(rob, "robots", "count"), "robots.count", 3);
   if (s.robots.count > 250) r.fail("robots.count", "at most 250 robots are supported");
   s.robots.diameter = r.positive(r.require(rob, "robots", "diameter"), "robots.diameter");
@@ -318,9 +320,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
 
   if (const YAML::Node co = root["controller"]) {
     r.expect_map(co, "controller");
-    r.check_keys(co, "controller", {"align_epsilon", "orient_epsilon", "rotation_recentre", "rotation_gamma",
-                                    "rest_distance", "push_end_tolerance", "angle_tolerance",
-                                    "ready_timeout_steps", "max_steps"});
+    r.check_keys(co, "controller",
+                 {"align_epsilon", "orient_epsilon", "rotation_recentre", "rotation_gamma", "rest_distance",
+                  "push_end_tolerance", "angle_tolerance", "ready_timeout_steps", "max_steps"});
     auto deg = [&](const YAML::Node& n, const std::string& f) { return geom::deg_to_rad(r.positive(n, f)); };
     r.optional(co, "controller", "align_epsilon", s.controller.align_epsilon, pos);
     r.optional(co, "controller", "orient_epsilon", s.controller.orient_epsilon, deg);
@@ -352,7 +354,8 @@ Scenario load_scenario(const std::string& path) {
 }
 
 void override_robot_count(Scenario& s, int count) {
-  if (count < 3) throw ScenarioError(s.file, "--robots", "must be at least 3 (one per specialty), got " + std::to_string(count));
+  if (count < 3)
+    throw ScenarioError(s.file, "--robots", "must be at least 3 (one per specialty), got " + std::to_string(count));
   if (count > 250) throw ScenarioError(s.file, "--robots", "at most 250 robots are supported");
   s.robots.count = count;
 }

@@ -125,7 +125,7 @@ struct ControllerNode::Impl {
   std::map<std::uint16_t, msg::GcRequest> pending;  // requests for a step not applied yet
   std::vector<std::uint16_t> lost_robots;
   std::map<std::uint16_t, std::uint32_t> joined_step;  // robots that joined a running experiment
-  std::map<std::string, msg::NodeReport> reports;  // "physics", "planner", "robot_7"
+  std::map<std::string, msg::NodeReport> reports;      // "physics", "planner", "robot_7"
   std::ofstream trace;
 
   explicit Impl(const ControllerNodeOptions& o)
@@ -479,7 +479,8 @@ struct ControllerNode::Impl {
         {"total", total},
     };
     j["payload_bytes_per_topic"] = per_topic;
-    j["thesis_model"] = {{"per_behavior", nullptr}, {"bytes_per_step_per_robot", nullptr}, {"bytes_per_step_all", nullptr}};
+    j["thesis_model"] = {
+        {"per_behavior", nullptr}, {"bytes_per_step_per_robot", nullptr}, {"bytes_per_step_all", nullptr}};
     j["rtps_bytes"] = nullptr;
     std::size_t received = 0;
     for (const auto& k : expected_reports()) received += reports.count(k);
@@ -503,8 +504,9 @@ struct ControllerNode::Impl {
     s["object_diameter"] = scenario.object_diameter();
     s["deviation"] = {{"push", metrics.push_deviation().to_json()}, {"rotate", metrics.rotate_deviation().to_json()}};
     if (applied_step) {
-      s["final_error"] = {{"position", (object_pose.position() - scenario.goal.position()).norm()},
-                          {"angle_deg", std::abs(geom::rad_to_deg(geom::wrap_angle(object_pose.theta - scenario.goal.theta)))}};
+      s["final_error"] = {
+          {"position", (object_pose.position() - scenario.goal.position()).norm()},
+          {"angle_deg", std::abs(geom::rad_to_deg(geom::wrap_angle(object_pose.theta - scenario.goal.theta)))}};
     } else {
       s["final_error"] = {{"position", nullptr}, {"angle_deg", nullptr}};
     }
@@ -513,9 +515,12 @@ struct ControllerNode::Impl {
     s["behavior_pct"] = metrics.behavior_pct();
     s["traffic"] = traffic_json();
     if (plan) {
-      s["plan"] = {{"planner", plan->planner().to_string()}, {"segments", plan->segments()},
-                   {"rotations", plan->rotations()},         {"length", plan->length()},
-                   {"cost", plan->cost()},                   {"planning_ms", plan->planning_ms()}};
+      s["plan"] = {{"planner", plan->planner().to_string()},
+                   {"segments", plan->segments()},
+                   {"rotations", plan->rotations()},
+                   {"length", plan->length()},
+                   {"cost", plan->cost()},
+                   {"planning_ms", plan->planning_ms()}};
       if (!plan->ok()) s["plan"]["error"] = plan->error().to_string();
     } else {
       s["plan"] = {{"planner", nullptr}, {"segments", nullptr}, {"rotations", nullptr},

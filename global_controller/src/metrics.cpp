@@ -48,11 +48,11 @@ void RunMetrics::add_contact(const ContactRecord& c) {
 
 nlohmann::json RunMetrics::behavior_pct() const {
   const std::array<std::pair<const char*, Behavior>, 6> listed{{{"pushing", Behavior::Pushing},
-                                                                 {"rotating", Behavior::Rotating},
-                                                                 {"realignment", Behavior::Realignment},
-                                                                 {"reorientation", Behavior::Reorientation},
-                                                                 {"repositioning", Behavior::Repositioning},
-                                                                 {"waiting", Behavior::Waiting}}};
+                                                                {"rotating", Behavior::Rotating},
+                                                                {"realignment", Behavior::Realignment},
+                                                                {"reorientation", Behavior::Reorientation},
+                                                                {"repositioning", Behavior::Repositioning},
+                                                                {"waiting", Behavior::Waiting}}};
   std::uint64_t total = 0;
   for (const auto& [name, b] : listed) total += behavior_steps(b);
   nlohmann::json j = nlohmann::json::object();

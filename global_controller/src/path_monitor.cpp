@@ -30,7 +30,8 @@ PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, Stabilize
     // After the last task robots keep the last frame.
     const Task& last = tasks_.back();
     done_task_.from = done_task_.to = last.to;
-    done_task_.axis = last.type == TaskType::Rotate ? geom::rotate(last.axis, last.target_theta - last.theta) : last.axis;
+    done_task_.axis =
+        last.type == TaskType::Rotate ? geom::rotate(last.axis, last.target_theta - last.theta) : last.axis;
     done_task_.theta = done_task_.target_theta = last.target_theta;
   }
 }
@@ -46,18 +47,19 @@ const Task& PathMonitor::frame_task() const {
 
 PointType PathMonitor::rest_point(Specialty s) const {
   switch (s) {
-    case Specialty::Pusher: return PointType::PushRest;
-    case Specialty::LeftAdjuster: return PointType::LeftRest;
-    case Specialty::RightAdjuster: return PointType::RightRest;
+    case Specialty::Pusher:
+      return PointType::PushRest;
+    case Specialty::LeftAdjuster:
+      return PointType::LeftRest;
+    case Specialty::RightAdjuster:
+      return PointType::RightRest;
   }
   return PointType::PushRest;
 }
 
 double PathMonitor::speed_scale(Specialty s) const {
   const Task& t = task();
-  auto ramp = [&](double err, double full) {
-    return std::clamp(err / full, params_.min_speed_scale, 1.0);
-  };
+  auto ramp = [&](double err, double full) { return std::clamp(err / full, params_.min_speed_scale, 1.0); };
   if (t.type != TaskType::Push) return 1.0;
   switch (subtask_) {
     case SubTask::TurnedCw:
@@ -67,7 +69,8 @@ double PathMonitor::speed_scale(Specialty s) const {
     case SubTask::DriftedRight:
       if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
       return std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
-    default: break;
+    default:
+      break;
   }
   if (s != Specialty::Pusher) return 1.0;
   return std::min(params_.cruise_speed_scale, ramp(remaining_, params_.slow_distance));
@@ -124,7 +127,8 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       const Task& last = done_task_;
       deviation_ = tasks_.empty() ? 0.0 : (c - last.to).norm();
       deviation_rotate_ = false;
-      if (velocity.norm() < params_.settle_speed || step - settle_started_ >= static_cast<std::uint32_t>(params_.settle_max_steps)) {
+      if (velocity.norm() < params_.settle_speed ||
+          step - settle_started_ >= static_cast<std::uint32_t>(params_.settle_max_steps)) {
         finished_ = true;
       }
       return;
@@ -147,12 +151,19 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
 
     bool complete = false;
     switch (t.type) {
-      case TaskType::Push: complete = remaining_ <= params_.push_end_tolerance; break;
-      case TaskType::Rotate: complete = std::abs(heading_error_) <= params_.angle_tolerance; break;
-      case TaskType::Reposition:
-        complete = robots_ready(robots) || step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps);
+      case TaskType::Push:
+        complete = remaining_ <= params_.push_end_tolerance;
         break;
-      default: complete = true; break;
+      case TaskType::Rotate:
+        complete = std::abs(heading_error_) <= params_.angle_tolerance;
+        break;
+      case TaskType::Reposition:
+        complete =
+            robots_ready(robots) || step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps);
+        break;
+      default:
+        complete = true;
+        break;
     }
     if (complete) {
       if (t.type == TaskType::Push) done_length_ += t.length();

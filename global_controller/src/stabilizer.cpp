@@ -101,7 +101,8 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
     bool same = true;
     for (double sign : {1.0, -1.0}) {
       for (int side = 2; side <= 3; ++side) {
-        const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
+        const auto hit =
+            geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
         same = same && hit && hit->edge == edges[static_cast<std::size_t>(side)];
       }
     }

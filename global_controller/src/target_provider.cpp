@@ -15,8 +15,10 @@ bool on_boundary(PointType t) {
   switch (t) {
     case PointType::PushRest:
     case PointType::LeftRest:
-    case PointType::RightRest: return false;
-    default: return true;
+    case PointType::RightRest:
+      return false;
+    default:
+      return true;
   }
 }
 }  // namespace
@@ -57,14 +59,16 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     for (PointType p : q.targets) a.points.emplace_back(p, st.point(p));
   }
   if (q.queries & query::kVisibility) {
-    a.visible = nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target, pose), object);
+    a.visible =
+        nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target, pose), object);
   }
   if (q.queries & query::kRepositionPath) {
     a.path = nav_.reposition_path(q.position, st.point(q.visibility_target), object);
   }
   if (q.queries & query::kTaxiPath) {
     // Taxi to q0, the lane point behind M opposite its first push.
-    const Vec2 q0 = nav_.lane_point_behind(object, pose.position(), Vec2{std::cos(a.axis_angle), std::sin(a.axis_angle)});
+    const Vec2 q0 =
+        nav_.lane_point_behind(object, pose.position(), Vec2{std::cos(a.axis_angle), std::sin(a.axis_angle)});
     a.path = nav_.taxi_path(q.position, q0, object);
   }
   if (q.queries & query::kCollision) {

@@ -189,7 +189,8 @@ struct PhysicsNode::Impl {
   int run() {
     spdlog::info("physics for scenario '{}' on domain {} ({}), robot timeout {:.1f} s", scenario.name,
                  opts.common.domain, opts.common.transport, opts.robot_timeout_s);
-    const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.robot_timeout_s));
+    const auto timeout =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.robot_timeout_s));
     const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.resend_s));
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(started ? 2 : 50))) break;

@@ -33,11 +33,16 @@ PhysicsWorldDef PhysicsWorldDef::from_scenario(const scenario::Scenario& s) {
 
 std::string to_string(CommandError e) {
   switch (e) {
-    case CommandError::None: return "ok";
-    case CommandError::UnknownRobot: return "unknown robot id";
-    case CommandError::LostRobot: return "robot was declared lost";
-    case CommandError::NotFinite: return "force is not finite";
-    case CommandError::OverLimit: return "force exceeds the robot's actuator limit";
+    case CommandError::None:
+      return "ok";
+    case CommandError::UnknownRobot:
+      return "unknown robot id";
+    case CommandError::LostRobot:
+      return "robot was declared lost";
+    case CommandError::NotFinite:
+      return "force is not finite";
+    case CommandError::OverLimit:
+      return "force exceeds the robot's actuator limit";
   }
   return "?";
 }

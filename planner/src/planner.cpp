@@ -142,8 +142,7 @@ void finalize_path(PlanResult& r) {
 
 // ---- grid planner ---------------------------------------------------------
 
-GridPlanner::GridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height,
-                         PlanParams params)
+GridPlanner::GridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height, PlanParams params)
     : checker_(std::move(checker)), width_(width), height_(height), params_(params) {}
 
 namespace {

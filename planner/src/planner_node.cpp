@@ -64,8 +64,8 @@ struct PlannerNode::Impl {
       bad.error = "unknown scenario '" + q.scenario().to_string() + "' (this planner serves '" + scenario.name + "')";
       return bad;
     }
-    if (!finite(q.start()) || !finite(q.goal()) || !std::isfinite(q.grid_spacing()) ||
-        !std::isfinite(q.angle_step()) || !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
+    if (!finite(q.start()) || !finite(q.goal()) || !std::isfinite(q.grid_spacing()) || !std::isfinite(q.angle_step()) ||
+        !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
       bad.error = "request has a non-finite pose or parameter";
       return bad;
     }
@@ -98,8 +98,8 @@ struct PlannerNode::Impl {
         if (it == answered.end()) {
           const PlanResult r = answer(q);
           if (r.ok) {
-            spdlog::info("request {}: {} segments, {} rotations, length {:.1f}, cost {:.1f}, {:.1f} ms",
-                         q.request_id(), r.segments, r.rotations, r.length, r.cost, r.planning_ms);
+            spdlog::info("request {}: {} segments, {} rotations, length {:.1f}, cost {:.1f}, {:.1f} ms", q.request_id(),
+                         r.segments, r.rotations, r.length, r.cost, r.planning_ms);
           } else {
             spdlog::warn("request {}: {}", q.request_id(), r.error);
           }

@@ -7,7 +7,8 @@ int main(int argc, char** argv) {
   CLI::App app{"one robot agent (behaviour arbiter + seek steering)", "rp_robot"};
   opts.common.add_to(app);
   app.add_option("--id", opts.id, "robot id, unique in the run (1-65534)")->required()->check(CLI::Range(1, 65534));
-  app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")->required();
+  app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")
+      ->required();
   return rp::dds::run_node<rp::robot::RobotNode>(argc, argv, signals, app, opts,
-                                                     [&] { return "robot " + std::to_string(opts.id); });
+                                                 [&] { return "robot " + std::to_string(opts.id); });
 }

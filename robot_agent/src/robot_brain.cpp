@@ -36,7 +36,8 @@ RobotBrain::Want RobotBrain::wanted_point(Specialty s, TaskType task, SubTask su
   if (task == TaskType::Rotate && sub != SubTask::TemporaryPush) {
     const bool ccw = rotation_dir > 0;
     switch (s) {
-      case Specialty::Pusher: return {PointType::PushRest, Behavior::Rotating, false};
+      case Specialty::Pusher:
+        return {PointType::PushRest, Behavior::Rotating, false};
       case Specialty::LeftAdjuster:
         return {ccw ? PointType::LeftRotCcw : PointType::LeftRotCw, Behavior::Rotating, true};
       case Specialty::RightAdjuster:
@@ -45,9 +46,12 @@ RobotBrain::Want RobotBrain::wanted_point(Specialty s, TaskType task, SubTask su
   }
   // Repositioning, settling, or anything else: each robot to its rest point.
   switch (s) {
-    case Specialty::Pusher: return {PointType::PushRest, Behavior::Repositioning, false};
-    case Specialty::LeftAdjuster: return {PointType::LeftRest, Behavior::Repositioning, false};
-    case Specialty::RightAdjuster: return {PointType::RightRest, Behavior::Repositioning, false};
+    case Specialty::Pusher:
+      return {PointType::PushRest, Behavior::Repositioning, false};
+    case Specialty::LeftAdjuster:
+      return {PointType::LeftRest, Behavior::Repositioning, false};
+    case Specialty::RightAdjuster:
+      return {PointType::RightRest, Behavior::Repositioning, false};
   }
   return {PointType::PushRest, Behavior::Repositioning, false};
 }
@@ -118,7 +122,8 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
   const bool crowded = *info.collision;
 
   if (phase_ == Phase::Taxiing) {
-    while (!taxi_path_.empty() && (taxi_path_.front() - self.position).norm() < params_.diameter) taxi_path_.pop_front();
+    while (!taxi_path_.empty() && (taxi_path_.front() - self.position).norm() < params_.diameter)
+      taxi_path_.pop_front();
     if (!taxi_path_.empty()) {
       Decision d = seek(self, taxi_path_.front(), params_.max_speed, taxi_path_.size() == 1,
                         1000 + static_cast<int>(taxi_path_.size()));
@@ -141,8 +146,8 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
   // Repositioning (Behavior 4.9): the target is hidden behind M, so go
   // round M along the controller's path until it comes into view.
   if (!info.visible) {
-    const bool fresh = reposition_for_ == want.point && !reposition_path_.empty() &&
-                       self.step - reposition_since_ < 120;
+    const bool fresh =
+        reposition_for_ == want.point && !reposition_path_.empty() && self.step - reposition_since_ < 120;
     if (!fresh && !info.reposition_path) {
       needs.queries |= query::kRepositionPath | query::kVisibility;
       needs.visibility_target = want.point;
@@ -168,7 +173,7 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
     if (crowded) {
       // Boost: push through the crowd with the larger force limit.
       d.force = d.force.norm() > 0 ? Vec2(d.force.normalized() * std::min(d.force.norm() * params_.boost_factor,
-                                                                           params_.max_force * params_.boost_factor))
+                                                                          params_.max_force * params_.boost_factor))
                                    : d.force;
     }
     return d;

@@ -169,7 +169,7 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
   m.update(4, {90, 0.7, 0}, {0, 0}, 0, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
-  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3, 1e-9);  // slowed while the adjusters correct
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3, 1e-9);         // slowed while the adjusters correct
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.35);  // 0.7 px of a 2 px ramp
 }
 

@@ -100,7 +100,7 @@ TEST(Geometry, ConvexityAndSimplicity) {
   const Polygon bowtie{{0, 0}, {4, 4}, {4, 0}, {0, 4}};
   EXPECT_FALSE(is_simple(bowtie));
   EXPECT_FALSE(is_convex_ccw({{0, 0}, {1, 0}}));
-  EXPECT_FALSE(is_simple({{0, 0}, {1, 0}, {1, 0}, {0, 1}}));  // repeated vertex
+  EXPECT_FALSE(is_simple({{0, 0}, {1, 0}, {1, 0}, {0, 1}}));             // repeated vertex
   EXPECT_TRUE(is_convex_ccw({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}));  // collinear vertex allowed
 }
 

@@ -46,7 +46,8 @@ void push_for(physics::PhysicsWorld& w, int steps, double force = 8.0) {
 
 TEST(SplitConvex, PiecesRespectTheVertexLimitAndTile) {
   Polygon ngon;
-  for (int i = 0; i < 20; ++i) ngon.emplace_back(40 * std::cos(2 * geom::kPi * i / 20), 40 * std::sin(2 * geom::kPi * i / 20));
+  for (int i = 0; i < 20; ++i)
+    ngon.emplace_back(40 * std::cos(2 * geom::kPi * i / 20), 40 * std::sin(2 * geom::kPi * i / 20));
   const auto pieces = physics::split_convex(ngon, 8);
   double area = 0;
   for (const auto& p : pieces) {

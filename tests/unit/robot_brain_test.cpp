@@ -42,18 +42,26 @@ TEST(RobotBrain, WantedPointsFollowTheThesisBehaviours) {
   EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::PushRest);
   EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::PushBalance);
   // Behaviour 4.13: drifted right -> right adjusters push at r_a, left ones rest.
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point, PointType::RightBalance);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point, PointType::LeftRest);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::LeftBalance);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point,
+            PointType::RightBalance);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point,
+            PointType::LeftRest);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point,
+            PointType::LeftBalance);
   // Behaviour 4.12: turned clockwise -> left adjusters push r_o (counter-clockwise).
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::LeftOrientR);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::LeftOrientL);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::RightRest);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point,
+            PointType::LeftOrientR);
+  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
+            PointType::LeftOrientL);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
+            PointType::RightRest);
   // Behaviour 4.15.
   EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1).point, PointType::LeftRotCcw);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point, PointType::RightRotCw);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point,
+            PointType::RightRotCw);
   EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Rotate, SubTask::None, +1).point, PointType::PushRest);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Reposition, SubTask::None, 0).point, PointType::RightRest);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Reposition, SubTask::None, 0).point,
+            PointType::RightRest);
   EXPECT_TRUE(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).balance);
   EXPECT_FALSE(W::wanted_point(Specialty::Pusher, TaskType::Reposition, SubTask::None, 0).balance);
 }
@@ -94,7 +102,7 @@ TEST(RobotBrain, AsksAgainWhenTheTaskNeedsAnotherPoint) {
   out = b.decide({1, {0, 60}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Realignment);
-  EXPECT_LT(std::get<Decision>(out).force.y(), 0.0);  // towards M
+  EXPECT_LT(std::get<Decision>(out).force.y(), 0.0);                // towards M
   EXPECT_EQ(b.initial_needs().targets[0], PointType::LeftBalance);  // predicted next step
 }
 

@@ -60,8 +60,8 @@ TEST(Scenario, ValidScenarioLoadsWithDefaultsAndUnits) {
 }
 
 TEST(Scenario, OptionalSectionsOverrideDefaults) {
-  const auto s = parse_scenario(kValid + "physics: {px_per_metre: 50}\ncontroller: {align_epsilon: 0.8, max_steps: 500}\n",
-                                "ok.yaml");
+  const auto s = parse_scenario(
+      kValid + "physics: {px_per_metre: 50}\ncontroller: {align_epsilon: 0.8, max_steps: 500}\n", "ok.yaml");
   EXPECT_DOUBLE_EQ(s.physics.px_per_metre, 50.0);
   EXPECT_DOUBLE_EQ(s.controller.align_epsilon, 0.8);
   EXPECT_EQ(s.controller.max_steps, 500);
@@ -74,22 +74,25 @@ TEST(Scenario, RejectsNonConvexObstacle) {
 }
 
 TEST(Scenario, RejectsSelfIntersectingObject) {
-  expect_rejected(replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[-50, -33], [50, 33], [50, -33], [-50, 33]]"),
-                  "object.vertices", "self-intersecting");
+  expect_rejected(
+      replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[-50, -33], [50, 33], [50, -33], [-50, 33]]"),
+      "object.vertices", "self-intersecting");
 }
 
 TEST(Scenario, RejectsClockwisePolygon) {
-  expect_rejected(replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[-50, -33], [-50, 33], [50, 33], [50, -33]]"),
-                  "object.vertices", "clockwise");
+  expect_rejected(
+      replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[-50, -33], [-50, 33], [50, 33], [50, -33]]"),
+      "object.vertices", "clockwise");
 }
 
 TEST(Scenario, RejectsTooFewVertices) {
-  expect_rejected(replace(kValid, "[[300, 0], [360, 0], [360, 450], [300, 450]]", "[[300, 0], [360, 0]]"), "obstacles[0]",
-                  "at least 3 vertices");
+  expect_rejected(replace(kValid, "[[300, 0], [360, 0], [360, 450], [300, 450]]", "[[300, 0], [360, 0]]"),
+                  "obstacles[0]", "at least 3 vertices");
 }
 
 TEST(Scenario, RejectsStartInCollision) {
-  expect_rejected(replace(kValid, "start: {x: 150, y: 150", "start: {x: 300, y: 150"), "start", "collides with obstacles[0]");
+  expect_rejected(replace(kValid, "start: {x: 150, y: 150", "start: {x: 300, y: 150"), "start",
+                  "collides with obstacles[0]");
 }
 
 TEST(Scenario, RejectsGoalOutsideWorkspace) {
@@ -97,7 +100,8 @@ TEST(Scenario, RejectsGoalOutsideWorkspace) {
 }
 
 TEST(Scenario, RejectsMissingKey) {
-  expect_rejected(replace(kValid, "planner: {grid_spacing: 10, angle_step: 10}\n", ""), "planner", "missing required key");
+  expect_rejected(replace(kValid, "planner: {grid_spacing: 10, angle_step: 10}\n", ""), "planner",
+                  "missing required key");
   expect_rejected(replace(kValid, "diameter: 10, ", ""), "robots.diameter", "missing required key");
 }
 
@@ -126,8 +130,9 @@ TEST(Scenario, RejectsBadNumbers) {
 }
 
 TEST(Scenario, RejectsObjectNotCentred) {
-  expect_rejected(replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[0, 0], [100, 0], [100, 66], [0, 66]]"),
-                  "object.vertices", "not at the origin");
+  expect_rejected(
+      replace(kValid, "[[-50, -33], [50, -33], [50, 33], [-50, 33]]", "[[0, 0], [100, 0], [100, 66], [0, 66]]"),
+      "object.vertices", "not at the origin");
 }
 
 TEST(Scenario, RejectsEntranceInsideObstacle) {
@@ -136,7 +141,8 @@ TEST(Scenario, RejectsEntranceInsideObstacle) {
 }
 
 TEST(Scenario, RejectsObstacleOutsideWorkspace) {
-  expect_rejected(replace(kValid, "[360, 450], [300, 450]", "[360, 1450], [300, 1450]"), "obstacles[0]", "outside the workspace");
+  expect_rejected(replace(kValid, "[360, 450], [300, 450]", "[360, 1450], [300, 1450]"), "obstacles[0]",
+                  "outside the workspace");
 }
 
 TEST(Scenario, RejectsYamlSyntaxErrorWithLine) {

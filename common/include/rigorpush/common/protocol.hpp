@@ -14,9 +14,12 @@ inline constexpr std::array<Specialty, 3> kSpecialties{Specialty::Pusher, Specia
                                                        Specialty::RightAdjuster};
 constexpr std::string_view to_string(Specialty s) {
   switch (s) {
-    case Specialty::Pusher: return "pusher";
-    case Specialty::LeftAdjuster: return "left_adjuster";
-    case Specialty::RightAdjuster: return "right_adjuster";
+    case Specialty::Pusher:
+      return "pusher";
+    case Specialty::LeftAdjuster:
+      return "left_adjuster";
+    case Specialty::RightAdjuster:
+      return "right_adjuster";
   }
   return "?";
 }
@@ -27,11 +30,16 @@ constexpr bool is_terminal(RunPhase p) { return p == RunPhase::Completed || p ==
 enum class TaskType : std::uint8_t { None = 0, Push = 1, Rotate = 2, Reposition = 3, Done = 4 };
 constexpr std::string_view to_string(TaskType t) {
   switch (t) {
-    case TaskType::None: return "none";
-    case TaskType::Push: return "push";
-    case TaskType::Rotate: return "rotate";
-    case TaskType::Reposition: return "reposition";
-    case TaskType::Done: return "done";
+    case TaskType::None:
+      return "none";
+    case TaskType::Push:
+      return "push";
+    case TaskType::Rotate:
+      return "rotate";
+    case TaskType::Reposition:
+      return "reposition";
+    case TaskType::Done:
+      return "done";
   }
   return "?";
 }
@@ -47,12 +55,18 @@ enum class SubTask : std::uint8_t {
 };
 constexpr std::string_view to_string(SubTask s) {
   switch (s) {
-    case SubTask::None: return "none";
-    case SubTask::DriftedRight: return "drifted_right";
-    case SubTask::DriftedLeft: return "drifted_left";
-    case SubTask::TurnedCw: return "turned_cw";
-    case SubTask::TurnedCcw: return "turned_ccw";
-    case SubTask::TemporaryPush: return "temporary_push";
+    case SubTask::None:
+      return "none";
+    case SubTask::DriftedRight:
+      return "drifted_right";
+    case SubTask::DriftedLeft:
+      return "drifted_left";
+    case SubTask::TurnedCw:
+      return "turned_cw";
+    case SubTask::TurnedCcw:
+      return "turned_ccw";
+    case SubTask::TemporaryPush:
+      return "temporary_push";
   }
   return "?";
 }
@@ -75,7 +89,7 @@ enum class PointType : std::uint8_t {
 };
 constexpr std::string_view to_string(PointType p) {
   constexpr std::array<std::string_view, 12> names{"p_u", "p_r", "l_a", "l_ar", "r_a", "r_ar",
-                                                   "l_o", "r_o", "l_r", "l_l", "r_r", "r_l"};
+                                                   "l_o", "r_o", "l_r", "l_l",  "r_r", "r_l"};
   const auto i = static_cast<std::size_t>(p);
   return i < names.size() ? names[i] : "?";
 }
@@ -106,9 +120,8 @@ enum class Behavior : std::uint8_t {
   Count = 8,
 };
 constexpr std::string_view to_string(Behavior b) {
-  constexpr std::array<std::string_view, 8> names{"waiting",       "taxiing",     "avoiding",
-                                                  "repositioning", "reorientation", "realignment",
-                                                  "pushing",       "rotating"};
+  constexpr std::array<std::string_view, 8> names{"waiting",       "taxiing",     "avoiding", "repositioning",
+                                                  "reorientation", "realignment", "pushing",  "rotating"};
   const auto i = static_cast<std::size_t>(b);
   return i < names.size() ? names[i] : "?";
 }

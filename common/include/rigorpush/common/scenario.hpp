@@ -32,22 +32,22 @@ struct Workspace {
 };
 
 struct ObjectSpec {
-  geom::Polygon vertices;      ///< convex, CCW, relative to the centre C (its centroid)
-  double mass = 2.0;           ///< kg
-  double floor_friction = 0.3; ///< Coulomb coefficient against the floor (friction joint)
+  geom::Polygon vertices;         ///< convex, CCW, relative to the centre C (its centroid)
+  double mass = 2.0;              ///< kg
+  double floor_friction = 0.3;    ///< Coulomb coefficient against the floor (friction joint)
   double contact_friction = 0.2;  ///< robot-object surface friction
-  double restitution = 0.0;    ///< the thesis keeps restitution minimal
+  double restitution = 0.0;       ///< the thesis keeps restitution minimal
 };
 
 struct RobotSpec {
   int count = 3;
-  double diameter = 10.0;     ///< px
-  geom::Vec2 entrance{0, 0};  ///< h, px
-  double mass = 0.5;          ///< kg
-  double max_speed = 50.0;    ///< px/s, thesis MAX_SPEED
-  double max_force = 10.0;    ///< N, thesis MAX_FORCE
-  double boost_factor = 2.0;  ///< force multiplier of the avoiding behaviour's boost
-  double spin_rate = 12.0;    ///< rad/s of the avoiding behaviour's spin
+  double diameter = 10.0;       ///< px
+  geom::Vec2 entrance{0, 0};    ///< h, px
+  double mass = 0.5;            ///< kg
+  double max_speed = 50.0;      ///< px/s, thesis MAX_SPEED
+  double max_force = 10.0;      ///< N, thesis MAX_FORCE
+  double boost_factor = 2.0;    ///< force multiplier of the avoiding behaviour's boost
+  double spin_rate = 12.0;      ///< rad/s of the avoiding behaviour's spin
   double linear_damping = 1.0;  ///< 1/s, rolling resistance on the floor
 };
 
@@ -67,15 +67,15 @@ struct PhysicsSpec {
 };
 
 struct ControllerSpec {
-  double align_epsilon = 0.5;         ///< px of lateral offset that starts a realignment
-  double orient_epsilon = 0.0087266;  ///< rad (0.5°) of heading error that starts a reorientation
-  double rotation_recentre = 10.0;    ///< px from p_i that starts the temporary push (Alg. 4.6)
-  double rotation_gamma = 0.349066;   ///< rad (20°), thesis γ
-  double rest_distance = -1.0;        ///< px from a balance point to its rest point; <0: 2.5 diameters
-  double push_end_tolerance = 0.5;    ///< px: a push ends when C is this close to its segment end
-  double angle_tolerance = 0.0087266; ///< rad (0.5°): a rotation ends this close to its target
-  int ready_timeout_steps = 1200;     ///< a reposition ends after this many steps regardless
-  int max_steps = 100000;             ///< a run that has not completed by then fails
+  double align_epsilon = 0.5;          ///< px of lateral offset that starts a realignment
+  double orient_epsilon = 0.0087266;   ///< rad (0.5°) of heading error that starts a reorientation
+  double rotation_recentre = 10.0;     ///< px from p_i that starts the temporary push (Alg. 4.6)
+  double rotation_gamma = 0.349066;    ///< rad (20°), thesis γ
+  double rest_distance = -1.0;         ///< px from a balance point to its rest point; <0: 2.5 diameters
+  double push_end_tolerance = 0.5;     ///< px: a push ends when C is this close to its segment end
+  double angle_tolerance = 0.0087266;  ///< rad (0.5°): a rotation ends this close to its target
+  int ready_timeout_steps = 1200;      ///< a reposition ends after this many steps regardless
+  int max_steps = 100000;              ///< a run that has not completed by then fails
 };
 
 struct Scenario {

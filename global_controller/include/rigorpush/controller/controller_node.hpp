@@ -16,13 +16,13 @@ struct ControllerNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;
   std::string out_dir;
-  int robots = -1;               ///< overrides the scenario's robots.count when > 0
+  int robots = -1;  ///< overrides the scenario's robots.count when > 0
   std::uint32_t seed = 1;
-  std::string planner;           ///< overrides the scenario's planner.algorithm when set
-  int max_steps = -1;            ///< overrides the scenario's controller.max_steps when > 0
+  std::string planner;  ///< overrides the scenario's planner.algorithm when set
+  int max_steps = -1;   ///< overrides the scenario's controller.max_steps when > 0
   double register_timeout_s = 120.0;
   double plan_timeout_s = 60.0;
-  double report_timeout_s = 5.0; ///< wait for the other nodes' traffic reports at the end
+  double report_timeout_s = 5.0;  ///< wait for the other nodes' traffic reports at the end
 };
 
 class ControllerNode {

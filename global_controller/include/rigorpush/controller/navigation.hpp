@@ -12,10 +12,10 @@
 namespace rp::controller {
 
 struct NavigationParams {
-  double robot_radius = 5.0;         ///< px
-  double obstacle_clearance = 3.0;   ///< px kept between a taxiing robot and obstacles
-  double reposition_clearance = 14.0;///< px from M's boundary to the repositioning lane's centre line
-  double width = 0.0, height = 0.0;  ///< workspace, px
+  double robot_radius = 5.0;           ///< px
+  double obstacle_clearance = 3.0;     ///< px kept between a taxiing robot and obstacles
+  double reposition_clearance = 14.0;  ///< px from M's boundary to the repositioning lane's centre line
+  double width = 0.0, height = 0.0;    ///< workspace, px
 };
 
 class Navigator {
@@ -46,8 +46,8 @@ class Navigator {
   const NavigationParams& params() const { return params_; }
 
  private:
-  bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks,
-                     int skip_a, int skip_b) const;
+  bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
+                     int skip_b) const;
 
   std::vector<geom::Polygon> obstacles_;
   std::vector<geom::Polygon> grown_;

@@ -21,14 +21,14 @@
 namespace rp::controller {
 
 struct MonitorParams {
-  double align_epsilon = 0.5;        ///< px lateral offset that starts a realignment
-  double orient_epsilon = 0.0087;    ///< rad heading error that starts a reorientation
-  double release_fraction = 0.3;     ///< a sub-task ends when its error falls below this share of its threshold
-  double rotation_recentre = 10.0;   ///< px from p_i that starts the temporary push
-  double push_end_tolerance = 0.5;   ///< px
-  double angle_tolerance = 0.0087;   ///< rad
-  double slow_distance = 30.0;       ///< px before a segment end where the pushers slow down
-  double min_speed_scale = 0.1;      ///< slowest push, as a share of MAX_SPEED
+  double align_epsilon = 0.5;       ///< px lateral offset that starts a realignment
+  double orient_epsilon = 0.0087;   ///< rad heading error that starts a reorientation
+  double release_fraction = 0.3;    ///< a sub-task ends when its error falls below this share of its threshold
+  double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
+  double push_end_tolerance = 0.5;  ///< px
+  double angle_tolerance = 0.0087;  ///< rad
+  double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
+  double min_speed_scale = 0.1;     ///< slowest push, as a share of MAX_SPEED
   /// Cruise speed of the pushers as a share of MAX_SPEED: the adjusters ride
   /// along beside M and need speed to spare to push it sideways.
   double cruise_speed_scale = 0.6;
@@ -37,7 +37,7 @@ struct MonitorParams {
   double correcting_speed_scale = 0.3;
   int ready_timeout_steps = 1200;
   double robot_diameter = 10.0;
-  double settle_speed = 0.2;         ///< px/s: M counts as at rest below this
+  double settle_speed = 0.2;  ///< px/s: M counts as at rest below this
   int settle_max_steps = 240;
 
   static MonitorParams from_scenario(const scenario::Scenario& s);

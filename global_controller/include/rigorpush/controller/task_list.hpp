@@ -13,9 +13,9 @@ namespace rp::controller {
 
 struct Task {
   TaskType type = TaskType::None;
-  geom::Vec2 from{0, 0};  ///< push: segment start; rotate: p_i
-  geom::Vec2 to{0, 0};    ///< push: segment end; rotate: p_i
-  double theta = 0.0;     ///< heading M holds during a push / starts a rotation at
+  geom::Vec2 from{0, 0};      ///< push: segment start; rotate: p_i
+  geom::Vec2 to{0, 0};        ///< push: segment end; rotate: p_i
+  double theta = 0.0;         ///< heading M holds during a push / starts a rotation at
   double target_theta = 0.0;  ///< heading a rotation ends at (== theta for pushes)
   int rotation_dir = 0;       ///< +1 counter-clockwise, -1 clockwise, 0 none
   /// Unit direction of the stabilizer's main axis L1 at the task's start:

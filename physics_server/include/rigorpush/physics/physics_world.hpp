@@ -22,12 +22,12 @@ namespace rp::physics {
 
 /// Built from a scenario by default; every field can be overridden.
 struct PhysicsWorldDef {
-  double px_per_metre = 100.0;   ///< scale, px per m
-  double time_step = 1.0 / 60.0; ///< s per step (DESIGN.md: one step is 1/60 s)
+  double px_per_metre = 100.0;    ///< scale, px per m
+  double time_step = 1.0 / 60.0;  ///< s per step (DESIGN.md: one step is 1/60 s)
   int velocity_iterations = 8;
   int position_iterations = 3;
-  double gravity = 9.81;         ///< m/s², turns friction coefficients into forces
-  double wall_thickness = 100.0; ///< px, outside the workspace
+  double gravity = 9.81;          ///< m/s², turns friction coefficients into forces
+  double wall_thickness = 100.0;  ///< px, outside the workspace
 
   double object_mass = 2.0;            ///< kg
   double object_floor_friction = 0.3;  ///< μ against the floor

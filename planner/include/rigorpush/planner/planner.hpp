@@ -71,7 +71,7 @@ struct PlanParams {
 
 struct PlanResult {
   bool ok = false;
-  std::string error;              ///< one line when !ok
+  std::string error;  ///< one line when !ok
   std::string planner;
   std::vector<geom::Pose> poses;  ///< start ... goal
   double cost = 0.0;              ///< grid steps + rotation_cost per layer change
@@ -79,7 +79,7 @@ struct PlanResult {
   int segments = 0;               ///< translations
   int rotations = 0;              ///< in-place rotations
   double planning_ms = 0.0;
-  std::uint64_t vertices = 0;     ///< vertices the search settled
+  std::uint64_t vertices = 0;  ///< vertices the search settled
 };
 
 class Planner {

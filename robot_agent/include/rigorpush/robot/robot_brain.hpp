@@ -23,13 +23,13 @@
 namespace rp::robot {
 
 struct RobotParams {
-  double diameter = 10.0;        ///< px
-  double mass = 0.5;             ///< kg
-  double max_speed = 50.0;       ///< px/s, MAX_SPEED
-  double max_force = 10.0;       ///< N, MAX_FORCE
-  double boost_factor = 2.0;     ///< MAX_FORCE multiplier while boosting through a crowd
-  double px_per_metre = 100.0;   ///< the world's scale, to turn px/s into m/s for forces
-  double time_step = 1.0 / 60.0; ///< s
+  double diameter = 10.0;         ///< px
+  double mass = 0.5;              ///< kg
+  double max_speed = 50.0;        ///< px/s, MAX_SPEED
+  double max_force = 10.0;        ///< N, MAX_FORCE
+  double boost_factor = 2.0;      ///< MAX_FORCE multiplier while boosting through a crowd
+  double px_per_metre = 100.0;    ///< the world's scale, to turn px/s into m/s for forces
+  double time_step = 1.0 / 60.0;  ///< s
   /// Integral gain of the drive, N per (m/s) per s: lets a robot hold its
   /// desired speed while it pushes a load, up to MAX_FORCE.
   double drive_ki = 240.0;

@@ -7,10 +7,10 @@
 
 namespace rp::dds {
 
-#define RP_BIND_PUBSUB(T)                 \
-  template <>                             \
-  struct PubSubOf<rp::msg::T> {           \
-    using type = rp::msg::T##PubSubType;  \
+#define RP_BIND_PUBSUB(T)                \
+  template <>                            \
+  struct PubSubOf<rp::msg::T> {          \
+    using type = rp::msg::T##PubSubType; \
   };
 
 RP_BIND_PUBSUB(PlanRequest)

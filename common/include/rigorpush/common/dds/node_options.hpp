@@ -4,8 +4,8 @@
 #include "rigorpush/common/dds/participant.hpp"
 #include "rigorpush/common/traffic.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <string>
 
@@ -25,7 +25,8 @@ struct CommonFlags {
     app.add_option("--transport", transport, "shm: shared memory + data-sharing; udp: all user data on UDPv4")
         ->check(CLI::IsMember({"shm", "udp"}))
         ->capture_default_str();
-    app.add_option("--qos", qos_file, "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
+    app.add_option("--qos", qos_file,
+                   "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
         ->capture_default_str();
