@@ -30,4 +30,4 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 echo "install_deps: installing ${missing[*]}"
 $sudo apt-get update
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}"
+$sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
