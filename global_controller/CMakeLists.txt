@@ -5,7 +5,8 @@ add_library(rp_controller_core STATIC
   src/fleet.cpp
   src/navigation.cpp
   src/target_provider.cpp
-  src/metrics.cpp)
+  src/metrics.cpp
+  src/report.cpp)
 target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_controller_core PUBLIC rp_common nlohmann_json::nlohmann_json PRIVATE rp_options)
 

@@ -2,6 +2,7 @@
 """Adds the bytes a run put on the wire (from its tshark capture) to its
 summary.json as traffic.rtps_bytes, grouped like the payload counts."""
 import json
+import os
 import re
 import sys
 
@@ -34,3 +35,9 @@ summary["traffic"]["rtps_bytes"] = {
 with open(summary_path, "w") as f:
     json.dump(summary, f, indent=2)
     f.write("\n")
+report = os.path.join(os.path.dirname(summary_path), "report.md")
+if os.path.exists(report):
+    w = summary["traffic"]["rtps_bytes"]
+    with open(report, "a") as f:
+        f.write(f"On the wire (UDP capture): robot–controller {w['robot_controller']}, "
+                f"robot–physics {w['robot_physics']}, all frames {w['all_frames']}.\n")

@@ -41,7 +41,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --capture             with --transport udp: capture the run on lo with tshark and add the bytes
                         on the wire per topic to summary.json (traffic.rtps_bytes); needs root
 
-Writes DIR/summary.json, DIR/trace.csv and DIR/logs/<process>.log.
+Writes DIR/summary.json, DIR/trace.csv, DIR/plot_path.svg, DIR/plot_deviation.svg,
+DIR/report.md and DIR/logs/<process>.log.
 EOF
 }
 
@@ -95,7 +96,7 @@ name="$(basename "$scenario" .yaml)"
 [ -n "$out" ] || out="$root/results/${name}_${count}r_s${seed}"
 mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
-rm -f "$out/summary.json" "$out/trace.csv" "$out"/capture* "$out"/logs/*.log
+rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log
 
 common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss")
 pids=()

@@ -10,6 +10,7 @@
 #include "rigorpush/controller/metrics.hpp"
 #include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/target_provider.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
@@ -127,6 +128,8 @@ struct ControllerNode::Impl {
   std::map<std::uint16_t, std::uint32_t> joined_step;  // robots that joined a running experiment
   std::map<std::string, msg::NodeReport> reports;      // "physics", "planner", "robot_7"
   std::ofstream trace;
+  std::vector<TraceSample> samples;  // for the plots
+  std::vector<geom::Pose> plan_poses;
 
   explicit Impl(const ControllerNodeOptions& o)
       : opts(o),
@@ -234,6 +237,7 @@ struct ControllerNode::Impl {
     }
     std::vector<geom::Pose> poses;
     for (const auto& p : r.poses()) poses.push_back(dds::from_msg(p));
+    plan_poses = poses;
     std::vector<Task> tasks = build_tasks(poses);
     StabilizerParams sp;
     sp.robot_diameter = scenario.robots.diameter;
@@ -382,6 +386,7 @@ struct ControllerNode::Impl {
     row.theta = object_pose.theta;
     row.deviation = monitor->deviation();
     trace << format_trace_row(row);
+    samples.push_back({k, object_pose, row.deviation, monitor->deviation_is_rotate()});
     final_step = k;
     if (is_terminal(phase)) return;
     if (monitor->finished()) {
@@ -457,8 +462,8 @@ struct ControllerNode::Impl {
 
   json traffic_json() const {
     std::map<std::string, TopicTraffic> by_topic;
-    auto add = [&](const std::string& topic, std::uint64_t samples, std::uint64_t bytes) {
-      by_topic[topic].samples += samples;
+    auto add = [&](const std::string& topic, std::uint64_t n, std::uint64_t bytes) {
+      by_topic[topic].samples += n;
       by_topic[topic].bytes += bytes;
     };
     for (const auto& [topic, t] : participant.traffic().snapshot()) add(topic, t.samples, t.bytes);
@@ -557,10 +562,12 @@ struct ControllerNode::Impl {
     std::uint64_t others = 0;
     for (const auto& [key, r] : reports) others += r.dropped_samples();
     s["dropped_samples"] = {{"controller", dropped}, {"other_nodes", others}};
-    const auto path = std::filesystem::path(opts.out_dir) / "summary.json";
-    std::ofstream out(path);
-    out << s.dump(2) << "\n";
-    spdlog::info("results in {}", path.string());
+    const std::filesystem::path dir(opts.out_dir);
+    std::ofstream(dir / "summary.json") << s.dump(2) << "\n";
+    std::ofstream(dir / "plot_path.svg") << path_svg(scenario, plan_poses, samples);
+    std::ofstream(dir / "plot_deviation.svg") << deviation_svg(samples, scenario.object_diameter());
+    std::ofstream(dir / "report.md") << report_markdown(s);
+    spdlog::info("results in {}", (dir / "summary.json").string());
   }
 
   int run() {

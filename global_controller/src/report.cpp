@@ -1,0 +1,165 @@
+#include "rigorpush/controller/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+namespace {
+
+std::string num(double v, int decimals = 1) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// SVG's y grows downwards; scenarios' upwards.
+struct Frame {
+  double height;
+  double margin = 10.0;
+  std::string x(double px) const { return num(px + margin); }
+  std::string y(double py) const { return num(height - py + margin); }
+};
+
+std::string polygon_points(const geom::Polygon& p, const Frame& f) {
+  std::string out;
+  for (const Vec2& v : p) out += f.x(v.x()) + "," + f.y(v.y()) + " ";
+  return out;
+}
+
+}  // namespace
+
+std::string path_svg(const scenario::Scenario& s, const std::vector<geom::Pose>& plan,
+                     const std::vector<TraceSample>& trace, std::uint32_t pose_every) {
+  const Frame f{s.workspace.height};
+  const double w = s.workspace.width + 2 * f.margin, h = s.workspace.height + 2 * f.margin;
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w, 0) << "\" height=\"" << num(h, 0)
+    << "\" viewBox=\"0 0 " << num(w, 0) << " " << num(h, 0) << "\">\n";
+  o << "<title>" << s.name << ": M along the path</title>\n";
+  o << "<rect x=\"" << f.x(0) << "\" y=\"" << f.y(s.workspace.height) << "\" width=\"" << num(s.workspace.width)
+    << "\" height=\"" << num(s.workspace.height) << "\" fill=\"white\" stroke=\"black\"/>\n";
+  for (const auto& obs : s.obstacles) {
+    o << "<polygon points=\"" << polygon_points(obs, f) << "\" fill=\"#9a9a9a\" stroke=\"#555\"/>\n";
+  }
+  if (pose_every == 0) pose_every = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(trace.size() / 40));
+  for (std::size_t i = 0; i < trace.size(); i += pose_every) {
+    o << "<polygon points=\"" << polygon_points(geom::transform(s.object.vertices, trace[i].pose), f)
+      << "\" fill=\"none\" stroke=\"#4a7fbf\" stroke-opacity=\"0.45\"/>\n";
+  }
+  if (!plan.empty()) {
+    o << "<polyline points=\"";
+    for (const auto& p : plan) o << f.x(p.x) << "," << f.y(p.y) << " ";
+    o << "\" fill=\"none\" stroke=\"#2a9d3a\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
+  }
+  if (!trace.empty()) {
+    o << "<polyline points=\"";
+    for (const auto& t : trace) o << f.x(t.pose.x) << "," << f.y(t.pose.y) << " ";
+    o << "\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.2\"/>\n";
+  }
+  o << "<circle cx=\"" << f.x(s.start.x) << "\" cy=\"" << f.y(s.start.y) << "\" r=\"4\" fill=\"#2a9d3a\"/>\n";
+  o << "<circle cx=\"" << f.x(s.goal.x) << "\" cy=\"" << f.y(s.goal.y) << "\" r=\"4\" fill=\"#d62728\"/>\n";
+  o << "<text x=\"" << f.x(8) << "\" y=\"" << f.y(s.workspace.height - 18)
+    << "\" font-family=\"sans-serif\" font-size=\"14\">" << s.name
+    << ": path (green, dashed), C's trace (red), M every " << pose_every << " steps (blue)</text>\n";
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::string deviation_svg(const std::vector<TraceSample>& trace, double object_diameter) {
+  const double w = 900, h = 320, left = 60, right = 20, top = 30, bottom = 40;
+  const double pw = w - left - right, ph = h - top - bottom;
+  double ymax = 1.0;
+  for (const auto& t : trace) ymax = std::max(ymax, t.deviation);
+  ymax = std::ceil(ymax * 1.1);
+  const double steps = std::max<double>(1.0, trace.empty() ? 1.0 : trace.back().step);
+  auto X = [&](double step) { return num(left + pw * step / steps); };
+  auto Y = [&](double d) { return num(top + ph * (1.0 - d / ymax)); };
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\">\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"" << left << "\" y=\"18\" font-family=\"sans-serif\" font-size=\"13\">deviation of C (px) per "
+    << "time-step: push (blue), rotate (orange); M's diameter " << num(object_diameter) << " px</text>\n";
+  o << "<line x1=\"" << left << "\" y1=\"" << top + ph << "\" x2=\"" << left + pw << "\" y2=\"" << top + ph
+    << "\" stroke=\"black\"/>\n";
+  o << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << top + ph
+    << "\" stroke=\"black\"/>\n";
+  for (int i = 0; i <= 5; ++i) {
+    const double d = ymax * i / 5.0, s = steps * i / 5.0;
+    o << "<text x=\"" << left - 6 << "\" y=\"" << Y(d) << "\" text-anchor=\"end\" font-size=\"11\" "
+      << "font-family=\"sans-serif\">" << num(d) << "</text>\n";
+    o << "<text x=\"" << X(s) << "\" y=\"" << top + ph + 16 << "\" text-anchor=\"middle\" font-size=\"11\" "
+      << "font-family=\"sans-serif\">" << num(s, 0) << "</text>\n";
+  }
+  // One polyline per run of samples of the same measure.
+  for (std::size_t i = 0; i < trace.size();) {
+    const bool rot = trace[i].rotate;
+    o << "<polyline fill=\"none\" stroke=\"" << (rot ? "#ff7f0e" : "#1f77b4") << "\" stroke-width=\"1\" points=\"";
+    std::size_t j = i;
+    for (; j < trace.size() && trace[j].rotate == rot; ++j)
+      o << X(trace[j].step) << "," << Y(trace[j].deviation) << " ";
+    o << "\"/>\n";
+    i = j;
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::string report_markdown(const nlohmann::json& s) {
+  auto v = [](const nlohmann::json& j, int decimals = 2) -> std::string {
+    if (j.is_null()) return "–";
+    if (j.is_number_float()) return num(j.get<double>(), decimals);
+    if (j.is_number()) return std::to_string(j.get<long long>());
+    if (j.is_boolean()) return j.get<bool>() ? "yes" : "no";
+    return j.is_string() ? j.get<std::string>() : j.dump();
+  };
+  const double d = s.value("object_diameter", 1.0);
+  auto pct = [&](const nlohmann::json& j) {
+    return j.is_null() ? std::string("–") : num(100.0 * j.get<double>() / d) + "%";
+  };
+  std::ostringstream o;
+  o << "# Run report: " << v(s["scenario"]) << ", " << v(s["robots"]) << " robots, seed " << v(s["seed"]) << "\n\n";
+  o << "Completed: " << v(s["completed"]);
+  if (!s["failure"].is_null()) o << " (" << v(s["failure"]) << ")";
+  o << ". " << v(s["time_steps"]) << " time-steps (" << v(s["taxi_steps"]) << " taxiing), " << v(s["wall_seconds"])
+    << " s wall, " << v(s["steps_per_second"], 1) << " steps/s.\n\n";
+  o << "## Path\n\n| planner | segments | rotations | length px | cost | planning ms "
+       "|\n|---|---:|---:|---:|---:|---:|\n";
+  const auto& p = s["plan"];
+  o << "| " << v(p["planner"]) << " | " << v(p["segments"]) << " | " << v(p["rotations"]) << " | " << v(p["length"], 1)
+    << " | " << v(p["cost"], 1) << " | " << v(p["planning_ms"], 1) << " |\n\n";
+  o << "## Deviation (px; % of M's diameter " << num(d)
+    << ")\n\n| task | max | mean | std | max % |\n|---|---:|---:|---:|---:|\n";
+  for (const char* k : {"push", "rotate"}) {
+    const auto& x = s["deviation"][k];
+    o << "| " << k << " | " << v(x["max"]) << " | " << v(x["mean"]) << " | " << v(x["std"]) << " | " << pct(x["max"])
+      << " |\n";
+  }
+  o << "\nFinal error: " << v(s["final_error"]["position"]) << " px (" << pct(s["final_error"]["position"]) << "), "
+    << v(s["final_error"]["angle_deg"]) << "°.\n\n";
+  o << "## Behaviours (% of robot-steps, thesis Tables 2, 5, 7, 9, 11, 13)\n\n"
+    << "| pushing | rotating | realignment | reorientation | repositioning | waiting "
+       "|\n|---:|---:|---:|---:|---:|---:|\n| ";
+  for (const char* k : {"pushing", "rotating", "realignment", "reorientation", "repositioning", "waiting"}) {
+    o << v(s["behavior_pct"][k], 1) << " | ";
+  }
+  o << "\n\n## Collisions while repositioning (thesis Tables 3, 4, 6, 8, 10, 12)\n\n| robot-robot | robot-M "
+       "|\n|---:|---:|\n| "
+    << v(s["collisions_reposition"]["robot_robot"]) << " | " << v(s["collisions_reposition"]["robot_object"])
+    << " |\n\n";
+  const auto& t = s["traffic"];
+  o << "## Traffic (thesis Table 14)\n\nSerialized payload bytes written: robot–controller "
+    << v(t["payload_bytes"]["robot_controller"]) << ", robot–physics " << v(t["payload_bytes"]["robot_physics"])
+    << ", all topics " << v(t["payload_bytes"]["total"]) << ".\n";
+  if (t["rtps_bytes"].is_object()) {
+    o << "On the wire (UDP capture): robot–controller " << v(t["rtps_bytes"]["robot_controller"]) << ", robot–physics "
+      << v(t["rtps_bytes"]["robot_physics"]) << ", all frames " << v(t["rtps_bytes"]["all_frames"]) << ".\n";
+  }
+  return o.str();
+}
+
+}  // namespace rp::controller
