@@ -26,7 +26,8 @@ target_compile_definitions(system_test PRIVATE
   RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
   RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
-add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check inject_bad_samples)
+add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic
+  inject_bad_samples)
 gtest_discover_tests(system_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

@@ -355,8 +355,20 @@ TEST(System, ShmTransportKeepsUserDataOffTheWire) {
   EXPECT_EQ(data.find("rp/robot_command"), std::string::npos);
 }
 
+TEST(System, TrafficToolShowsTheRunsTopics) {
+  BackgroundRun run("traffic_tool", "--robots 12 --domain 84");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  const std::string out = shell(std::string(RP_BIN_DIR) + "/rp_traffic --domain 84 --seconds 4 2>&1");
+  for (const char* topic :
+       {"rp/world", "rp/robot_*/state", "rp/robot_command", "rp/gc_request", "rp/robot_*/gc_reply"}) {
+    EXPECT_NE(out.find(topic), std::string::npos) << topic << "\n" << out;
+  }
+  EXPECT_NE(out.find("totals since start"), std::string::npos) << out;
+  EXPECT_TRUE(run.wait(300s).has_value());
+}
+
 TEST(System, EveryExecutableHasHelp) {
-  for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check"}) {
+  for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check", "rp_traffic"}) {
     const std::string out = shell(std::string(RP_BIN_DIR) + "/" + exe + " --help 2>&1");
     EXPECT_NE(out.find("--"), std::string::npos) << exe;
   }
