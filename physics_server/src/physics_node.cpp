@@ -35,10 +35,11 @@ struct PhysicsNode::Impl {
 
   bool started = false;
   bool run_over = false;
-  std::map<std::uint16_t, msg::FleetMember> fleet;  // latest fleet
-  std::set<std::uint16_t> answered;                 // robots whose command for the current step is in
-  std::map<std::uint16_t, std::uint8_t> behavior;   // per robot: behaviour of its last command
-  msg::World last_world;                            // the step's samples, kept to re-send
+  std::map<std::uint16_t, msg::FleetMember> fleet;       // latest fleet
+  std::set<std::uint16_t> answered;                      // robots whose command for the current step is in
+  std::map<std::uint16_t, std::uint32_t> last_answered;  // per robot: the last step it answered
+  std::map<std::uint16_t, std::uint8_t> behavior;        // per robot: behaviour of its last command
+  msg::World last_world;                                 // the step's samples, kept to re-send
   std::map<std::uint16_t, msg::RobotState> last_states;
   std::uint64_t resent = 0;
   Clock::time_point step_published{};
@@ -156,7 +157,11 @@ struct PhysicsNode::Impl {
         continue;
       }
       if (c.step() < world.step_count()) {
-        drop("command for a past step", "robot " + std::to_string(id) + " step " + std::to_string(c.step()));
+        // A repeat of the robot's answer to a re-sent step is no fault.
+        const auto last = last_answered.find(id);
+        if (last == last_answered.end() || last->second != c.step()) {
+          drop("command for a past step", "robot " + std::to_string(id) + " step " + std::to_string(c.step()));
+        }
         continue;
       }
       if (c.step() > world.step_count()) {
@@ -176,6 +181,7 @@ struct PhysicsNode::Impl {
       }
       behavior[id] = c.behavior() < static_cast<std::uint8_t>(Behavior::Count) ? c.behavior() : 0;
       answered.insert(id);
+      last_answered[id] = c.step();
     }
   }
 
@@ -192,6 +198,7 @@ struct PhysicsNode::Impl {
     const auto timeout =
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.robot_timeout_s));
     const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.resend_s));
+    const auto first_resend = std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(20));
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(started ? 2 : 50))) break;
       msg::RunStatus st;
@@ -231,7 +238,11 @@ struct PhysicsNode::Impl {
         complete = true;
       }
       if (!complete) {
-        if (Clock::now() - last_send > resend) resend_step();
+        // Step 0 follows discovery: a robot's reader may not know the
+        // physics writer yet when the writer already knows it, so the first
+        // step is repeated sooner.
+        const auto interval = world.step_count() == 0 ? std::min(resend, first_resend) : resend;
+        if (Clock::now() - last_send > interval) resend_step();
         continue;
       }
       world.step();
