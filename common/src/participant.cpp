@@ -72,9 +72,7 @@ bool Participant::lose_sample() {
   loss_state_ ^= loss_state_ << 13;  // xorshift64: cheap, reproducible per process
   loss_state_ ^= loss_state_ >> 7;
   loss_state_ ^= loss_state_ << 17;
-  const bool lose = static_cast<double>(loss_state_ >> 11) * 0x1.0p-53 < inject_loss_;
-  lost_ += lose ? 1 : 0;
-  return lose;
+  return static_cast<double>(loss_state_ >> 11) * 0x1.0p-53 < inject_loss_;
 }
 
 Participant::~Participant() {

@@ -32,10 +32,6 @@ geom::Polygon Scenario::buffered_object() const {
   return geom::minkowski_sum(object.vertices, geom::square(b));
 }
 
-geom::Polygon Scenario::workspace_polygon() const {
-  return {{0.0, 0.0}, {workspace.width, 0.0}, {workspace.width, workspace.height}, {0.0, workspace.height}};
-}
-
 bool object_pose_free(const Scenario& s, const geom::Polygon& shape, const geom::Pose& pose) {
   const geom::Polygon placed = geom::transform(shape, pose);
   for (const geom::Vec2& v : placed) {

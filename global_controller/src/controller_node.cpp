@@ -31,8 +31,6 @@ using geom::Vec2;
 using json = nlohmann::json;
 
 namespace {
-constexpr std::uint32_t kNoStep = 0xFFFFFFFFu;
-
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // ---- the one place this node converts samples <-> core types -------------
@@ -374,7 +372,7 @@ struct ControllerNode::Impl {
       }
     }
     if (taxiing) taxi_steps = k + 1;
-    monitor->update(k, object_pose, dds::from_msg(w.object_velocity()), w.object_omega(), views);
+    monitor->update(k, object_pose, dds::from_msg(w.object_velocity()), views);
     metrics.add_deviation(monitor->deviation(), monitor->deviation_is_rotate());
     TraceRow row;
     row.step = k;

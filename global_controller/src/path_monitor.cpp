@@ -110,9 +110,8 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   return true;
 }
 
-void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec2& velocity, double omega,
+void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec2& velocity,
                          const std::vector<RobotView>& robots) {
-  (void)omega;
   object_ = object;
   if (!started_) {
     started_ = true;

@@ -249,8 +249,7 @@ struct PhysicsNode::Impl {
       add_new_members();  // robots that joined mid-run enter at a step boundary
       publish_step();
     }
-    std::vector<std::uint32_t> none;
-    reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total(), none));
+    reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total()));
     spdlog::info("stopped at step {} ({} samples dropped, {} stalled steps re-sent)", world.step_count(), drops.total(),
                  resent);
     return 0;

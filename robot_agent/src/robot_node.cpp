@@ -18,8 +18,6 @@ namespace rp::robot {
 using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr std::uint32_t kNoStep = 0xFFFFFFFFu;
-
 RobotParams params_from(const scenario::Scenario& s) {
   RobotParams p;
   p.diameter = s.robots.diameter;

@@ -145,30 +145,30 @@ std::vector<RobotView> robots_at(const Stabilizer& st) {
 TEST(PathMonitor, RepositionThenPushThenSettle) {
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
   const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
-  m.update(0, {0, 0, 0}, {0, 0}, 0, far);
+  m.update(0, {0, 0, 0}, {0, 0}, far);
   EXPECT_EQ(m.task().type, TaskType::Reposition);
-  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
   EXPECT_EQ(m.task().type, TaskType::Push);
-  m.update(2, {60, 0, 0}, {20, 0}, 0, {});
+  m.update(2, {60, 0, 0}, {20, 0}, {});
   EXPECT_EQ(m.task().type, TaskType::Push);
   EXPECT_NEAR(m.progress(), 0.6, 1e-9);
   EXPECT_LT(m.speed_scale(Specialty::Pusher), 1.0 + 1e-12);
-  m.update(3, {99.8, 0, 0}, {5, 0}, 0, {});  // within the 0.5 px end tolerance
+  m.update(3, {99.8, 0, 0}, {5, 0}, {});  // within the 0.5 px end tolerance
   EXPECT_TRUE(m.settling());
   EXPECT_FALSE(m.finished());
-  m.update(4, {99.9, 0, 0}, {0.01, 0}, 0, {});
+  m.update(4, {99.9, 0, 0}, {0.01, 0}, {});
   EXPECT_TRUE(m.finished());
 }
 
 TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, 0, {});
-  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
-  m.update(2, {10, 0, 0}, {0, 0}, 0, {});
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {10, 0, 0}, {0, 0}, {});
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.6);  // cruise
-  m.update(3, {85, 0, 0}, {0, 0}, 0, {});
+  m.update(3, {85, 0, 0}, {0, 0}, {});
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
-  m.update(4, {90, 0.7, 0}, {0, 0}, 0, {});
+  m.update(4, {90, 0.7, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3, 1e-9);         // slowed while the adjusters correct
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.35);  // 0.7 px of a 2 px ramp
@@ -176,19 +176,19 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
 
 TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
   PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, 0, {});
-  m.update(1, {0, 0, 0}, {0, 0}, 0, robots_at(m.stabilizer()));
-  m.update(2, {50, 0.4, 0}, {0, 0}, 0, {});
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {50, 0.4, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::None);  // 0.4 px is within ε = 0.5 (errata: only *more than* ε starts it)
-  m.update(3, {50, 0.6, 0}, {0, 0}, 0, {});
+  m.update(3, {50, 0.6, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
-  m.update(4, {50, 0.3, 0}, {0, 0}, 0, {});
+  m.update(4, {50, 0.3, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);  // hysteresis
-  m.update(5, {50, 0.1, 0}, {0, 0}, 0, {});
+  m.update(5, {50, 0.1, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::None);
-  m.update(6, {50, -0.7, 0}, {0, 0}, 0, {});
+  m.update(6, {50, -0.7, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedRight);
-  m.update(7, {50, -0.7, geom::deg_to_rad(-1)}, {0, 0}, 0, {});
+  m.update(7, {50, -0.7, geom::deg_to_rad(-1)}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // reorientation outranks realignment
   EXPECT_NEAR(m.deviation(), 0.7, 1e-9);
 }
@@ -198,10 +198,10 @@ TEST(PathMonitor, RepositionTimesOut) {
   p.ready_timeout_steps = 10;
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), p);
   const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
-  m.update(0, {0, 0, 0}, {0, 0}, 0, far);
-  m.update(5, {0, 0, 0}, {0, 0}, 0, far);
+  m.update(0, {0, 0, 0}, {0, 0}, far);
+  m.update(5, {0, 0, 0}, {0, 0}, far);
   EXPECT_EQ(m.task().type, TaskType::Reposition);
-  m.update(10, {0, 0, 0}, {0, 0}, 0, far);
+  m.update(10, {0, 0, 0}, {0, 0}, far);
   EXPECT_EQ(m.task().type, TaskType::Push);
 }
 

@@ -99,8 +99,6 @@ struct Scenario {
   double rest_distance() const;
   /// M' = M ⊕ square(buffer): the shape the planner moves (thesis §3.4).
   geom::Polygon buffered_object() const;
-  /// Workspace boundary as a CCW rectangle.
-  geom::Polygon workspace_polygon() const;
 };
 
 /// Loads and validates a scenario file. Throws ScenarioError naming the file,

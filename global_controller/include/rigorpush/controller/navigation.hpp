@@ -43,8 +43,6 @@ class Navigator {
   /// The lane point behind M opposite the first push (thesis q0).
   geom::Vec2 lane_point_behind(const geom::Polygon& object, const geom::Vec2& center, const geom::Vec2& axis) const;
 
-  const NavigationParams& params() const { return params_; }
-
  private:
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
                      int skip_b) const;

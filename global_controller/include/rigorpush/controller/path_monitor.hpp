@@ -56,7 +56,7 @@ class PathMonitor {
   PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp);
 
   /// Applies the overhead camera's view of step k.
-  void update(std::uint32_t step, const geom::Pose& object, const geom::Vec2& velocity, double omega,
+  void update(std::uint32_t step, const geom::Pose& object, const geom::Vec2& velocity,
               const std::vector<RobotView>& robots);
 
   bool finished() const { return finished_; }

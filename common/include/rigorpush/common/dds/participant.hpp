@@ -158,7 +158,6 @@ class Participant {
   const TrafficCounter& traffic() const { return traffic_; }
   /// True if the injected loss swallows this sample (see ParticipantOptions).
   bool lose_sample();
-  std::uint64_t samples_lost() const { return lost_; }
 
  private:
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport type);
@@ -171,7 +170,6 @@ class Participant {
   TrafficCounter traffic_;
   double inject_loss_ = 0.0;
   std::uint64_t loss_state_ = 0x9E3779B97F4A7C15ull;
-  std::uint64_t lost_ = 0;
   std::mutex loss_mutex_;
 };
 
