@@ -2,6 +2,7 @@
 add_library(rp_common STATIC
   src/geometry.cpp
   src/scenario.cpp
+  src/svg.cpp
   src/traffic.cpp)
 target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_common PUBLIC Eigen3::Eigen PRIVATE rp_options yaml-cpp)

@@ -214,6 +214,7 @@ struct ControllerNode::Impl {
     q.angle_step(0.0);
     q.rotation_cost(0.0);
     q.buffer(-1.0);
+    q.seed(static_cast<std::uint32_t>(opts.seed));
     plan_writer.write(q);
     plan_sent = Clock::now();
   }

@@ -1,5 +1,7 @@
 #include "rigorpush/controller/report.hpp"
 
+#include "rigorpush/common/svg.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,65 +11,26 @@ namespace rp::controller {
 
 using geom::Vec2;
 
-namespace {
-
-std::string num(double v, int decimals = 1) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-// SVG's y grows downwards; scenarios' upwards.
-struct Frame {
-  double height;
-  double margin = 10.0;
-  std::string x(double px) const { return num(px + margin); }
-  std::string y(double py) const { return num(height - py + margin); }
-};
-
-std::string polygon_points(const geom::Polygon& p, const Frame& f) {
-  std::string out;
-  for (const Vec2& v : p) out += f.x(v.x()) + "," + f.y(v.y()) + " ";
-  return out;
-}
-
-}  // namespace
+using svg::num;
 
 std::string path_svg(const scenario::Scenario& s, const std::vector<geom::Pose>& plan,
                      const std::vector<TraceSample>& trace, std::uint32_t pose_every) {
-  const Frame f{s.workspace.height};
-  const double w = s.workspace.width + 2 * f.margin, h = s.workspace.height + 2 * f.margin;
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(w, 0) << "\" height=\"" << num(h, 0)
-    << "\" viewBox=\"0 0 " << num(w, 0) << " " << num(h, 0) << "\">\n";
-  o << "<title>" << s.name << ": M along the path</title>\n";
-  o << "<rect x=\"" << f.x(0) << "\" y=\"" << f.y(s.workspace.height) << "\" width=\"" << num(s.workspace.width)
-    << "\" height=\"" << num(s.workspace.height) << "\" fill=\"white\" stroke=\"black\"/>\n";
-  for (const auto& obs : s.obstacles) {
-    o << "<polygon points=\"" << polygon_points(obs, f) << "\" fill=\"#9a9a9a\" stroke=\"#555\"/>\n";
-  }
+  svg::WorkspaceSvg out(s, s.name + ": M along the path");
   if (pose_every == 0) pose_every = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(trace.size() / 40));
   for (std::size_t i = 0; i < trace.size(); i += pose_every) {
-    o << "<polygon points=\"" << polygon_points(geom::transform(s.object.vertices, trace[i].pose), f)
-      << "\" fill=\"none\" stroke=\"#4a7fbf\" stroke-opacity=\"0.45\"/>\n";
+    out.polygon(geom::transform(s.object.vertices, trace[i].pose),
+                "fill=\"none\" stroke=\"#4a7fbf\" stroke-opacity=\"0.45\"");
   }
-  if (!plan.empty()) {
-    o << "<polyline points=\"";
-    for (const auto& p : plan) o << f.x(p.x) << "," << f.y(p.y) << " ";
-    o << "\" fill=\"none\" stroke=\"#2a9d3a\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
-  }
-  if (!trace.empty()) {
-    o << "<polyline points=\"";
-    for (const auto& t : trace) o << f.x(t.pose.x) << "," << f.y(t.pose.y) << " ";
-    o << "\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.2\"/>\n";
-  }
-  o << "<circle cx=\"" << f.x(s.start.x) << "\" cy=\"" << f.y(s.start.y) << "\" r=\"4\" fill=\"#2a9d3a\"/>\n";
-  o << "<circle cx=\"" << f.x(s.goal.x) << "\" cy=\"" << f.y(s.goal.y) << "\" r=\"4\" fill=\"#d62728\"/>\n";
-  o << "<text x=\"" << f.x(8) << "\" y=\"" << f.y(s.workspace.height - 18)
-    << "\" font-family=\"sans-serif\" font-size=\"14\">" << s.name
-    << ": path (green, dashed), C's trace (red), M every " << pose_every << " steps (blue)</text>\n";
-  o << "</svg>\n";
-  return o.str();
+  std::vector<Vec2> line;
+  for (const auto& p : plan) line.push_back(p.position());
+  out.polyline(line, "fill=\"none\" stroke=\"#2a9d3a\" stroke-width=\"2\" stroke-dasharray=\"6 4\"");
+  line.clear();
+  for (const auto& t : trace) line.push_back(t.pose.position());
+  out.polyline(line, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.2\"");
+  out.start_goal(s.start, s.goal);
+  out.text({8, s.workspace.height - 18},
+           s.name + ": path (green, dashed), C's trace (red), M every " + std::to_string(pose_every) + " steps (blue)");
+  return out.finish();
 }
 
 std::string deviation_svg(const std::vector<TraceSample>& trace, double object_diameter) {

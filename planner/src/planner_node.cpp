@@ -43,6 +43,7 @@ struct PlannerNode::Impl {
     msg::PlanReply m;
     m.request_id(id);
     m.ok(r.ok);
+    m.error_code(static_cast<std::uint8_t>(r.code));
     m.error(r.error.substr(0, 255));
     m.planner(r.planner.substr(0, 31));
     for (const geom::Pose& p : r.poses) m.poses().push_back(dds::to_msg(p));
@@ -61,24 +62,30 @@ struct PlannerNode::Impl {
       return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
     };
     if (q.scenario().to_string() != scenario.name) {
+      bad.code = PlanError::kUnknownScenario;
       bad.error = "unknown scenario '" + q.scenario().to_string() + "' (this planner serves '" + scenario.name + "')";
       return bad;
     }
     if (!finite(q.start()) || !finite(q.goal()) || !std::isfinite(q.grid_spacing()) || !std::isfinite(q.angle_step()) ||
         !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
+      bad.code = PlanError::kBadRequest;
       bad.error = "request has a non-finite pose or parameter";
       return bad;
     }
     scenario::Scenario s = scenario;
     if (q.buffer() >= 0.0) s.planner.buffer = q.buffer();
-    PlanParams params;
-    params.grid_spacing = q.grid_spacing() > 0.0 ? q.grid_spacing() : s.planner.grid_spacing;
-    params.angle_step = q.angle_step() > 0.0 ? q.angle_step() : s.planner.angle_step;
-    params.rotation_cost = q.rotation_cost() > 0.0 ? q.rotation_cost() : s.planner.rotation_cost;
+    PlanParams params = plan_params(s);
+    if (q.grid_spacing() > 0.0) params.grid_spacing = q.grid_spacing();
+    if (q.angle_step() > 0.0) params.angle_step = q.angle_step();
+    if (q.rotation_cost() > 0.0) params.rotation_cost = q.rotation_cost();
+    params.seed = q.seed();
     const std::string name = q.planner().size() == 0 ? s.planner.algorithm : q.planner().to_string();
     auto planner = make_planner(name, s, params, s.buffered_object());
     if (!planner) {
-      bad.error = "unknown planner '" + name + "'";
+      std::string known;
+      for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+      bad.code = PlanError::kUnknownPlanner;
+      bad.error = "unknown planner '" + name + "' (known: " + known + ")";
       return bad;
     }
     Termination budget = Termination::deadline(std::chrono::milliseconds(opts.budget_ms));

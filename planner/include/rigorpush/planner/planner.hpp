@@ -1,116 +1,90 @@
 #pragma once
-// Path planning for M' (thesis chapter 3). The planner sees the world only
-// through a ValidityChecker; its time budget is a Termination object.
+// Path planning for M' (thesis chapter 3). Every planner answers the same
+// question the same way: a list of poses of C where each consecutive pair is
+// a pure translation or a pure in-place rotation (turning less than 180°,
+// the sign of wrap_angle(Δθ) giving the direction), each checked by the
+// ValidityChecker, with a cost in the thesis's units.
 //
-// Units: px and radians. A path is a list of poses of C where each
-// consecutive pair is a pure translation or a pure in-place rotation.
+// Units: px and radians.
 
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/planner/termination.hpp"
+#include "rigorpush/planner/validity.hpp"
 
-#include <chrono>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace rp::planner {
 
-/// Which placements and motions of the moving shape are allowed.
-class ValidityChecker {
- public:
-  virtual ~ValidityChecker() = default;
-  /// Shape placed at pose lies inside the workspace and overlaps no obstacle.
-  virtual bool pose_valid(const geom::Pose& pose) const = 0;
-  /// Every placement on the straight move a -> b (same heading) is valid.
-  virtual bool translation_valid(const geom::Pose& a, const geom::Pose& b) const = 0;
-  /// Every placement while turning in place from a.theta to b.theta (the
-  /// shorter way, |Δθ| < π) about a's position is valid.
-  virtual bool rotation_valid(const geom::Pose& a, const geom::Pose& b) const = 0;
-};
-
-/// Checks M' placements against a scenario's obstacles with the geometry core.
-class PolygonValidityChecker final : public ValidityChecker {
- public:
-  PolygonValidityChecker(geom::Polygon shape, double width, double height, std::vector<geom::Polygon> obstacles);
-  bool pose_valid(const geom::Pose& pose) const override;
-  bool translation_valid(const geom::Pose& a, const geom::Pose& b) const override;
-  bool rotation_valid(const geom::Pose& a, const geom::Pose& b) const override;
-
- private:
-  bool placed_valid(const geom::Polygon& placed) const;
-  geom::Polygon shape_;
-  double width_, height_;
-  std::vector<geom::Polygon> obstacles_;
-  std::vector<geom::Aabb> obstacle_boxes_;
-};
-
-/// Stops a search: an iteration cap and an optional wall-clock deadline
-/// (tests use only the cap, so they never depend on the machine's speed).
-class Termination {
- public:
-  static Termination iterations(std::uint64_t max_iterations);
-  static Termination deadline(std::chrono::milliseconds budget, std::uint64_t max_iterations = UINT64_MAX);
-  /// Counts one iteration; true once the budget is spent.
-  bool tick();
-  bool exhausted() const { return exhausted_; }
-
- private:
-  std::uint64_t max_iterations_ = UINT64_MAX;
-  std::uint64_t count_ = 0;
-  std::optional<std::chrono::steady_clock::time_point> deadline_;
-  bool exhausted_ = false;
-};
-
 struct PlanParams {
-  double grid_spacing = 10.0;   ///< d, px
-  double angle_step = 0.0;      ///< a, radians
-  double rotation_cost = 10.0;  ///< cost of one layer change
+  double grid_spacing = 10.0;   ///< d, px (thesis: 10)
+  double angle_step = 0.0;      ///< a, radians, divides 2π (thesis: 10°)
+  double rotation_cost = 10.0;  ///< cost of one layer change (thesis: 10); a grid step costs 1
+  std::uint32_t seed = 1;       ///< sampling planners' seed
 };
+
+/// Cost of a motion in grid units: |Δp|/d per translation plus
+/// rotation_cost·|Δθ|/a per rotation, so one grid edge costs 1 and one layer
+/// change rotation_cost, for every planner alike.
+double motion_cost(const geom::Pose& a, const geom::Pose& b, const PlanParams& params);
+
+/// Why a plan failed, for programs (the error string is for people).
+enum class PlanError : std::uint8_t {
+  kNone = 0,
+  kBadRequest = 1,  ///< non-finite pose, bad parameter, graph too large
+  kUnknownPlanner = 2,
+  kUnknownScenario = 3,
+  kStartInCollision = 4,  ///< M' at the start overlaps an obstacle or leaves the workspace
+  kGoalInCollision = 5,
+  kUnreachable = 6,      ///< the search space holds no path (complete planners only)
+  kBudgetExhausted = 7,  ///< the termination condition fired first
+};
+/// "none", "bad_request", "unknown_planner", ...
+const char* plan_error_name(PlanError e);
 
 struct PlanResult {
   bool ok = false;
+  PlanError code = PlanError::kNone;
   std::string error;  ///< one line when !ok
   std::string planner;
   std::vector<geom::Pose> poses;  ///< start ... goal
-  double cost = 0.0;              ///< grid steps + rotation_cost per layer change
+  double cost = 0.0;              ///< Σ motion_cost over the path
   double length = 0.0;            ///< px travelled by C
   int segments = 0;               ///< translations
   int rotations = 0;              ///< in-place rotations
-  double planning_ms = 0.0;
-  std::uint64_t vertices = 0;  ///< vertices the search settled
+  double planning_ms = 0.0;       ///< whole call, wall clock
+  double build_ms = 0.0;          ///< graph build (grid) or setup (OMPL)
+  std::uint64_t vertices = 0;     ///< free graph vertices (grid) or roadmap/tree states (OMPL)
+  std::uint64_t expanded = 0;     ///< states the search settled
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
+  /// Plans start -> goal within budget. Never throws for a bad problem: a
+  /// colliding start, an unreachable goal or a spent budget is !ok + error.
   virtual PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) = 0;
 };
 
-/// One layer of the thesis's grid graph at the start heading: vertices d
-/// apart where M' fits, 4-connected edges whose swept hull is free, Dijkstra
-/// with ties broken towards fewer turns. Start and goal off the grid are
-/// joined by checked straight moves. Headings must match (translations only).
-class GridPlanner final : public Planner {
- public:
-  GridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height, PlanParams params);
-  std::string name() const override { return "grid"; }
-  PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) override;
+/// Names make_planner knows: "dijkstra", "astar", "ompl:rrtconnect",
+/// "ompl:rrtstar", "ompl:prmstar".
+const std::vector<std::string>& planner_names();
 
- private:
-  std::shared_ptr<const ValidityChecker> checker_;
-  double width_, height_;
-  PlanParams params_;
-};
-
-/// Builds the planner a scenario asks for with M' as the moving shape.
-/// Unknown names give nullptr.
+/// Builds the named planner over the scenario's workspace and obstacles with
+/// shape (normally M') as the moving body. Unknown names give nullptr.
 std::unique_ptr<Planner> make_planner(const std::string& name, const scenario::Scenario& s, const PlanParams& params,
                                       const geom::Polygon& shape);
 
-/// Merges collinear consecutive translations and recomputes counts/length.
-void finalize_path(PlanResult& r);
+/// PlanParams from the scenario's planner section.
+PlanParams plan_params(const scenario::Scenario& s);
+
+/// Drops repeated poses, merges collinear same-direction translations and
+/// same-direction rotations (while the merged turn stays under 180°), then
+/// recomputes segments, rotations, length and cost.
+void finalize_path(PlanResult& r, const PlanParams& params);
 
 }  // namespace rp::planner

@@ -1,0 +1,480 @@
+#include "rigorpush/planner/layered_grid.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <new>
+#include <optional>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+#include <sys/mman.h>
+
+namespace rp::planner {
+
+using geom::Pose;
+
+// ---- the graph ----------------------------------------------------------------
+
+LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double height, const PlanParams& params,
+                         double heading0)
+    : heading0_(heading0) {
+  const double d = params.grid_spacing;
+  if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("grid_spacing must be a positive number of px");
+  const double a = params.angle_step;
+  if (!std::isfinite(a) || a < 0.0) throw std::invalid_argument("angle_step must be a non-negative angle");
+  if (a > 0.0 && a < 2 * geom::kPi - 1e-9) {
+    const double n = 2 * geom::kPi / a;
+    layers_ = static_cast<int>(std::lround(n));
+    if (std::abs(n - layers_) > 1e-6) {
+      throw std::invalid_argument("angle_step " + std::to_string(geom::rad_to_deg(a)) +
+                                  "° does not divide 360° into whole layers");
+    }
+    step_ = a;
+    heading0_ = 0.0;
+  }
+  layout_.spacing = d;
+  layout_.nx = static_cast<int>(std::floor(width / d + 1e-9)) + 1;
+  layout_.ny = static_cast<int>(std::floor(height / d + 1e-9)) + 1;
+  const std::uint64_t total = static_cast<std::uint64_t>(layout_.cells()) * static_cast<std::uint64_t>(layers_);
+  if (total > kMaxVertices) {
+    throw std::invalid_argument("graph of " + std::to_string(total) + " vertices (" + std::to_string(layout_.nx) + "x" +
+                                std::to_string(layout_.ny) + "x" + std::to_string(layers_) + ") exceeds the limit of " +
+                                std::to_string(kMaxVertices) + "; raise grid_spacing or angle_step");
+  }
+  flags_.assign(total, 0);
+  // With two layers, turning "down" from layer 1 would be a clockwise half
+  // turn that a pose pair cannot express; only counter-clockwise edges exist.
+  const double rotate_by = layers_ > 1 ? step_ : 0.0;
+  for (int k = 0; k < layers_; ++k) {
+    std::uint8_t* layer = flags_.data() + static_cast<std::size_t>(k) * layout_.cells();
+    checker.classify_layer(layout_, heading(k), rotate_by, layer);
+    for (std::size_t c = 0; c < layout_.cells(); ++c) free_vertices_ += (layer[c] & kCellFree) ? 1 : 0;
+  }
+}
+
+double LayeredGrid::heading(int layer) const { return layers_ == 1 ? heading0_ : geom::wrap_angle(layer * step_); }
+
+int LayeredGrid::layer_of(double theta) const {
+  if (layers_ == 1) return std::abs(geom::wrap_angle(theta - heading0_)) < 1e-9 ? 0 : -1;
+  const double u = geom::wrap_angle(theta);
+  const double k = (u < 0 ? u + 2 * geom::kPi : u) / step_;
+  const int nearest = static_cast<int>(std::lround(k)) % layers_;
+  return std::abs(geom::wrap_angle(theta - nearest * step_)) < 1e-9 ? nearest : -1;
+}
+
+// ---- the search -----------------------------------------------------------------
+
+LayeredGridPlanner::LayeredGridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height,
+                                       PlanParams params, GridSearch search)
+    : checker_(std::move(checker)), width_(width), height_(height), params_(params), search_(search) {}
+
+namespace {
+
+// Moves into a state: translations east, north, west, south; rotations up
+// (CCW, layer + 1) and down (CW, layer − 1); or joined from the start.
+constexpr int kDx[4] = {1, 0, -1, 0};
+constexpr int kDy[4] = {0, 1, 0, -1};
+constexpr int kNoDir = 4;  // after a rotation or at the start: the next translation is a new push
+constexpr int kDirs = 5;
+
+bool better(double c1, std::uint32_t t1, double c2, std::uint32_t t2) {
+  if (!std::isfinite(c2)) return c1 < c2;
+  if (std::abs(c1 - c2) > 1e-9 * std::max(1.0, std::abs(c2))) return c1 < c2;
+  return t1 < t2;
+}
+
+// A search state's label. link packs: visited, settled, the move into the
+// state (3 bits) and its predecessor (a state, or the start join's index).
+struct Slot {
+  double cost;
+  std::uint32_t turns;
+  std::uint32_t link;
+};
+constexpr std::uint32_t kVisited = 1u << 31;
+constexpr std::uint32_t kSettled = 1u << 30;
+constexpr int kViaShift = 27;
+constexpr std::uint32_t kParentMask = (1u << kViaShift) - 1;
+constexpr std::uint32_t kViaUp = 4, kViaDown = 5, kViaStart = 6;
+static_assert(LayeredGrid::kMaxVertices * kDirs <= kParentMask, "state index must fit the link");
+
+// Zeroed slots straight from mmap: pages the search never touches cost
+// nothing, and huge pages (where the kernel allows) cut the faults of a
+// search that touches them all.
+class SlotArray {
+ public:
+  explicit SlotArray(std::size_t n) : bytes_(std::max<std::size_t>(1, n) * sizeof(Slot)) {
+    void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) throw std::bad_alloc();
+    madvise(p, bytes_, MADV_HUGEPAGE);
+    slots_ = static_cast<Slot*>(p);
+  }
+  ~SlotArray() { munmap(slots_, bytes_); }
+  SlotArray(const SlotArray&) = delete;
+  SlotArray& operator=(const SlotArray&) = delete;
+  Slot& operator[](std::size_t i) { return slots_[i]; }
+
+ private:
+  std::size_t bytes_;
+  Slot* slots_ = nullptr;
+};
+
+// A*: a binary heap on (g + h, turns).
+class HeapFrontier {
+ public:
+  void push(std::uint32_t s, double key, double /*g*/, std::uint32_t turns) { heap_.push(Item{key, turns, s}); }
+  bool pop(std::uint32_t& s, double& key) {
+    if (heap_.empty()) return false;
+    s = heap_.top().state;
+    key = heap_.top().key;
+    heap_.pop();
+    return true;
+  }
+
+ private:
+  struct Item {
+    double key;
+    std::uint32_t turns;
+    std::uint32_t state;
+  };
+  struct Worse {
+    bool operator()(const Item& a, const Item& b) const { return better(b.key, b.turns, a.key, a.turns); }
+  };
+  std::priority_queue<Item, std::vector<Item>, Worse> heap_;
+};
+
+// Dijkstra: every edge costs at least `width` (min(1, rotation_cost)), so no
+// state in the bucket [k·width, (k+1)·width) can improve another in the same
+// bucket, and a bucket's states are final in any order. A ring of buckets
+// spanning the largest edge replaces the heap's log factor.
+class BucketFrontier {
+ public:
+  BucketFrontier(double width, double max_edge)
+      : width_(width), ring_(static_cast<std::size_t>(std::ceil(max_edge / width)) + 2) {}
+  void push(std::uint32_t s, double /*key*/, double g, std::uint32_t /*turns*/) {
+    const auto b = static_cast<std::uint64_t>(std::floor(g / width_ + 1e-9));
+    if (size_ == 0 || b < current_) current_ = b;
+    ring_[b % ring_.size()].push_back(Entry{s, b});
+    ++size_;
+  }
+  bool pop(std::uint32_t& s, double& key) {
+    while (size_ > 0) {
+      auto& bucket = ring_[current_ % ring_.size()];
+      while (!bucket.empty()) {
+        const Entry e = bucket.back();
+        if (e.bucket != current_) break;  // cannot happen: the ring spans every live bucket
+        bucket.pop_back();
+        --size_;
+        s = e.state;
+        key = static_cast<double>(current_) * width_;
+        return true;
+      }
+      ++current_;
+    }
+    return false;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t state;
+    std::uint64_t bucket;
+  };
+  double width_;
+  std::vector<std::vector<Entry>> ring_;
+  std::uint64_t current_ = 0;
+  std::size_t size_ = 0;
+};
+
+// Grid direction of a translation a -> b, or -1 if not along an axis.
+int axis_dir(const Pose& a, const Pose& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (std::abs(dy) < 1e-9 && std::abs(dx) > 1e-9) return dx > 0 ? 0 : 2;
+  if (std::abs(dx) < 1e-9 && std::abs(dy) > 1e-9) return dy > 0 ? 1 : 3;
+  return -1;
+}
+
+// A checked join between the start or goal pose and one grid vertex.
+struct Join {
+  int layer = 0;
+  std::size_t cell = 0;
+  std::vector<Pose> poses;  // start -> vertex, or vertex -> goal
+  double cost = 0.0;
+  std::uint32_t pushes = 0;  // translations among the poses
+  int first_dir = -1;        // grid direction of the first piece if it is an axis translation
+  int last_dir = kNoDir;     // same for the last piece (kNoDir if a rotation or off-axis)
+};
+
+void describe(Join& j, const PlanParams& params) {
+  j.cost = 0.0;
+  j.pushes = 0;
+  for (std::size_t k = 1; k < j.poses.size(); ++k) {
+    j.cost += motion_cost(j.poses[k - 1], j.poses[k], params);
+    if ((j.poses[k].position() - j.poses[k - 1].position()).norm() > 1e-9) ++j.pushes;
+  }
+  if (j.poses.size() >= 2) {
+    const Pose &a = j.poses[0], &b = j.poses[1];
+    const bool moves = (b.position() - a.position()).norm() > 1e-9;
+    j.first_dir = moves ? axis_dir(a, b) : kNoDir;
+    const Pose &y = j.poses[j.poses.size() - 2], &z = j.poses.back();
+    const bool last_moves = (z.position() - y.position()).norm() > 1e-9;
+    const int ld = last_moves ? axis_dir(y, z) : kNoDir;
+    j.last_dir = ld < 0 ? kNoDir : ld;
+  }
+}
+
+// Vertices a pose can join: the corners of its grid cell (or the vertex it
+// sits on) in the layer(s) nearest its heading, each with a checked motion.
+std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid, const Pose& p, bool from_pose,
+                        const PlanParams& params) {
+  const GridLayout& g = grid.layout();
+  const double d = g.spacing;
+  std::vector<int> layers;
+  const int exact = grid.layer_of(p.theta);
+  if (exact >= 0) {
+    layers.push_back(exact);
+  } else if (grid.layers() > 1) {
+    double u = geom::wrap_angle(p.theta);
+    if (u < 0) u += 2 * geom::kPi;
+    const int lo = static_cast<int>(std::floor(u / params.angle_step)) % grid.layers();
+    layers = {lo, (lo + 1) % grid.layers()};
+  } else {
+    layers.push_back(0);
+  }
+  std::vector<std::pair<int, int>> corners;
+  const double fi = p.x / d, fj = p.y / d;
+  const int i0 = static_cast<int>(std::floor(fi + 1e-9)), j0 = static_cast<int>(std::floor(fj + 1e-9));
+  const bool on_i = std::abs(fi - std::round(fi)) < 1e-9, on_j = std::abs(fj - std::round(fj)) < 1e-9;
+  for (int di = 0; di <= (on_i ? 0 : 1); ++di) {
+    for (int dj = 0; dj <= (on_j ? 0 : 1); ++dj) corners.emplace_back(i0 + di, j0 + dj);
+  }
+  std::vector<Join> out;
+  for (int layer : layers) {
+    for (const auto& [i, j] : corners) {
+      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
+      const std::size_t cell = static_cast<std::size_t>(j) * g.nx + i;
+      if (!(grid.flags(layer, cell) & kCellFree)) continue;
+      const Pose v{i * d, j * d, grid.heading(layer)};
+      auto poses = from_pose ? decompose_motion(checker, p, v) : decompose_motion(checker, v, p);
+      if (!poses) continue;
+      Join jn;
+      jn.layer = layer;
+      jn.cell = cell;
+      jn.poses = std::move(*poses);
+      describe(jn, params);
+      out.push_back(std::move(jn));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ms_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  PlanResult r;
+  r.planner = name();
+  auto done = [&](PlanResult& res) -> PlanResult {
+    res.planning_ms = ms_since(t0);
+    return res;
+  };
+  if (!checker_->pose_valid(start)) {
+    r.code = PlanError::kStartInCollision;
+    r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return done(r);
+  }
+  if (!checker_->pose_valid(goal)) {
+    r.code = PlanError::kGoalInCollision;
+    r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return done(r);
+  }
+  std::optional<LayeredGrid> built;
+  try {
+    built.emplace(*checker_, width_, height_, params_, start.theta);
+  } catch (const std::invalid_argument& e) {
+    r.code = PlanError::kBadRequest;
+    r.error = e.what();
+    return done(r);
+  }
+  const LayeredGrid& grid = *built;
+  r.build_ms = ms_since(t0);
+  r.vertices = grid.free_vertices();
+
+  const GridLayout& g = grid.layout();
+  const std::size_t ncell = g.cells();
+  const int nlayer = grid.layers();
+  const std::size_t nstate = ncell * static_cast<std::size_t>(nlayer) * kDirs;
+  auto state_of = [&](int layer, std::size_t cell, int dir) {
+    return static_cast<std::uint32_t>((static_cast<std::size_t>(layer) * ncell + cell) * kDirs +
+                                      static_cast<std::size_t>(dir));
+  };
+
+  const std::vector<Join> starts = joins(*checker_, grid, start, true, params_);
+  const std::vector<Join> goals = joins(*checker_, grid, goal, false, params_);
+
+  // The best complete path so far: a direct motion, or through the grid.
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::uint32_t best_turns = 0;
+  std::int64_t best_state = -1;  // -1: direct motion (if any)
+  std::size_t best_goal = 0;
+  std::vector<Pose> direct;
+  // Only a short direct motion competes (start and goal within one cell's
+  // diagonal); longer routes are the grid's, rectilinear as the thesis's.
+  const bool near = (goal.position() - start.position()).norm() <= std::sqrt(2.0) * params_.grid_spacing + 1e-9;
+  if (auto poses = near ? decompose_motion(*checker_, start, goal) : std::nullopt) {
+    Join jn;
+    jn.poses = std::move(*poses);
+    describe(jn, params_);
+    direct = jn.poses;
+    best_cost = jn.cost;
+    best_turns = jn.pushes;
+  }
+
+  // A*'s heuristic: to reach the goal through one of its joins costs at least
+  // the grid distance to that vertex, the layer changes to its layer, and the
+  // join itself; the minimum over joins is consistent.
+  const double rc = params_.rotation_cost;
+  auto heuristic = [&](int layer, std::size_t cell) {
+    if (search_ == GridSearch::kDijkstra) return 0.0;
+    const int i = static_cast<int>(cell % static_cast<std::size_t>(g.nx)),
+              j = static_cast<int>(cell / static_cast<std::size_t>(g.nx));
+    double h = std::numeric_limits<double>::infinity();
+    for (const Join& jn : goals) {
+      const int gi = static_cast<int>(jn.cell % static_cast<std::size_t>(g.nx)),
+                gj = static_cast<int>(jn.cell / static_cast<std::size_t>(g.nx));
+      int dl = std::abs(layer - jn.layer);
+      dl = nlayer == 2 ? dl : std::min(dl, nlayer - dl);
+      h = std::min(h, std::abs(i - gi) + std::abs(j - gj) + rc * dl + jn.cost);
+    }
+    return std::isfinite(h) ? h : 0.0;
+  };
+
+  // One slot per state, zeroed lazily by the kernel: a search that touches
+  // few states (A*) touches few pages.
+  SlotArray slots(nstate);
+  auto relax = [&](std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, std::uint32_t move, int layer,
+                   std::size_t cell, auto& frontier) {
+    Slot& slot = slots[s];
+    if ((slot.link & kVisited) && !better(cost, turns, slot.cost, slot.turns)) return;
+    slot.cost = cost;
+    slot.turns = turns;
+    slot.link = kVisited | (move << kViaShift) | from;
+    frontier.push(s, cost + heuristic(layer, cell), cost, turns);
+  };
+
+  auto search = [&](auto& frontier) -> bool {
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      const Join& jn = starts[k];
+      relax(state_of(jn.layer, jn.cell, jn.last_dir), jn.cost, jn.pushes, static_cast<std::uint32_t>(k), kViaStart,
+            jn.layer, jn.cell, frontier);
+    }
+    std::uint32_t s = 0;
+    double key = 0.0;
+    while (frontier.pop(s, key)) {
+      Slot& slot = slots[s];
+      if (slot.link & kSettled) continue;  // an older entry of a state already expanded
+      if (std::isfinite(best_cost)) {
+        // key bounds every path still in the frontier from below.
+        if (key > best_cost + 1e-9 * std::max(1.0, best_cost)) break;
+        const std::size_t v = s / kDirs;
+        const double f_here = slot.cost + heuristic(static_cast<int>(v / ncell), v % ncell);
+        if (!better(f_here, slot.turns, best_cost, best_turns)) continue;  // cannot beat the best
+      }
+      if (budget.tick()) {
+        r.code = PlanError::kBudgetExhausted;
+        r.error = "planning budget exhausted after " + std::to_string(r.expanded) + " states";
+        return false;
+      }
+      slot.link |= kSettled;
+      ++r.expanded;
+      const double g_here = slot.cost;
+      const std::uint32_t turns_here = slot.turns;
+      const int dir = static_cast<int>(s % kDirs);
+      const std::size_t vertex = s / kDirs;
+      const int layer = static_cast<int>(vertex / ncell);
+      const std::size_t cell = vertex % ncell;
+      for (std::size_t k = 0; k < goals.size(); ++k) {
+        const Join& jn = goals[k];
+        if (jn.layer != layer || jn.cell != cell) continue;
+        const std::uint32_t extra_turns = jn.pushes - (jn.pushes > 0 && jn.first_dir == dir ? 1u : 0u);
+        if (better(g_here + jn.cost, turns_here + extra_turns, best_cost, best_turns)) {
+          best_cost = g_here + jn.cost;
+          best_turns = turns_here + extra_turns;
+          best_state = s;
+          best_goal = k;
+        }
+      }
+      const std::uint8_t f = grid.flags(layer, cell);
+      const int i = static_cast<int>(cell % static_cast<std::size_t>(g.nx));
+      const int j = static_cast<int>(cell / static_cast<std::size_t>(g.nx));
+      const bool edge[4] = {(f & kEdgeEast) != 0, (f & kEdgeNorth) != 0,
+                            i > 0 && (grid.flags(layer, cell - 1) & kEdgeEast),
+                            j > 0 && (grid.flags(layer, cell - static_cast<std::size_t>(g.nx)) & kEdgeNorth)};
+      for (int k = 0; k < 4; ++k) {
+        if (!edge[k]) continue;
+        const std::size_t next = static_cast<std::size_t>(j + kDy[k]) * static_cast<std::size_t>(g.nx) +
+                                 static_cast<std::size_t>(i + kDx[k]);
+        relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s,
+              static_cast<std::uint32_t>(k), layer, next, frontier);
+      }
+      if (nlayer > 1) {
+        if (f & kRotateNext) {
+          const int up = (layer + 1) % nlayer;
+          relax(state_of(up, cell, kNoDir), g_here + rc, turns_here, s, kViaUp, up, cell, frontier);
+        }
+        const int down = (layer + nlayer - 1) % nlayer;
+        if (nlayer > 2 && (grid.flags(down, cell) & kRotateNext)) {
+          relax(state_of(down, cell, kNoDir), g_here + rc, turns_here, s, kViaDown, down, cell, frontier);
+        }
+      }
+    }
+    return true;
+  };
+  bool finished = false;
+  if (search_ == GridSearch::kAStar) {
+    HeapFrontier frontier;
+    finished = search(frontier);
+  } else {
+    BucketFrontier frontier(std::min(1.0, rc), std::max(1.0, rc));
+    finished = search(frontier);
+  }
+  if (!finished) return done(r);
+
+  if (!std::isfinite(best_cost)) {
+    r.code = PlanError::kUnreachable;
+    r.error = "goal unreachable: no collision-free path for M' in the layered grid (spacing " +
+              std::to_string(g.spacing) + " px, " + std::to_string(nlayer) + " layers)";
+    if (starts.empty()) r.error += "; the start joins no grid vertex";
+    if (goals.empty()) r.error += "; the goal joins no grid vertex";
+    return done(r);
+  }
+  if (best_state < 0) {
+    r.poses = direct;
+  } else {
+    std::vector<Pose> rev;
+    std::uint32_t s = static_cast<std::uint32_t>(best_state);
+    while (true) {
+      const std::size_t vertex = s / kDirs;
+      const int layer = static_cast<int>(vertex / ncell);
+      const std::size_t cell = vertex % ncell;
+      rev.push_back(Pose{static_cast<double>(cell % static_cast<std::size_t>(g.nx)) * g.spacing,
+                         static_cast<double>(cell / static_cast<std::size_t>(g.nx)) * g.spacing, grid.heading(layer)});
+      if (((slots[s].link >> kViaShift) & 7u) == kViaStart) break;
+      s = slots[s].link & kParentMask;
+    }
+    const Join& sj = starts[slots[s].link & kParentMask];
+    r.poses.assign(sj.poses.begin(), sj.poses.end());
+    r.poses.insert(r.poses.end(), rev.rbegin() + 1, rev.rend());
+    const Join& gj = goals[best_goal];
+    r.poses.insert(r.poses.end(), gj.poses.begin(), gj.poses.end());
+  }
+  r.ok = true;
+  finalize_path(r, params_);
+  return done(r);
+}
+
+}  // namespace rp::planner

@@ -1,0 +1,216 @@
+#include "rigorpush/planner/ompl_planner.hpp"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+
+namespace rp::planner {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using geom::Pose;
+
+std::optional<OmplAlgorithm> ompl_algorithm(const std::string& name) {
+  if (name == "rrtconnect") return OmplAlgorithm::kRrtConnect;
+  if (name == "rrtstar") return OmplAlgorithm::kRrtStar;
+  if (name == "prmstar") return OmplAlgorithm::kPrmStar;
+  return std::nullopt;
+}
+
+double ompl_heading_weight(const PlanParams& params) {
+  const double step = params.angle_step > 0.0 ? params.angle_step : geom::deg_to_rad(10.0);
+  return params.rotation_cost * params.grid_spacing / step;
+}
+
+namespace {
+
+Pose to_pose(const ob::State* s) {
+  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  return Pose{se2->getX(), se2->getY(), se2->getYaw()};
+}
+
+void set_state(ob::State* s, const Pose& p) {
+  auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+  se2->setXY(p.x, p.y);
+  se2->setYaw(geom::wrap_angle(p.theta));
+}
+
+// A motion is what the controller can push: one checked translation and one
+// checked in-place rotation (decompose_motion), the same test the grid's
+// edges pass, not OMPL's interpolation at a resolution.
+class PureMotionValidator final : public ob::MotionValidator {
+ public:
+  PureMotionValidator(const ob::SpaceInformationPtr& si, const ValidityChecker& checker)
+      : ob::MotionValidator(si), checker_(checker) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = decompose_motion(checker_, to_pose(s1), to_pose(s2)).has_value();
+    // OMPL counts in these; PRM* calls from two threads.
+    std::lock_guard<std::mutex> lock(mutex_);
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
+    last_valid.second = 0.0;
+    return false;
+  }
+
+ private:
+  const ValidityChecker& checker_;
+  mutable std::mutex mutex_;
+};
+
+}  // namespace
+
+OmplPlanner::OmplPlanner(OmplAlgorithm algorithm, std::shared_ptr<const ValidityChecker> checker, double width,
+                         double height, PlanParams params)
+    : algorithm_(algorithm), checker_(std::move(checker)), width_(width), height_(height), params_(params) {}
+
+std::string OmplPlanner::name() const {
+  switch (algorithm_) {
+    case OmplAlgorithm::kRrtConnect:
+      return "ompl:rrtconnect";
+    case OmplAlgorithm::kRrtStar:
+      return "ompl:rrtstar";
+    case OmplAlgorithm::kPrmStar:
+      return "ompl:prmstar";
+  }
+  return "ompl";
+}
+
+PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto ms_since = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  PlanResult r;
+  r.planner = name();
+  auto done = [&](PlanResult& res) -> PlanResult {
+    res.planning_ms = ms_since();
+    return res;
+  };
+  if (!checker_->pose_valid(start)) {
+    r.code = PlanError::kStartInCollision;
+    r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return done(r);
+  }
+  if (!checker_->pose_valid(goal)) {
+    r.code = PlanError::kGoalInCollision;
+    r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return done(r);
+  }
+
+  // OMPL logs to stderr on its own; our result carries what went wrong. The
+  // seed generator is global: re-seeding it before any of this plan's RNGs
+  // exist makes their seeds a function of ours (OMPL complains when seeds
+  // were drawn before, and re-seeds anyway).
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(params_.seed == 0 ? 1u : params_.seed);
+
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, 0.0);
+  bounds.setHigh(0, width_);
+  bounds.setLow(1, 0.0);
+  bounds.setHigh(1, height_);
+  space->setBounds(bounds);
+  space->setSubspaceWeight(1, ompl_heading_weight(params_));
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const std::shared_ptr<const ValidityChecker> checker = checker_;
+  si->setStateValidityChecker([checker](const ob::State* s) { return checker->pose_valid(to_pose(s)); });
+  si->setMotionValidator(std::make_shared<PureMotionValidator>(si, *checker_));
+  si->setup();
+
+  ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
+  set_state(s.get(), start);
+  set_state(g.get(), goal);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s, g, 1e-6);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  ob::PlannerPtr planner;
+  std::function<bool()> stop = [&budget] { return budget.tick(); };
+  switch (algorithm_) {
+    case OmplAlgorithm::kRrtConnect:
+      planner = std::make_shared<og::RRTConnect>(si);
+      break;
+    case OmplAlgorithm::kRrtStar:
+      planner = std::make_shared<og::RRTstar>(si);
+      break;
+    case OmplAlgorithm::kPrmStar: {
+      auto prm = std::make_shared<og::PRMstar>(si);
+      // PRM* evaluates its condition from two threads: count milestones,
+      // which only the roadmap thread adds, instead of calls.
+      const std::uint64_t cap = budget.max_iterations();
+      og::PRMstar* raw = prm.get();
+      stop = [raw, cap, &budget] { return raw->milestoneCount() >= cap || budget.deadline_passed(); };
+      planner = prm;
+      break;
+    }
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  r.build_ms = ms_since();
+
+  const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition(stop));
+  {
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    r.vertices = data.numVertices();
+  }
+  r.expanded = algorithm_ == OmplAlgorithm::kPrmStar ? r.vertices : budget.count();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+    r.code = PlanError::kBudgetExhausted;
+    r.error = name() + ": no exact solution within the budget (" + status.asString() + ")";
+    return done(r);
+  }
+  og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  og::PathSimplifier simplifier(si);
+  simplifier.reduceVertices(path);
+  simplifier.collapseCloseVertices(path);
+  simplifier.shortcutPath(path);
+
+  std::vector<Pose> states;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    states.push_back(to_pose(path.getState(static_cast<unsigned int>(i))));
+  states.front() = start;  // exact ends, not OMPL's copies within tolerance
+  if ((states.back().position() - goal.position()).norm() > 1e-9 ||
+      std::abs(geom::wrap_angle(states.back().theta - goal.theta)) > 1e-12) {
+    states.push_back(goal);
+  } else {
+    states.back() = goal;
+  }
+  r.poses.push_back(start);
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    auto pieces = decompose_motion(*checker_, states[i - 1], states[i]);
+    if (!pieces) {
+      r.poses.clear();
+      r.code = PlanError::kBadRequest;
+      r.error = name() + ": the simplified path's motion " + std::to_string(i) + " has no collision-free decomposition";
+      return done(r);
+    }
+    r.poses.insert(r.poses.end(), pieces->begin() + 1, pieces->end());
+  }
+  r.ok = true;
+  finalize_path(r, params_);
+  return done(r);
+}
+
+}  // namespace rp::planner

@@ -1,0 +1,99 @@
+// rp_plan: plans a scenario offline with any planner, prints the moves and
+// writes the plan as JSON and SVG. Exit 0: a path; 1: no path (unreachable,
+// budget spent); 2: bad input.
+
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/planner/plan_output.hpp"
+#include "rigorpush/planner/planner.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace {
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (!f) {
+    std::cerr << "rp_plan: " << path << ": cannot write the file\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string file, planner_name, json_out, svg_out;
+  double grid_spacing = 0.0, angle_step_deg = 0.0, rotation_cost = 0.0, buffer = -1.0;
+  std::uint32_t seed = 1;
+  int budget_ms = 10000;
+  std::uint64_t max_iterations = 0;
+  bool quiet = false;
+  std::string names;
+  for (const auto& n : rp::planner::planner_names()) names += (names.empty() ? "" : ", ") + n;
+  CLI::App app{"rp_plan: plan a rigorpush scenario offline"};
+  app.add_option("--scenario", file, "scenario YAML file")->required();
+  app.add_option("--planner", planner_name, "planner: " + names + " (default: the scenario's)");
+  app.add_option("--json", json_out, "write the plan as JSON to this file");
+  app.add_option("--svg", svg_out, "write the plan as SVG to this file");
+  app.add_option("--seed", seed, "seed of the sampling planners")->capture_default_str();
+  app.add_option("--grid-spacing", grid_spacing, "override the scenario's grid spacing d (px)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--angle-step", angle_step_deg, "override the scenario's angle step a (degrees, divides 360)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--rotation-cost", rotation_cost, "override the cost of one layer change")->check(CLI::PositiveNumber);
+  app.add_option("--buffer", buffer, "override the buffer around M (px per side, >= 0)")->check(CLI::NonNegativeNumber);
+  app.add_option("--budget-ms", budget_ms, "wall-clock budget (ms)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-iterations", max_iterations,
+                 "iteration budget (grid: states, RRTs: iterations, PRM*: milestones); 0 = none");
+  app.add_flag("--quiet", quiet, "print only the summary line");
+  CLI11_PARSE(app, argc, argv);
+
+  rp::scenario::Scenario s;
+  try {
+    s = rp::scenario::load_scenario(file);
+  } catch (const rp::scenario::ScenarioError& e) {
+    std::cerr << "rp_plan: " << e.what() << "\n";
+    return 2;
+  }
+  rp::planner::PlanParams params = rp::planner::plan_params(s);
+  if (grid_spacing > 0.0) params.grid_spacing = grid_spacing;
+  if (angle_step_deg > 0.0) {
+    const double layers = 360.0 / angle_step_deg;
+    if (std::abs(layers - std::round(layers)) > 1e-9) {
+      std::cerr << "rp_plan: --angle-step: must divide 360 degrees into whole layers, got " << angle_step_deg << "\n";
+      return 2;
+    }
+    params.angle_step = rp::geom::deg_to_rad(angle_step_deg);
+  }
+  if (rotation_cost > 0.0) params.rotation_cost = rotation_cost;
+  if (buffer >= 0.0) s.planner.buffer = buffer;
+  params.seed = seed;
+  if (planner_name.empty()) planner_name = s.planner.algorithm;
+  const rp::geom::Polygon buffered = s.buffered_object();
+  auto planner = rp::planner::make_planner(planner_name, s, params, buffered);
+  if (!planner) {
+    std::cerr << "rp_plan: --planner: unknown planner '" << planner_name << "' (known: " << names << ")\n";
+    return 2;
+  }
+  rp::planner::Termination budget = rp::planner::Termination::deadline(
+      std::chrono::milliseconds(budget_ms), max_iterations > 0 ? max_iterations : UINT64_MAX);
+  const rp::planner::PlanResult r = planner->plan(s.start, s.goal, budget);
+
+  const std::string text = rp::planner::plan_text(r);
+  if (quiet && r.ok) {
+    std::cout << text.substr(text.rfind('\n', text.size() - 2) + 1);
+  } else {
+    (r.ok ? std::cout : std::cerr) << text;
+  }
+  if (!json_out.empty() && !write_file(json_out, rp::planner::plan_json(s, r, params))) return 2;
+  if (!svg_out.empty() && !write_file(svg_out, rp::planner::plan_svg(s, r, buffered))) return 2;
+  return r.ok ? 0 : 1;
+}
