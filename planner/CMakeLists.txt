@@ -22,4 +22,5 @@ add_executable(rp_plan src/plan_main.cpp)
 target_link_libraries(rp_plan PRIVATE rp_planner_core CLI11::CLI11 rp_options)
 
 add_executable(rp_plan_bench bench/plan_bench.cpp)
-target_link_libraries(rp_plan_bench PRIVATE rp_planner_core rp_options)
+target_link_libraries(rp_plan_bench PRIVATE rp_planner_core CLI11::CLI11 rp_options)
+target_compile_definitions(rp_plan_bench PRIVATE RP_BENCH_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_1000x800.yaml")

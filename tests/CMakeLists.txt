@@ -2,7 +2,8 @@
 function(rp_unit_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE GTest::gtest_main rp_options ${ARGN})
-  target_compile_definitions(${name} PRIVATE RP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+  target_compile_definitions(${name} PRIVATE RP_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 
@@ -27,7 +28,7 @@ target_compile_definitions(system_test PRIVATE
   RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
 add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic
-  inject_bad_samples)
+  rp_plan rp_plan_request rp_plan_bench inject_bad_samples)
 gtest_discover_tests(system_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

@@ -7,6 +7,11 @@ int main(int argc, char** argv) {
   CLI::App app{"the path planning service (rp/plan_request -> rp/plan_reply)", "rp_planner"};
   opts.common.add_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
-  app.add_option("--budget-ms", opts.budget_ms, "search budget per request, ms")->check(CLI::PositiveNumber);
+  app.add_option("--budget-ms", opts.budget_ms, "grid search budget per request, ms")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ompl-budget-ms", opts.ompl_budget_ms, "OMPL planning budget per request, ms")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   return rp::dds::run_node<rp::planner::PlannerNode>(argc, argv, signals, app, opts, [] { return "planner"; });
 }

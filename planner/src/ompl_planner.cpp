@@ -182,10 +182,14 @@ PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& b
     return done(r);
   }
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  // Only simplifications that join existing vertices: shortcutPath would cut
+  // a motion at an SE(2)-interpolated point, and a piece of a checked
+  // "translate, then turn" motion, interpolated OMPL's way, is a different
+  // motion nobody checked.
   og::PathSimplifier simplifier(si);
   simplifier.reduceVertices(path);
   simplifier.collapseCloseVertices(path);
-  simplifier.shortcutPath(path);
+  simplifier.reduceVertices(path);
 
   std::vector<Pose> states;
   for (std::size_t i = 0; i < path.getStateCount(); ++i)

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   int budget_ms = 10000;
   std::uint64_t max_iterations = 0;
   bool quiet = false;
+  std::vector<double> start, goal;
   std::string names;
   for (const auto& n : rp::planner::planner_names()) names += (names.empty() ? "" : ", ") + n;
   CLI::App app{"rp_plan: plan a rigorpush scenario offline"};
@@ -53,6 +54,8 @@ int main(int argc, char** argv) {
   app.add_option("--budget-ms", budget_ms, "wall-clock budget (ms)")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", max_iterations,
                  "iteration budget (grid: states, RRTs: iterations, PRM*: milestones); 0 = none");
+  app.add_option("--start", start, "start pose x y theta_deg (default: the scenario's)")->expected(3);
+  app.add_option("--goal", goal, "goal pose x y theta_deg (default: the scenario's)")->expected(3);
   app.add_flag("--quiet", quiet, "print only the summary line");
   CLI11_PARSE(app, argc, argv);
 
@@ -63,6 +66,8 @@ int main(int argc, char** argv) {
     std::cerr << "rp_plan: " << e.what() << "\n";
     return 2;
   }
+  if (!start.empty()) s.start = rp::geom::Pose{start[0], start[1], rp::geom::deg_to_rad(start[2])};
+  if (!goal.empty()) s.goal = rp::geom::Pose{goal[0], goal[1], rp::geom::deg_to_rad(goal[2])};
   rp::planner::PlanParams params = rp::planner::plan_params(s);
   if (grid_spacing > 0.0) params.grid_spacing = grid_spacing;
   if (angle_step_deg > 0.0) {

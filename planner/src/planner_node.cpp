@@ -85,10 +85,13 @@ struct PlannerNode::Impl {
       std::string known;
       for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
       bad.code = PlanError::kUnknownPlanner;
+      bad.planner = name;
       bad.error = "unknown planner '" + name + "' (known: " + known + ")";
       return bad;
     }
-    Termination budget = Termination::deadline(std::chrono::milliseconds(opts.budget_ms));
+    const bool sampling = name.rfind("ompl:", 0) == 0;
+    Termination budget =
+        Termination::deadline(std::chrono::milliseconds(sampling ? opts.ompl_budget_ms : opts.budget_ms));
     return planner->plan(dds::from_msg(q.start()), dds::from_msg(q.goal()), budget);
   }
 

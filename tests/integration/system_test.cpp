@@ -367,8 +367,97 @@ TEST(System, TrafficToolShowsTheRunsTopics) {
   EXPECT_TRUE(run.wait(300s).has_value());
 }
 
+// A real rp_planner process on a private domain, asked over DDS by the
+// real request tool, the way the controller asks.
+class PlannerService {
+ public:
+  PlannerService(const std::string& scenario, int domain) : domain_(domain) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const std::string exe = std::string(RP_BIN_DIR) + "/rp_planner";
+      const std::string file = kSource + "/" + scenario;
+      const std::string dom = std::to_string(domain);
+      execl(exe.c_str(), exe.c_str(), "--domain", dom.c_str(), "--scenario", file.c_str(), "--ompl-budget-ms", "300",
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~PlannerService() {
+    if (pid_ > 0) stop();
+  }
+  std::string ask(const std::string& scenario, const std::string& args) const {
+    static int id = 100;
+    return shell(std::string(RP_BIN_DIR) + "/rp_plan_request --domain " + std::to_string(domain_) + " --scenario '" +
+                 kSource + "/" + scenario + "' --request-id " + std::to_string(++id) + " " + args + " 2>&1");
+  }
+  int stop() {
+    kill(pid_, SIGTERM);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+ private:
+  int domain_;
+  pid_t pid_ = -1;
+};
+
+TEST(System, PlannerServiceAnswersEveryPlannerByName) {
+  PlannerService service("scenarios/corridor.yaml", 85);
+  for (const char* name : {"dijkstra", "astar", "ompl:rrtconnect", "ompl:rrtstar", "ompl:prmstar"}) {
+    const std::string out = service.ask("scenarios/corridor.yaml", std::string("--planner ") + name);
+    EXPECT_EQ(out.rfind(std::string("ok planner=") + name + " ", 0), 0u) << out;
+  }
+  // Bad requests get a structured error reply, and the service carries on.
+  std::string out = service.ask("scenarios/corridor.yaml", "--planner nope");
+  EXPECT_NE(out.find("error code=2 "), std::string::npos) << out;
+  EXPECT_NE(out.find("unknown planner 'nope'"), std::string::npos) << out;
+  out = service.ask("scenarios/corridor.yaml", "--start 330 300 0");
+  EXPECT_NE(out.find("error code=4 "), std::string::npos) << out;
+  out = service.ask("tests/integration/scenarios/unreachable.yaml", "");
+  EXPECT_NE(out.find("error code=3 "), std::string::npos) << out;  // it serves another scenario
+  out = service.ask("scenarios/corridor.yaml", "--planner astar --start 330 600 0");
+  EXPECT_EQ(out.rfind("ok planner=astar ", 0), 0u) << out;
+  EXPECT_EQ(service.stop(), 0);
+
+  PlannerService walled("tests/integration/scenarios/unreachable.yaml", 86);
+  out = walled.ask("tests/integration/scenarios/unreachable.yaml", "--planner astar");
+  EXPECT_NE(out.find("error code=6 "), std::string::npos) << out;
+  EXPECT_NE(out.find("unreachable"), std::string::npos) << out;
+}
+
+TEST(System, PlanCliPrintsThePlanAndWritesJsonAndSvg) {
+  const std::string dir = out_dir("rp_plan");
+  fs::create_directories(dir);
+  const std::string bin = std::string(RP_BIN_DIR) + "/rp_plan";
+  const std::string out = shell(bin + " --scenario '" + kSource + "/planner/bench/bench_1000x800.yaml' --json '" + dir +
+                                "/plan.json' --svg '" + dir + "/plan.svg'; echo exit=$?");
+  EXPECT_NE(out.find("rotate    at"), std::string::npos) << out;
+  EXPECT_NE(out.find("translate"), std::string::npos) << out;
+  EXPECT_NE(out.find("exit=0"), std::string::npos) << out;
+  const json plan = json::parse(read_file(fs::path(dir) / "plan.json"));
+  EXPECT_TRUE(plan["ok"].get<bool>());
+  EXPECT_GE(plan["rotations"].get<int>(), 1);
+  EXPECT_EQ(plan["poses"].size(), plan["moves"].size() + 1);
+  EXPECT_NE(read_file(fs::path(dir) / "plan.svg").find("<polygon"), std::string::npos);
+  // Bad input: one line on stderr naming what is wrong, and a non-zero exit.
+  std::string bad = shell(bin + " --scenario /nonexistent.yaml 2>&1; echo exit=$?");
+  EXPECT_NE(bad.find("/nonexistent.yaml"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("exit=2"), std::string::npos) << bad;
+  EXPECT_EQ(count_lines(bad), 2u) << bad;
+  bad = shell(bin + " --scenario '" + kSource + "/scenarios/corridor.yaml' --planner nope 2>&1; echo exit=$?");
+  EXPECT_NE(bad.find("--planner: unknown planner 'nope'"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("exit=2"), std::string::npos) << bad;
+  bad = shell(bin + " --scenario '" + kSource + "/tests/integration/scenarios/unreachable.yaml' 2>&1; echo exit=$?");
+  EXPECT_NE(bad.find("goal unreachable"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("exit=1"), std::string::npos) << bad;
+  EXPECT_EQ(count_lines(bad), 2u) << bad;
+}
+
 TEST(System, EveryExecutableHasHelp) {
-  for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check", "rp_traffic"}) {
+  for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check", "rp_traffic",
+                          "rp_plan", "rp_plan_request", "rp_plan_bench"}) {
     const std::string out = shell(std::string(RP_BIN_DIR) + "/" + exe + " --help 2>&1");
     EXPECT_NE(out.find("--"), std::string::npos) << exe;
   }

@@ -534,3 +534,16 @@ TEST(OmplPlanners, StartInCollisionAndSpentBudgetAreStructuredErrors) {
   r = plan(s, "ompl:rrtstar", params_of(s), 100);
   EXPECT_EQ(r.code, PlanError::kStartInCollision) << r.error;
 }
+
+TEST(OmplPlanners, EverySeedsPathDecomposesIntoCheckedPureMoves) {
+  // OMPL's own shortcutting would cut checked motions at SE(2)-interpolated
+  // points nobody checked (seeds 2 and 11 did on this workspace); the planner
+  // must never return such a path.
+  const auto s = scenario::load_scenario(std::string(RP_SOURCE_DIR) + "/planner/bench/bench_1000x800.yaml");
+  for (std::uint32_t seed = 1; seed <= 12; ++seed) {
+    auto p = params_of(s);
+    p.seed = seed;
+    const auto r = plan(s, "ompl:rrtconnect", p, 20000);
+    expect_path_valid(s, r);
+  }
+}

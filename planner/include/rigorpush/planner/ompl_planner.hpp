@@ -2,9 +2,10 @@
 // OMPL 1.5's sampling-based planners on the same problem as the grid: SE(2)
 // states of C, our ValidityChecker for placements, and a motion validator
 // that accepts a motion only if decompose_motion finds a checked pure
-// translation + pure rotation for it. Paths are simplified by OMPL, then
+// translation + pure rotation for it. Paths are simplified by OMPL (joining
+// existing vertices only), then
 // decomposed into pure moves, each re-validated. OMPL stays behind this
-// header (PIMPL-free: nothing of OMPL appears here).
+// header: nothing of OMPL appears here.
 
 #include "rigorpush/planner/planner.hpp"
 

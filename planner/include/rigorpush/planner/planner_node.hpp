@@ -13,7 +13,8 @@ struct PlannerNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;
   /// Search budget per request: the wall-clock ceiling of a service call.
-  int budget_ms = 30000;
+  int budget_ms = 30000;      ///< grid planners: a wall-clock cap, they end far sooner
+  int ompl_budget_ms = 1000;  ///< sampling planners: RRT* and PRM* refine until it is spent
 };
 
 class PlannerNode {
