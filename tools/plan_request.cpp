@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   std::vector<double> start, goal;
   std::uint32_t request_id = 1, seed = 1;
   int timeout_ms = 20000;
+  std::uint64_t max_iterations = 0;
   CLI::App app{"rp_plan_request: ask a running rp_planner for a plan and print the reply"};
   flags.add_to(app);
   app.add_option("--scenario", file, "scenario YAML file the planner serves (name, start, goal)")->required();
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--goal", goal, "goal pose x y theta_deg (default: the scenario's)")->expected(3);
   app.add_option("--request-id", request_id, "request id")->capture_default_str();
   app.add_option("--seed", seed, "seed of the sampling planners")->capture_default_str();
+  app.add_option("--max-iterations", max_iterations, "iteration cap of the plan; 0 = only the service's time budget");
   app.add_option("--timeout-ms", timeout_ms, "how long to wait for the reply")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   rp::scenario::Scenario s;
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
   q.rotation_cost(0.0);
   q.buffer(-1.0);
   q.seed(seed);
+  q.max_iterations(max_iterations);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   auto last_sent = std::chrono::steady_clock::time_point{};
   while (std::chrono::steady_clock::now() < deadline) {

@@ -1,7 +1,10 @@
 #include "rigorpush/common/scenario.hpp"
 
+#include "rigorpush/common/protocol.hpp"
+
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -301,8 +304,15 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.planner.angle_step = geom::deg_to_rad(step_deg);
   r.optional(pl, "planner", "rotation_cost", s.planner.rotation_cost, pos);
   r.optional(pl, "planner", "buffer", s.planner.buffer, nonneg);
-  r.optional(pl, "planner", "algorithm", s.planner.algorithm,
-             [&](const YAML::Node& n, const std::string& f) { return r.string(n, f); });
+  r.optional(pl, "planner", "algorithm", s.planner.algorithm, [&](const YAML::Node& n, const std::string& f) {
+    std::string name = r.string(n, f);
+    if (std::find(kPlannerNames.begin(), kPlannerNames.end(), name) == kPlannerNames.end()) {
+      std::string known;
+      for (std::string_view k : kPlannerNames) known += (known.empty() ? "" : ", ") + std::string(k);
+      r.fail(f, "unknown planner '" + name + "' (known: " + known + ")");
+    }
+    return name;
+  });
 
   if (const YAML::Node ph = root["physics"]) {
     r.expect_map(ph, "physics");

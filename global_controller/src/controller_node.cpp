@@ -215,6 +215,7 @@ struct ControllerNode::Impl {
     q.rotation_cost(0.0);
     q.buffer(-1.0);
     q.seed(static_cast<std::uint32_t>(opts.seed));
+    q.max_iterations(0);
     plan_writer.write(q);
     plan_sent = Clock::now();
   }

@@ -1,5 +1,7 @@
 #include "rigorpush/planner/planner.hpp"
 
+#include "rigorpush/common/protocol.hpp"
+
 #include "rigorpush/planner/layered_grid.hpp"
 #include "rigorpush/planner/ompl_planner.hpp"
 
@@ -42,8 +44,7 @@ const char* plan_error_name(PlanError e) {
 }
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names = {"dijkstra", "astar", "ompl:rrtconnect", "ompl:rrtstar",
-                                                 "ompl:prmstar"};
+  static const std::vector<std::string> names(kPlannerNames.begin(), kPlannerNames.end());
   return names;
 }
 

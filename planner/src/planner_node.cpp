@@ -91,7 +91,8 @@ struct PlannerNode::Impl {
     }
     const bool sampling = name.rfind("ompl:", 0) == 0;
     Termination budget =
-        Termination::deadline(std::chrono::milliseconds(sampling ? opts.ompl_budget_ms : opts.budget_ms));
+        Termination::deadline(std::chrono::milliseconds(sampling ? opts.ompl_budget_ms : opts.budget_ms),
+                              q.max_iterations() > 0 ? q.max_iterations() : UINT64_MAX);
     return planner->plan(dds::from_msg(q.start()), dds::from_msg(q.goal()), budget);
   }
 

@@ -377,7 +377,7 @@ class PlannerService {
       const std::string exe = std::string(RP_BIN_DIR) + "/rp_planner";
       const std::string file = kSource + "/" + scenario;
       const std::string dom = std::to_string(domain);
-      execl(exe.c_str(), exe.c_str(), "--domain", dom.c_str(), "--scenario", file.c_str(), "--ompl-budget-ms", "300",
+      execl(exe.c_str(), exe.c_str(), "--domain", dom.c_str(), "--scenario", file.c_str(), "--ompl-budget-ms", "120000",
             static_cast<char*>(nullptr));
       _exit(127);
     }
@@ -388,7 +388,8 @@ class PlannerService {
   std::string ask(const std::string& scenario, const std::string& args) const {
     static int id = 100;
     return shell(std::string(RP_BIN_DIR) + "/rp_plan_request --domain " + std::to_string(domain_) + " --scenario '" +
-                 kSource + "/" + scenario + "' --request-id " + std::to_string(++id) + " " + args + " 2>&1");
+                 kSource + "/" + scenario + "' --timeout-ms 120000 --request-id " + std::to_string(++id) + " " + args +
+                 " 2>&1");
   }
   int stop() {
     kill(pid_, SIGTERM);
@@ -406,7 +407,9 @@ class PlannerService {
 TEST(System, PlannerServiceAnswersEveryPlannerByName) {
   PlannerService service("scenarios/corridor.yaml", 85);
   for (const char* name : {"dijkstra", "astar", "ompl:rrtconnect", "ompl:rrtstar", "ompl:prmstar"}) {
-    const std::string out = service.ask("scenarios/corridor.yaml", std::string("--planner ") + name);
+    // An iteration cap, not the clock, ends RRT* and PRM*.
+    const std::string cap = std::string(name).rfind("ompl:", 0) == 0 ? "--max-iterations 1500 " : "";
+    const std::string out = service.ask("scenarios/corridor.yaml", cap + "--planner " + name);
     EXPECT_EQ(out.rfind(std::string("ok planner=") + name + " ", 0), 0u) << out;
   }
   // Bad requests get a structured error reply, and the service carries on.

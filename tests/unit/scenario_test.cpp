@@ -178,3 +178,11 @@ TEST(Scenario, ShippedScenariosLoad) {
     EXPECT_NO_THROW(rp::scenario::load_scenario(path)) << path;
   }
 }
+
+TEST(Scenario, RejectsUnknownPlannerAlgorithm) {
+  expect_rejected(replace(kValid, "angle_step: 10}", "angle_step: 10, algorithm: bfs}"), "planner.algorithm",
+                  "unknown planner 'bfs'");
+  const auto s =
+      parse_scenario(replace(kValid, "angle_step: 10}", "angle_step: 10, algorithm: \"ompl:rrtstar\"}"), "ok.yaml");
+  EXPECT_EQ(s.planner.algorithm, "ompl:rrtstar");
+}

@@ -137,4 +137,8 @@ inline constexpr std::uint8_t kBoost = 2;
 enum class ContactKind : std::uint8_t { RobotRobot = 0, RobotObject = 1, RobotObstacle = 2, ObjectObstacle = 3 };
 inline constexpr std::uint16_t kNoRobot = 0xFFFF;
 
+/// Planner names rp/plan_request accepts (and a scenario's planner.algorithm).
+inline constexpr std::array<std::string_view, 5> kPlannerNames{"dijkstra", "astar", "ompl:rrtconnect", "ompl:rrtstar",
+                                                               "ompl:prmstar"};
+
 }  // namespace rp
