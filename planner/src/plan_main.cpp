@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   std::string file, planner_name, json_out, svg_out;
   double grid_spacing = 0.0, angle_step_deg = 0.0, rotation_cost = 0.0, buffer = -1.0;
   std::uint32_t seed = 1;
-  int budget_ms = 10000;
+  int budget_ms = 0;
   std::uint64_t max_iterations = 0;
   bool quiet = false;
   std::vector<double> start, goal;
@@ -51,7 +51,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--rotation-cost", rotation_cost, "override the cost of one layer change")->check(CLI::PositiveNumber);
   app.add_option("--buffer", buffer, "override the buffer around M (px per side, >= 0)")->check(CLI::NonNegativeNumber);
-  app.add_option("--budget-ms", budget_ms, "wall-clock budget (ms)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--budget-ms", budget_ms,
+                 "wall-clock budget, ms (default " + std::to_string(rp::planner::kGridBudgetMs) + " for the grid, " +
+                     std::to_string(rp::planner::kSamplingBudgetMs) + " for OMPL)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--max-iterations", max_iterations,
                  "iteration budget (grid: states, RRTs: iterations, PRM*: milestones); 0 = none");
   app.add_option("--start", start, "start pose x y theta_deg (default: the scenario's)")->expected(3);
@@ -87,6 +90,10 @@ int main(int argc, char** argv) {
   if (!planner) {
     std::cerr << "rp_plan: --planner: unknown planner '" << planner_name << "' (known: " << names << ")\n";
     return 2;
+  }
+  if (budget_ms == 0) {
+    budget_ms =
+        rp::planner::is_sampling_planner(planner_name) ? rp::planner::kSamplingBudgetMs : rp::planner::kGridBudgetMs;
   }
   rp::planner::Termination budget = rp::planner::Termination::deadline(
       std::chrono::milliseconds(budget_ms), max_iterations > 0 ? max_iterations : UINT64_MAX);

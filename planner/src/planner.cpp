@@ -48,6 +48,8 @@ const std::vector<std::string>& planner_names() {
   return names;
 }
 
+bool is_sampling_planner(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
+
 PlanParams plan_params(const scenario::Scenario& s) {
   PlanParams p;
   p.grid_spacing = s.planner.grid_spacing;

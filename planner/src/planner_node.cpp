@@ -89,7 +89,7 @@ struct PlannerNode::Impl {
       bad.error = "unknown planner '" + name + "' (known: " + known + ")";
       return bad;
     }
-    const bool sampling = name.rfind("ompl:", 0) == 0;
+    const bool sampling = is_sampling_planner(name);
     Termination budget =
         Termination::deadline(std::chrono::milliseconds(sampling ? opts.ompl_budget_ms : opts.budget_ms),
                               q.max_iterations() > 0 ? q.max_iterations() : UINT64_MAX);

@@ -70,6 +70,13 @@ class Planner {
   virtual PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) = 0;
 };
 
+/// Default wall-clock budgets, ms: grid planners finish in milliseconds and
+/// get a generous cap; RRT* and PRM* refine until their budget is spent.
+inline constexpr int kGridBudgetMs = 30000;
+inline constexpr int kSamplingBudgetMs = 1000;
+/// True for the OMPL planners ("ompl:...").
+bool is_sampling_planner(const std::string& name);
+
 /// Names make_planner knows: "dijkstra", "astar", "ompl:rrtconnect",
 /// "ompl:rrtstar", "ompl:prmstar".
 const std::vector<std::string>& planner_names();

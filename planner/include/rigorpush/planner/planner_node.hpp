@@ -3,6 +3,7 @@
 
 #include "rigorpush/common/dds/node_options.hpp"
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/planner/planner.hpp"
 
 #include <memory>
 #include <string>
@@ -12,9 +13,8 @@ namespace rp::planner {
 struct PlannerNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;
-  /// Search budget per request: the wall-clock ceiling of a service call.
-  int budget_ms = 30000;      ///< grid planners: a wall-clock cap, they end far sooner
-  int ompl_budget_ms = 1000;  ///< sampling planners: RRT* and PRM* refine until it is spent
+  int budget_ms = kGridBudgetMs;           ///< grid planners: a wall-clock cap, they end far sooner
+  int ompl_budget_ms = kSamplingBudgetMs;  ///< sampling planners: RRT* and PRM* refine until it is spent
 };
 
 class PlannerNode {
