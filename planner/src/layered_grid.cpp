@@ -272,26 +272,14 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
 }  // namespace
 
 PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto ms_since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-  };
+  const Stopwatch clock;
   PlanResult r;
   r.planner = name();
   auto done = [&](PlanResult& res) -> PlanResult {
-    res.planning_ms = ms_since(t0);
+    res.planning_ms = clock.ms();
     return res;
   };
-  if (!checker_->pose_valid(start)) {
-    r.code = PlanError::kStartInCollision;
-    r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return done(r);
-  }
-  if (!checker_->pose_valid(goal)) {
-    r.code = PlanError::kGoalInCollision;
-    r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return done(r);
-  }
+  if (!endpoints_valid(*checker_, start, goal, r)) return done(r);
   std::optional<LayeredGrid> built;
   try {
     built.emplace(*checker_, width_, height_, params_, start.theta);
@@ -301,7 +289,7 @@ PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termina
     return done(r);
   }
   const LayeredGrid& grid = *built;
-  r.build_ms = ms_since(t0);
+  r.build_ms = clock.ms();
   r.vertices = grid.free_vertices();
 
   const GridLayout& g = grid.layout();

@@ -96,26 +96,14 @@ std::string OmplPlanner::name() const {
 }
 
 PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto ms_since = [&] {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  };
+  const Stopwatch clock;
   PlanResult r;
   r.planner = name();
   auto done = [&](PlanResult& res) -> PlanResult {
-    res.planning_ms = ms_since();
+    res.planning_ms = clock.ms();
     return res;
   };
-  if (!checker_->pose_valid(start)) {
-    r.code = PlanError::kStartInCollision;
-    r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return done(r);
-  }
-  if (!checker_->pose_valid(goal)) {
-    r.code = PlanError::kGoalInCollision;
-    r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return done(r);
-  }
+  if (!endpoints_valid(*checker_, start, goal, r)) return done(r);
 
   // OMPL logs to stderr on its own; our result carries what went wrong. The
   // seed generator is global: re-seeding it before any of this plan's RNGs
@@ -167,7 +155,7 @@ PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& b
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
-  r.build_ms = ms_since();
+  r.build_ms = clock.ms();
 
   const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition(stop));
   {

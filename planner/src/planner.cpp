@@ -48,6 +48,20 @@ const std::vector<std::string>& planner_names() {
   return names;
 }
 
+bool endpoints_valid(const ValidityChecker& checker, const Pose& start, const Pose& goal, PlanResult& r) {
+  if (!checker.pose_valid(start)) {
+    r.code = PlanError::kStartInCollision;
+    r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return false;
+  }
+  if (!checker.pose_valid(goal)) {
+    r.code = PlanError::kGoalInCollision;
+    r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
+    return false;
+  }
+  return true;
+}
+
 bool is_sampling_planner(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
 
 PlanParams plan_params(const scenario::Scenario& s) {

@@ -12,6 +12,7 @@
 #include "rigorpush/planner/termination.hpp"
 #include "rigorpush/planner/validity.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -60,6 +61,21 @@ struct PlanResult {
   std::uint64_t vertices = 0;     ///< free graph vertices (grid) or roadmap/tree states (OMPL)
   std::uint64_t expanded = 0;     ///< states the search settled
 };
+
+/// Wall-clock time since construction, ms; what planners report.
+class Stopwatch {
+ public:
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+/// Checks M' at start and goal; on failure fills r's code and error and
+/// returns false. Every planner starts with it.
+bool endpoints_valid(const ValidityChecker& checker, const geom::Pose& start, const geom::Pose& goal, PlanResult& r);
 
 class Planner {
  public:
