@@ -69,7 +69,7 @@ int LayeredGrid::layer_of(double theta) const {
 
 LayeredGridPlanner::LayeredGridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height,
                                        PlanParams params, GridSearch search)
-    : checker_(std::move(checker)), width_(width), height_(height), params_(params), search_(search) {}
+    : Planner(std::move(checker)), width_(width), height_(height), params_(params), search_(search) {}
 
 namespace {
 
@@ -271,22 +271,15 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
 
 }  // namespace
 
-PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
+void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
   const Stopwatch clock;
-  PlanResult r;
-  r.planner = name();
-  auto done = [&](PlanResult& res) -> PlanResult {
-    res.planning_ms = clock.ms();
-    return res;
-  };
-  if (!endpoints_valid(*checker_, start, goal, r)) return done(r);
   std::optional<LayeredGrid> built;
   try {
     built.emplace(*checker_, width_, height_, params_, start.theta);
   } catch (const std::invalid_argument& e) {
     r.code = PlanError::kBadRequest;
     r.error = e.what();
-    return done(r);
+    return;
   }
   const LayeredGrid& grid = *built;
   r.build_ms = clock.ms();
@@ -430,7 +423,7 @@ PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termina
     BucketFrontier frontier(std::min(1.0, rc), std::max(1.0, rc));
     finished = search(frontier);
   }
-  if (!finished) return done(r);
+  if (!finished) return;
 
   if (!std::isfinite(best_cost)) {
     r.code = PlanError::kUnreachable;
@@ -438,7 +431,7 @@ PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termina
               std::to_string(g.spacing) + " px, " + std::to_string(nlayer) + " layers)";
     if (starts.empty()) r.error += "; the start joins no grid vertex";
     if (goals.empty()) r.error += "; the goal joins no grid vertex";
-    return done(r);
+    return;
   }
   if (best_state < 0) {
     r.poses = direct;
@@ -462,7 +455,6 @@ PlanResult LayeredGridPlanner::plan(const Pose& start, const Pose& goal, Termina
   }
   r.ok = true;
   finalize_path(r, params_);
-  return done(r);
 }
 
 }  // namespace rp::planner

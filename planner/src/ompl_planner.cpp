@@ -81,7 +81,7 @@ class PureMotionValidator final : public ob::MotionValidator {
 
 OmplPlanner::OmplPlanner(OmplAlgorithm algorithm, std::shared_ptr<const ValidityChecker> checker, double width,
                          double height, PlanParams params)
-    : algorithm_(algorithm), checker_(std::move(checker)), width_(width), height_(height), params_(params) {}
+    : Planner(std::move(checker)), algorithm_(algorithm), width_(width), height_(height), params_(params) {}
 
 std::string OmplPlanner::name() const {
   switch (algorithm_) {
@@ -95,15 +95,8 @@ std::string OmplPlanner::name() const {
   return "ompl";
 }
 
-PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& budget) {
+void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
   const Stopwatch clock;
-  PlanResult r;
-  r.planner = name();
-  auto done = [&](PlanResult& res) -> PlanResult {
-    res.planning_ms = clock.ms();
-    return res;
-  };
-  if (!endpoints_valid(*checker_, start, goal, r)) return done(r);
 
   // OMPL logs to stderr on its own; our result carries what went wrong. The
   // seed generator is global: re-seeding it before any of this plan's RNGs
@@ -167,7 +160,7 @@ PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& b
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     r.code = PlanError::kBudgetExhausted;
     r.error = name() + ": no exact solution within the budget (" + status.asString() + ")";
-    return done(r);
+    return;
   }
   og::PathGeometric path(*pdef->getSolutionPath()->as<og::PathGeometric>());
   // Only simplifications that join existing vertices: shortcutPath would cut
@@ -196,13 +189,12 @@ PlanResult OmplPlanner::plan(const Pose& start, const Pose& goal, Termination& b
       r.poses.clear();
       r.code = PlanError::kBadRequest;
       r.error = name() + ": the simplified path's motion " + std::to_string(i) + " has no collision-free decomposition";
-      return done(r);
+      return;
     }
     r.poses.insert(r.poses.end(), pieces->begin() + 1, pieces->end());
   }
   r.ok = true;
   finalize_path(r, params_);
-  return done(r);
 }
 
 }  // namespace rp::planner

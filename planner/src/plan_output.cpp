@@ -16,7 +16,15 @@ namespace {
 
 bool is_rotation(const Pose& a, const Pose& b) { return (b.position() - a.position()).norm() <= 1e-9; }
 
-std::string xy(const Pose& p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+// Appended piece by piece: GCC 12 misreports "literal" + std::string (-Wrestrict, PR 105329).
+std::string xy(const Pose& p) {
+  std::string out = "(";
+  out += num(p.x);
+  out += ", ";
+  out += num(p.y);
+  out += ")";
+  return out;
+}
 
 }  // namespace
 

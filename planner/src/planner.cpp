@@ -48,18 +48,21 @@ const std::vector<std::string>& planner_names() {
   return names;
 }
 
-bool endpoints_valid(const ValidityChecker& checker, const Pose& start, const Pose& goal, PlanResult& r) {
-  if (!checker.pose_valid(start)) {
+PlanResult Planner::plan(const Pose& start, const Pose& goal, Termination& budget) {
+  const Stopwatch clock;
+  PlanResult r;
+  r.planner = name();
+  if (!checker_->pose_valid(start)) {
     r.code = PlanError::kStartInCollision;
     r.error = "start pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return false;
-  }
-  if (!checker.pose_valid(goal)) {
+  } else if (!checker_->pose_valid(goal)) {
     r.code = PlanError::kGoalInCollision;
     r.error = "goal pose: the buffered object M' collides with an obstacle or the workspace boundary";
-    return false;
+  } else {
+    solve(start, goal, budget, r);
   }
-  return true;
+  r.planning_ms = clock.ms();
+  return r;
 }
 
 bool is_sampling_planner(const std::string& name) { return name.rfind("ompl:", 0) == 0; }

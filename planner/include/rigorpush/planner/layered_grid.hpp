@@ -64,10 +64,11 @@ class LayeredGridPlanner final : public Planner {
   LayeredGridPlanner(std::shared_ptr<const ValidityChecker> checker, double width, double height, PlanParams params,
                      GridSearch search);
   std::string name() const override { return search_ == GridSearch::kAStar ? "astar" : "dijkstra"; }
-  PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) override;
+
+ protected:
+  void solve(const geom::Pose& start, const geom::Pose& goal, Termination& budget, PlanResult& r) override;
 
  private:
-  std::shared_ptr<const ValidityChecker> checker_;
   double width_, height_;
   PlanParams params_;
   GridSearch search_;

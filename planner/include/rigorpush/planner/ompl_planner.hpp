@@ -35,11 +35,12 @@ class OmplPlanner final : public Planner {
   OmplPlanner(OmplAlgorithm algorithm, std::shared_ptr<const ValidityChecker> checker, double width, double height,
               PlanParams params);
   std::string name() const override;
-  PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) override;
+
+ protected:
+  void solve(const geom::Pose& start, const geom::Pose& goal, Termination& budget, PlanResult& r) override;
 
  private:
   OmplAlgorithm algorithm_;
-  std::shared_ptr<const ValidityChecker> checker_;
   double width_, height_;
   PlanParams params_;
 };

@@ -73,17 +73,22 @@ class Stopwatch {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
-/// Checks M' at start and goal; on failure fills r's code and error and
-/// returns false. Every planner starts with it.
-bool endpoints_valid(const ValidityChecker& checker, const geom::Pose& start, const geom::Pose& goal, PlanResult& r);
-
 class Planner {
  public:
+  /// checker: the only view of the world a planner has.
+  explicit Planner(std::shared_ptr<const ValidityChecker> checker) : checker_(std::move(checker)) {}
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
   /// Plans start -> goal within budget. Never throws for a bad problem: a
-  /// colliding start, an unreachable goal or a spent budget is !ok + error.
-  virtual PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget) = 0;
+  /// colliding start or goal, an unreachable goal or a spent budget is !ok
+  /// with a code and a one-line error. Times the whole call.
+  PlanResult plan(const geom::Pose& start, const geom::Pose& goal, Termination& budget);
+
+ protected:
+  /// The planner's own work, called once M' fits at start and goal; fills
+  /// r (ok, poses through finalize_path, or code and error).
+  virtual void solve(const geom::Pose& start, const geom::Pose& goal, Termination& budget, PlanResult& r) = 0;
+  std::shared_ptr<const ValidityChecker> checker_;
 };
 
 /// Default wall-clock budgets, ms: grid planners finish in milliseconds and
