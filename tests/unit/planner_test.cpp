@@ -482,7 +482,7 @@ TEST(PlanPath, DecompositionTriesBothOrders) {
 TEST(PlanOutput, TextJsonAndSvgDescribeThePath) {
   const auto s = make_scenario(gap_wall(800), {200, 300, 0}, {800, 300, 0}, kTall);
   const auto r = plan(s);
-  ASSERT_TRUE(r.ok);
+  expect_path_valid(s, r);
   const std::string text = planner::plan_text(r);
   EXPECT_NE(text.find("rotate"), std::string::npos);
   EXPECT_NE(text.find("2 rotations"), std::string::npos);
