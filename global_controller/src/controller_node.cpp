@@ -269,13 +269,13 @@ struct ControllerNode::Impl {
   }
 
   void answer(const msg::GcRequest& r) {
-    Answer a;
+    // Built in one expression: GCC 12 falsely warns that a default-made
+    // Answer's optional specialty is read uninitialized when reassigned.
+    Answer a = provider ? provider->answer(to_query(r), object_poly, object_pose, positions) : Answer{};
     if (!provider) {
       a.status = ReplyStatus::NotRegistered;
       const Member* m = fleet.find(r.robot_id());
       if (m) a.specialty = m->specialty;
-    } else {
-      a = provider->answer(to_query(r), object_poly, object_pose, positions);
     }
     if (is_terminal(phase)) a.status = ReplyStatus::RunOver;
     reply_writer(r.robot_id()).write(to_reply(r, a));
