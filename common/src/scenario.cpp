@@ -302,7 +302,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     r.fail("planner.angle_step", "must divide 360 degrees into whole layers, got " + fmt_num(step_deg));
   }
   s.planner.angle_step = geom::deg_to_rad(step_deg);
-  r.optional(pl, "planner", "rotation_cost", s.planner.rotation_cost, pos);
+  r.optional(pl, "planner", "rotation_cost", s.planner.rotation_cost, [&](const YAML::Node& n, const std::string& f) {
+    const double v = r.positive(n, f);
+    if (v < PlannerSpec::kMinRotationCost || v > PlannerSpec::kMaxRotationCost) {
+      r.fail(f, "must be within [" + fmt_num(PlannerSpec::kMinRotationCost) + ", " +
+                    fmt_num(PlannerSpec::kMaxRotationCost) + "] (a grid step costs 1), got " + fmt_num(v));
+    }
+    return v;
+  });
   r.optional(pl, "planner", "buffer", s.planner.buffer, nonneg);
   r.optional(pl, "planner", "algorithm", s.planner.algorithm, [&](const YAML::Node& n, const std::string& f) {
     std::string name = r.string(n, f);

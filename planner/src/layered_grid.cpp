@@ -23,6 +23,12 @@ LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double he
     : heading0_(heading0) {
   const double d = params.grid_spacing;
   if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("grid_spacing must be a positive number of px");
+  const double rc = params.rotation_cost;
+  if (!(rc >= scenario::PlannerSpec::kMinRotationCost && rc <= scenario::PlannerSpec::kMaxRotationCost)) {
+    throw std::invalid_argument("rotation_cost " + std::to_string(rc) + " is outside [" +
+                                std::to_string(scenario::PlannerSpec::kMinRotationCost) + ", " +
+                                std::to_string(scenario::PlannerSpec::kMaxRotationCost) + "]");
+  }
   const double a = params.angle_step;
   if (!std::isfinite(a) || a < 0.0) throw std::invalid_argument("angle_step must be a non-negative angle");
   if (a > 0.0 && a < 2 * geom::kPi - 1e-9) {

@@ -381,6 +381,16 @@ TEST(GridPlanner, AGraphTooLargeIsRefusedNotAllocated) {
   EXPECT_NE(r.error.find("exceeds the limit"), std::string::npos) << r.error;
 }
 
+TEST(GridPlanner, AnAbsurdRotationCostIsABadRequestNotACrash) {
+  auto s = make_scenario({}, {150, 150, 0}, {850, 150, 0});
+  for (double rc : {1e-12, 1e12}) {
+    auto p = params_of(s);
+    p.rotation_cost = rc;
+    const auto r = plan(s, "dijkstra", p);
+    EXPECT_EQ(r.code, PlanError::kBadRequest) << r.error;
+  }
+}
+
 TEST(GridPlanner, UnknownPlannerName) {
   const auto s = make_scenario({}, {150, 150, 0}, {850, 150, 0});
   EXPECT_EQ(planner::make_planner("nope", s, {}, s.buffered_object()), nullptr);

@@ -186,3 +186,10 @@ TEST(Scenario, RejectsUnknownPlannerAlgorithm) {
       parse_scenario(replace(kValid, "angle_step: 10}", "angle_step: 10, algorithm: \"ompl:rrtstar\"}"), "ok.yaml");
   EXPECT_EQ(s.planner.algorithm, "ompl:rrtstar");
 }
+
+TEST(Scenario, RejectsRotationCostOutsideItsRange) {
+  expect_rejected(replace(kValid, "angle_step: 10}", "angle_step: 10, rotation_cost: 1e-12}"), "planner.rotation_cost",
+                  "must be within");
+  expect_rejected(replace(kValid, "angle_step: 10}", "angle_step: 10, rotation_cost: 1e9}"), "planner.rotation_cost",
+                  "must be within");
+}

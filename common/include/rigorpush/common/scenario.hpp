@@ -54,8 +54,12 @@ struct RobotSpec {
 struct PlannerSpec {
   double grid_spacing = 10.0;   ///< d, px
   double angle_step = 0.0;      ///< a, radians (degrees in the file); divides 360
-  double rotation_cost = 10.0;  ///< weight of a layer-interconnecting edge (thesis: 10)
-  double buffer = -1.0;         ///< px added on every side of M to make M'; <0: 3 robot diameters
+  double rotation_cost = 10.0;  ///< weight of a layer-interconnecting edge (thesis: 10), in [kMin, kMax]
+  /// A grid step costs 1; rotation costs outside this range would make the
+  /// search's bucket ring (max edge / min edge buckets) absurdly large.
+  static constexpr double kMinRotationCost = 0.01;
+  static constexpr double kMaxRotationCost = 1000.0;
+  double buffer = -1.0;  ///< px added on every side of M to make M'; <0: 3 robot diameters
   std::string algorithm = "dijkstra";
 };
 
