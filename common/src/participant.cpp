@@ -4,9 +4,12 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <set>
 
 #ifndef RP_DEFAULT_QOS_FILE
 #define RP_DEFAULT_QOS_FILE "config/rigorpush_qos.xml"
@@ -23,6 +26,15 @@ Transport parse_transport(const std::string& s) {
 }
 
 std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp"; }
+
+void report_write_failure(const std::string& topic_class, const char* what) {
+  static std::mutex mutex;
+  static std::set<std::string> reported;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (reported.insert(topic_class).second) {
+    spdlog::warn("writing {} failed ({}); the sample is lost, later ones are tried again", topic_class, what);
+  }
+}
 
 namespace {
 

@@ -112,6 +112,7 @@ struct ControllerNode::Impl {
   bool interrupted = false;
   Clock::time_point launched = Clock::now();
   Clock::time_point started_at{};
+  Clock::time_point last_world_at{};  // when the physics server was last heard
   Clock::time_point plan_sent{};
   double discovery_s = 0.0;
   double wall_s = 0.0;
@@ -452,6 +453,7 @@ struct ControllerNode::Impl {
     while (report_reader.take(nr)) on_report(nr);
     msg::World w;
     while (world_reader.take(w)) {
+      last_world_at = Clock::now();
       if (monitor && fleet.started()) on_world(w);
     }
     msg::Contacts c;
@@ -590,6 +592,14 @@ struct ControllerNode::Impl {
           send_plan_request();  // a VOLATILE match can miss the first one
         }
         continue;
+      }
+      // A physics server that died (or hangs) stops the world: fail the run
+      // rather than wait for a step that never comes.
+      if (started_at != Clock::time_point{} && last_world_at != Clock::time_point{} &&
+          seconds_since(last_world_at) > opts.physics_timeout_s) {
+        fail("physics server silent for " + std::to_string(static_cast<int>(opts.physics_timeout_s)) +
+             " s (no rp/world sample)");
+        break;
       }
       if (phase == RunPhase::WaitingRobots) {
         if (static_cast<int>(fleet.size()) >= scenario.robots.count) {

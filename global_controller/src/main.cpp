@@ -19,5 +19,9 @@ int main(int argc, char** argv) {
   app.add_option("--plan-timeout", opts.plan_timeout_s, "seconds to wait for the planner")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--physics-timeout", opts.physics_timeout_s,
+                 "fail a running experiment whose world stops this long (s)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return rp::dds::run_node<rp::controller::ControllerNode>(argc, argv, signals, app, opts, [] { return "controller"; });
 }

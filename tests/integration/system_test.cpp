@@ -217,6 +217,23 @@ TEST(System, KilledRobotDoesNotHangTheRun) {
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 73 ' || true").empty());
 }
 
+TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
+  BackgroundRun run("killed_physics", "--robots 3 --domain 87");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  std::this_thread::sleep_for(500ms);
+  const std::string pid = shell("pgrep -f '[r]p_physics --domain 87 ' | head -1");
+  ASSERT_FALSE(pid.empty()) << "physics server not found";
+  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  const auto r = run.wait(60s);
+  ASSERT_TRUE(r.has_value()) << "the run hung after the physics server was killed";
+  EXPECT_NE(r->exit_code, 0);
+  ASSERT_TRUE(r->summary.is_object()) << r->output;
+  EXPECT_FALSE(r->summary["completed"].get<bool>());
+  EXPECT_NE(r->summary["failure"].get<std::string>().find("physics server silent"), std::string::npos)
+      << r->summary["failure"];
+  EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 87 ' || true").empty());
+}
+
 TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {
   BackgroundRun run("killed_robot_6", "--robots 6 --domain 82 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));

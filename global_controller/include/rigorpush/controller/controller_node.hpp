@@ -22,6 +22,8 @@ struct ControllerNodeOptions {
   int max_steps = -1;   ///< overrides the scenario's controller.max_steps when > 0
   double register_timeout_s = 120.0;
   double plan_timeout_s = 60.0;
+  /// A running experiment whose physics server sends no world for this long fails.
+  double physics_timeout_s = 10.0;
   double report_timeout_s = 5.0;  ///< wait for the other nodes' traffic reports at the end
 };
 

@@ -86,7 +86,7 @@ class Writer {
   Writer& operator=(const Writer&) = delete;
   ~Writer() { reset(); }
 
-  /// Writes one sample; returns false if Fast DDS refused it.
+  /// Writes one sample; returns false if Fast DDS refused it or threw.
   bool write(const T& sample);
   /// Number of matched readers.
   int matched() const;
@@ -214,10 +214,23 @@ Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::
   type_ = p.get()->find_type(t->get_type_name()).get();
 }
 
+/// Logs, once per topic class, that a write threw instead of returning.
+void report_write_failure(const std::string& topic_class, const char* what);
+
 template <typename T>
 bool Writer<T>::write(const T& sample) {
   const uint32_t bytes = type_->getSerializedSizeProvider(const_cast<T*>(&sample))();
-  if (!(lossy_ && participant_->lose_sample()) && !writer_->write(const_cast<T*>(&sample))) return false;
+  if (!(lossy_ && participant_->lose_sample())) {
+    // Fast DDS's shared-memory transport throws when a peer died holding its
+    // port's interprocess lock (a SIGKILLed robot): that sample is lost, as
+    // on a lossy wire, and the lockstep protocol re-sends what matters.
+    try {
+      if (!writer_->write(const_cast<T*>(&sample))) return false;
+    } catch (const std::exception& e) {
+      report_write_failure(traffic_class_, e.what());
+      return false;
+    }
+  }
   if (traffic_class_ != kUncounted) participant_->traffic().add(traffic_class_, bytes);
   return true;
 }
