@@ -128,6 +128,16 @@ std::string shell(const std::string& cmd) {
   return out;
 }
 
+// SIGKILLs the first process matching a pgrep -f pattern, half a second into
+// a started run: a crash, not a shutdown.
+::testing::AssertionResult kill_process(const std::string& pattern) {
+  std::this_thread::sleep_for(500ms);
+  const std::string pid = shell("pgrep -f '" + pattern + "' | head -1");
+  if (pid.empty()) return ::testing::AssertionFailure() << "no process matches " << pattern;
+  if (kill(std::stoi(pid), SIGKILL) != 0) return ::testing::AssertionFailure() << "cannot kill " << pid;
+  return ::testing::AssertionSuccess();
+}
+
 std::size_t count_lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace
@@ -201,10 +211,7 @@ TEST(System, LostLockstepSamplesAreRepairedWithoutChangingTheRun) {
 TEST(System, KilledRobotDoesNotHangTheRun) {
   BackgroundRun run("killed_robot", "--robots 3 --domain 73 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));
-  std::this_thread::sleep_for(500ms);
-  const std::string pid = shell("pgrep -f '[r]p_robot --domain 73 .*--id 2$' | head -1");
-  ASSERT_FALSE(pid.empty()) << "robot 2 not found";
-  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  ASSERT_TRUE(kill_process("[r]p_robot --domain 73 .*--id 2$"));
   const auto r = run.wait(60s);
   ASSERT_TRUE(r.has_value()) << "the run hung after a robot was killed";
   EXPECT_NE(r->exit_code, 0);
@@ -220,10 +227,7 @@ TEST(System, KilledRobotDoesNotHangTheRun) {
 TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
   BackgroundRun run("killed_physics", "--robots 3 --domain 87");
   ASSERT_TRUE(run.wait_for_start(60s));
-  std::this_thread::sleep_for(500ms);
-  const std::string pid = shell("pgrep -f '[r]p_physics --domain 87 ' | head -1");
-  ASSERT_FALSE(pid.empty()) << "physics server not found";
-  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  ASSERT_TRUE(kill_process("[r]p_physics --domain 87 "));
   const auto r = run.wait(60s);
   ASSERT_TRUE(r.has_value()) << "the run hung after the physics server was killed";
   EXPECT_NE(r->exit_code, 0);
@@ -237,10 +241,7 @@ TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
 TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {
   BackgroundRun run("killed_robot_6", "--robots 6 --domain 82 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));
-  std::this_thread::sleep_for(500ms);
-  const std::string pid = shell("pgrep -f '[r]p_robot --domain 82 .*--id 4$' | head -1");  // one of two pushers
-  ASSERT_FALSE(pid.empty());
-  ASSERT_EQ(kill(std::stoi(pid), SIGKILL), 0);
+  ASSERT_TRUE(kill_process("[r]p_robot --domain 82 .*--id 4$"));  // one of two pushers
   const auto r = run.wait(300s);
   ASSERT_TRUE(r.has_value()) << "the run hung after a robot was killed";
   ASSERT_EQ(r->exit_code, 0) << r->output;
