@@ -79,8 +79,8 @@ LayeredGridPlanner::LayeredGridPlanner(std::shared_ptr<const ValidityChecker> ch
 
 namespace {
 
-// Moves into a state: translations east, north, west, south; rotations up
-// (CCW, layer + 1) and down (CW, layer − 1); or joined from the start.
+// A state is (layer, vertex, direction of the last push): east, north, west,
+// south, or kNoDir. Rotations go up (CCW, layer + 1) and down (CW, layer − 1).
 constexpr int kDx[4] = {1, 0, -1, 0};
 constexpr int kDy[4] = {0, 1, 0, -1};
 constexpr int kNoDir = 4;  // after a rotation or at the start: the next translation is a new push
@@ -92,8 +92,10 @@ bool better(double c1, std::uint32_t t1, double c2, std::uint32_t t2) {
   return t1 < t2;
 }
 
-// A search state's label. link packs: visited, settled, the move into the
-// state (3 bits) and its predecessor (a state, or the start join's index).
+// A search state's label. link packs: visited, settled, joined from the
+// start, and the predecessor (a state, or the start join's index). The move
+// into a state needs no bits: its direction is part of the state, and a
+// layer change shows in the two states' layers.
 struct Slot {
   double cost;
   std::uint32_t turns;
@@ -101,9 +103,8 @@ struct Slot {
 };
 constexpr std::uint32_t kVisited = 1u << 31;
 constexpr std::uint32_t kSettled = 1u << 30;
-constexpr int kViaShift = 27;
-constexpr std::uint32_t kParentMask = (1u << kViaShift) - 1;
-constexpr std::uint32_t kViaUp = 4, kViaDown = 5, kViaStart = 6;
+constexpr std::uint32_t kFromStart = 1u << 29;
+constexpr std::uint32_t kParentMask = kFromStart - 1;
 static_assert(LayeredGrid::kMaxVertices * kDirs <= kParentMask, "state index must fit the link");
 
 // Zeroed slots straight from mmap: pages the search never touches cost
@@ -213,19 +214,14 @@ struct Join {
 };
 
 void describe(Join& j, const PlanParams& params) {
-  j.cost = 0.0;
-  j.pushes = 0;
-  for (std::size_t k = 1; k < j.poses.size(); ++k) {
-    j.cost += motion_cost(j.poses[k - 1], j.poses[k], params);
-    if ((j.poses[k].position() - j.poses[k - 1].position()).norm() > 1e-9) ++j.pushes;
-  }
+  const PathTotals t = path_totals(j.poses, params);
+  j.cost = t.cost;
+  j.pushes = static_cast<std::uint32_t>(t.segments);
   if (j.poses.size() >= 2) {
     const Pose &a = j.poses[0], &b = j.poses[1];
-    const bool moves = (b.position() - a.position()).norm() > 1e-9;
-    j.first_dir = moves ? axis_dir(a, b) : kNoDir;
+    j.first_dir = moves(a, b) ? axis_dir(a, b) : kNoDir;
     const Pose &y = j.poses[j.poses.size() - 2], &z = j.poses.back();
-    const bool last_moves = (z.position() - y.position()).norm() > 1e-9;
-    const int ld = last_moves ? axis_dir(y, z) : kNoDir;
+    const int ld = moves(y, z) ? axis_dir(y, z) : kNoDir;
     j.last_dir = ld < 0 ? kNoDir : ld;
   }
 }
@@ -259,9 +255,9 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
   for (int layer : layers) {
     for (const auto& [i, j] : corners) {
       if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
-      const std::size_t cell = static_cast<std::size_t>(j) * g.nx + i;
+      const std::size_t cell = g.index(i, j);
       if (!(grid.flags(layer, cell) & kCellFree)) continue;
-      const Pose v{i * d, j * d, grid.heading(layer)};
+      const Pose v = grid.vertex_pose(layer, cell);
       auto poses = from_pose ? decompose_motion(checker, p, v) : decompose_motion(checker, v, p);
       if (!poses) continue;
       Join jn;
@@ -327,12 +323,10 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
   const double rc = params_.rotation_cost;
   auto heuristic = [&](int layer, std::size_t cell) {
     if (search_ == GridSearch::kDijkstra) return 0.0;
-    const int i = static_cast<int>(cell % static_cast<std::size_t>(g.nx)),
-              j = static_cast<int>(cell / static_cast<std::size_t>(g.nx));
+    const int i = g.column(cell), j = g.row(cell);
     double h = std::numeric_limits<double>::infinity();
     for (const Join& jn : goals) {
-      const int gi = static_cast<int>(jn.cell % static_cast<std::size_t>(g.nx)),
-                gj = static_cast<int>(jn.cell / static_cast<std::size_t>(g.nx));
+      const int gi = g.column(jn.cell), gj = g.row(jn.cell);
       int dl = std::abs(layer - jn.layer);
       dl = nlayer == 2 ? dl : std::min(dl, nlayer - dl);
       h = std::min(h, std::abs(i - gi) + std::abs(j - gj) + rc * dl + jn.cost);
@@ -343,20 +337,21 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
   // One slot per state, zeroed lazily by the kernel: a search that touches
   // few states (A*) touches few pages.
   SlotArray slots(nstate);
-  auto relax = [&](std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, std::uint32_t move, int layer,
-                   std::size_t cell, auto& frontier) {
+  // from: the predecessor state, or with kFromStart the start join's index.
+  auto relax = [&](std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, int layer, std::size_t cell,
+                   auto& frontier) {
     Slot& slot = slots[s];
     if ((slot.link & kVisited) && !better(cost, turns, slot.cost, slot.turns)) return;
     slot.cost = cost;
     slot.turns = turns;
-    slot.link = kVisited | (move << kViaShift) | from;
+    slot.link = kVisited | from;
     frontier.push(s, cost + heuristic(layer, cell), cost, turns);
   };
 
   auto search = [&](auto& frontier) -> bool {
     for (std::size_t k = 0; k < starts.size(); ++k) {
       const Join& jn = starts[k];
-      relax(state_of(jn.layer, jn.cell, jn.last_dir), jn.cost, jn.pushes, static_cast<std::uint32_t>(k), kViaStart,
+      relax(state_of(jn.layer, jn.cell, jn.last_dir), jn.cost, jn.pushes, kFromStart | static_cast<std::uint32_t>(k),
             jn.layer, jn.cell, frontier);
     }
     std::uint32_t s = 0;
@@ -364,11 +359,14 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
     while (frontier.pop(s, key)) {
       Slot& slot = slots[s];
       if (slot.link & kSettled) continue;  // an older entry of a state already expanded
+      const int dir = static_cast<int>(s % kDirs);
+      const std::size_t vertex = s / kDirs;
+      const int layer = static_cast<int>(vertex / ncell);
+      const std::size_t cell = vertex % ncell;
       if (std::isfinite(best_cost)) {
         // key bounds every path still in the frontier from below.
         if (key > best_cost + 1e-9 * std::max(1.0, best_cost)) break;
-        const std::size_t v = s / kDirs;
-        const double f_here = slot.cost + heuristic(static_cast<int>(v / ncell), v % ncell);
+        const double f_here = slot.cost + heuristic(layer, cell);
         if (!better(f_here, slot.turns, best_cost, best_turns)) continue;  // cannot beat the best
       }
       if (budget.tick()) {
@@ -380,10 +378,6 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
       ++r.expanded;
       const double g_here = slot.cost;
       const std::uint32_t turns_here = slot.turns;
-      const int dir = static_cast<int>(s % kDirs);
-      const std::size_t vertex = s / kDirs;
-      const int layer = static_cast<int>(vertex / ncell);
-      const std::size_t cell = vertex % ncell;
       for (std::size_t k = 0; k < goals.size(); ++k) {
         const Join& jn = goals[k];
         if (jn.layer != layer || jn.cell != cell) continue;
@@ -396,26 +390,23 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
         }
       }
       const std::uint8_t f = grid.flags(layer, cell);
-      const int i = static_cast<int>(cell % static_cast<std::size_t>(g.nx));
-      const int j = static_cast<int>(cell / static_cast<std::size_t>(g.nx));
+      const int i = g.column(cell), j = g.row(cell);
       const bool edge[4] = {(f & kEdgeEast) != 0, (f & kEdgeNorth) != 0,
-                            i > 0 && (grid.flags(layer, cell - 1) & kEdgeEast),
-                            j > 0 && (grid.flags(layer, cell - static_cast<std::size_t>(g.nx)) & kEdgeNorth)};
+                            i > 0 && (grid.flags(layer, g.index(i - 1, j)) & kEdgeEast),
+                            j > 0 && (grid.flags(layer, g.index(i, j - 1)) & kEdgeNorth)};
       for (int k = 0; k < 4; ++k) {
         if (!edge[k]) continue;
-        const std::size_t next = static_cast<std::size_t>(j + kDy[k]) * static_cast<std::size_t>(g.nx) +
-                                 static_cast<std::size_t>(i + kDx[k]);
-        relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s,
-              static_cast<std::uint32_t>(k), layer, next, frontier);
+        const std::size_t next = g.index(i + kDx[k], j + kDy[k]);
+        relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s, layer, next, frontier);
       }
       if (nlayer > 1) {
         if (f & kRotateNext) {
           const int up = (layer + 1) % nlayer;
-          relax(state_of(up, cell, kNoDir), g_here + rc, turns_here, s, kViaUp, up, cell, frontier);
+          relax(state_of(up, cell, kNoDir), g_here + rc, turns_here, s, up, cell, frontier);
         }
         const int down = (layer + nlayer - 1) % nlayer;
         if (nlayer > 2 && (grid.flags(down, cell) & kRotateNext)) {
-          relax(state_of(down, cell, kNoDir), g_here + rc, turns_here, s, kViaDown, down, cell, frontier);
+          relax(state_of(down, cell, kNoDir), g_here + rc, turns_here, s, down, cell, frontier);
         }
       }
     }
@@ -446,11 +437,8 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
     std::uint32_t s = static_cast<std::uint32_t>(best_state);
     while (true) {
       const std::size_t vertex = s / kDirs;
-      const int layer = static_cast<int>(vertex / ncell);
-      const std::size_t cell = vertex % ncell;
-      rev.push_back(Pose{static_cast<double>(cell % static_cast<std::size_t>(g.nx)) * g.spacing,
-                         static_cast<double>(cell / static_cast<std::size_t>(g.nx)) * g.spacing, grid.heading(layer)});
-      if (((slots[s].link >> kViaShift) & 7u) == kViaStart) break;
+      rev.push_back(grid.vertex_pose(static_cast<int>(vertex / ncell), vertex % ncell));
+      if (slots[s].link & kFromStart) break;
       s = slots[s].link & kParentMask;
     }
     const Join& sj = starts[slots[s].link & kParentMask];

@@ -176,8 +176,7 @@ void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     states.push_back(to_pose(path.getState(static_cast<unsigned int>(i))));
   states.front() = start;  // exact ends, not OMPL's copies within tolerance
-  if ((states.back().position() - goal.position()).norm() > 1e-9 ||
-      std::abs(geom::wrap_angle(states.back().theta - goal.theta)) > 1e-12) {
+  if (moves(states.back(), goal) || turns(states.back(), goal)) {
     states.push_back(goal);
   } else {
     states.back() = goal;

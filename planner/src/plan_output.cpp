@@ -14,8 +14,6 @@ using svg::num;
 
 namespace {
 
-bool is_rotation(const Pose& a, const Pose& b) { return (b.position() - a.position()).norm() <= 1e-9; }
-
 // Appended piece by piece: GCC 12 misreports "literal" + std::string (-Wrestrict, PR 105329).
 std::string xy(const Pose& p) {
   std::string out = "(";
@@ -36,7 +34,7 @@ std::string plan_text(const PlanResult& r) {
   }
   for (std::size_t i = 1; i < r.poses.size(); ++i) {
     const Pose &a = r.poses[i - 1], &b = r.poses[i];
-    if (is_rotation(a, b)) {
+    if (!moves(a, b)) {
       const double turn = geom::rad_to_deg(geom::wrap_angle(b.theta - a.theta));
       o << "rotate    at " << xy(a) << " " << num(geom::rad_to_deg(a.theta)) << "° -> "
         << num(geom::rad_to_deg(b.theta)) << "° (" << (turn > 0 ? "ccw " : "cw ") << num(std::abs(turn)) << "°)\n";
@@ -77,7 +75,7 @@ std::string plan_json(const scenario::Scenario& s, const PlanResult& r, const Pl
   j["moves"] = nlohmann::json::array();
   for (std::size_t i = 1; i < r.poses.size(); ++i) {
     const Pose &a = r.poses[i - 1], &b = r.poses[i];
-    if (is_rotation(a, b)) {
+    if (!moves(a, b)) {
       j["moves"].push_back({{"type", "rotate"},
                             {"at", {a.x, a.y}},
                             {"from_deg", geom::rad_to_deg(a.theta)},
@@ -102,7 +100,7 @@ std::string plan_svg(const scenario::Scenario& s, const PlanResult& r, const geo
   for (std::size_t i = 0; i < r.poses.size(); ++i) {
     const Pose& p = r.poses[i];
     out.polygon(geom::transform(s.object.vertices, p), m_style);
-    if (i + 1 < r.poses.size() && !is_rotation(p, r.poses[i + 1])) {
+    if (i + 1 < r.poses.size() && moves(p, r.poses[i + 1])) {
       // M along the push, as the thesis's Figure 5 draws it.
       const Pose& q = r.poses[i + 1];
       const double len = (q.position() - p.position()).norm();
@@ -113,7 +111,7 @@ std::string plan_svg(const scenario::Scenario& s, const PlanResult& r, const geo
                     "fill=\"none\" stroke=\"#4a7fbf\" stroke-opacity=\"0.35\"");
       }
     }
-    if (i + 1 < r.poses.size() && is_rotation(p, r.poses[i + 1])) {
+    if (i + 1 < r.poses.size() && !moves(p, r.poses[i + 1])) {
       out.circle(p.position(), 6, "fill=\"none\" stroke=\"#e08a00\" stroke-width=\"2\"");
     }
   }

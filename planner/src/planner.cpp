@@ -97,15 +97,13 @@ void finalize_path(PlanResult& r, const PlanParams& params) {
     p.theta = geom::wrap_angle(p.theta);
     if (!merged.empty()) {
       const Pose& last = merged.back();
-      if ((p.position() - last.position()).norm() < 1e-9 && std::abs(geom::wrap_angle(p.theta - last.theta)) < 1e-12) {
-        continue;  // repeated pose
-      }
+      if (!moves(last, p) && !turns(last, p)) continue;  // repeated pose
     }
     if (merged.size() >= 2) {
       const Pose& a = merged[merged.size() - 2];
       const Pose& b = merged.back();
       const double turn_ab = geom::wrap_angle(b.theta - a.theta), turn_bp = geom::wrap_angle(p.theta - b.theta);
-      const bool ab_translation = std::abs(turn_ab) < 1e-12, bp_translation = std::abs(turn_bp) < 1e-12;
+      const bool ab_translation = !turns(a, b), bp_translation = !turns(b, p);
       if (ab_translation && bp_translation) {
         const Vec2 u = b.position() - a.position();
         const Vec2 v = p.position() - b.position();
@@ -114,8 +112,8 @@ void finalize_path(PlanResult& r, const PlanParams& params) {
           continue;
         }
       }
-      const bool ab_rotation = !ab_translation && (a.position() - b.position()).norm() < 1e-9;
-      const bool bp_rotation = !bp_translation && (p.position() - b.position()).norm() < 1e-9;
+      const bool ab_rotation = !ab_translation && !moves(a, b);
+      const bool bp_rotation = !bp_translation && !moves(b, p);
       // One rotation while it keeps turning the same way and stays under
       // 180°, so the pair's wrapped difference still names its direction.
       if (ab_rotation && bp_rotation && turn_ab * turn_bp > 0.0 && std::abs(turn_ab + turn_bp) < geom::kPi - 1e-6) {
@@ -126,20 +124,25 @@ void finalize_path(PlanResult& r, const PlanParams& params) {
     merged.push_back(p);
   }
   r.poses = std::move(merged);
-  r.segments = 0;
-  r.rotations = 0;
-  r.length = 0.0;
-  r.cost = 0.0;
-  for (std::size_t i = 1; i < r.poses.size(); ++i) {
-    const double dl = (r.poses[i].position() - r.poses[i - 1].position()).norm();
-    if (dl > 1e-9) {
-      ++r.segments;
-      r.length += dl;
+  const PathTotals t = path_totals(r.poses, params);
+  r.segments = t.segments;
+  r.rotations = t.rotations;
+  r.length = t.length;
+  r.cost = t.cost;
+}
+
+PathTotals path_totals(const std::vector<Pose>& poses, const PlanParams& params) {
+  PathTotals t;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    if (moves(poses[i - 1], poses[i])) {
+      ++t.segments;
+      t.length += (poses[i].position() - poses[i - 1].position()).norm();
     } else {
-      ++r.rotations;
+      ++t.rotations;
     }
-    r.cost += motion_cost(r.poses[i - 1], r.poses[i], params);
+    t.cost += motion_cost(poses[i - 1], poses[i], params);
   }
+  return t;
 }
 
 }  // namespace rp::planner

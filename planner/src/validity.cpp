@@ -18,19 +18,17 @@ void ValidityChecker::classify_layer(const GridLayout& g, double theta, double r
   auto at = [&](int i, int j) { return Pose{i * d, j * d, theta}; };
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
-      flags[static_cast<std::size_t>(j) * g.nx + i] = pose_valid(at(i, j)) ? kCellFree : 0;
+      flags[g.index(i, j)] = pose_valid(at(i, j)) ? kCellFree : 0;
     }
   }
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
-      std::uint8_t& f = flags[static_cast<std::size_t>(j) * g.nx + i];
+      std::uint8_t& f = flags[g.index(i, j)];
       if (!(f & kCellFree)) continue;
-      if (i + 1 < g.nx && (flags[static_cast<std::size_t>(j) * g.nx + i + 1] & kCellFree) &&
-          translation_valid(at(i, j), at(i + 1, j))) {
+      if (i + 1 < g.nx && (flags[g.index(i + 1, j)] & kCellFree) && translation_valid(at(i, j), at(i + 1, j))) {
         f |= kEdgeEast;
       }
-      if (j + 1 < g.ny && (flags[static_cast<std::size_t>(j + 1) * g.nx + i] & kCellFree) &&
-          translation_valid(at(i, j), at(i, j + 1))) {
+      if (j + 1 < g.ny && (flags[g.index(i, j + 1)] & kCellFree) && translation_valid(at(i, j), at(i, j + 1))) {
         f |= kEdgeNorth;
       }
       if (rotate_by != 0.0 && rotation_valid(at(i, j), Pose{i * d, j * d, theta + rotate_by})) f |= kRotateNext;
@@ -97,8 +95,8 @@ bool PolygonValidityChecker::translation_valid(const Pose& a, const Pose& b) con
 }
 
 bool PolygonValidityChecker::rotation_valid(const Pose& a, const Pose& b) const {
+  if (!turns(a, b)) return pose_valid(a);
   const double delta = geom::wrap_angle(b.theta - a.theta);
-  if (std::abs(delta) < 1e-12) return pose_valid(a);
   for (const Polygon& hull : rotation_sweep(shape_, a.theta, delta)) {
     if (!placed_valid(geom::translate(hull, a.position()))) return false;
   }
@@ -171,8 +169,7 @@ void rasterize(const Polygon& p, const GridLayout& g, std::vector<std::uint8_t>&
       const int k1 = std::min(n_along - 1, static_cast<int>(std::ceil(hi / d)));
       for (int k = k0; k <= k1; ++k) {
         const double v = k * d;
-        const std::size_t cell =
-            axis == 1 ? static_cast<std::size_t>(l) * g.nx + k : static_cast<std::size_t>(k) * g.nx + l;
+        const std::size_t cell = axis == 1 ? g.index(k, l) : g.index(l, k);
         if (axis == 1 && v > lo + kRasterEps && v < hi - kRasterEps) blocked[cell] |= cell_bit;
         if (edge_bit != 0 && k + 1 < n_along && std::max(v, lo) < std::min(v + d, hi) - kRasterEps) {
           blocked[cell] |= edge_bit;
@@ -192,7 +189,7 @@ void mark_bounds(const Aabb& extent, double width, double height, const GridLayo
     for (int i = 0; i < g.nx; ++i) {
       const double x = i * g.spacing;
       if (row_out || x + extent.min.x() < -geom::kEps || x + extent.max.x() > width + geom::kEps) {
-        blocked[static_cast<std::size_t>(j) * g.nx + i] |= bit;
+        blocked[g.index(i, j)] |= bit;
       }
     }
   }
@@ -228,13 +225,12 @@ void PolygonValidityChecker::classify_layer(const GridLayout& g, double theta, d
   }
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * g.nx + i;
+      const std::size_t c = g.index(i, j);
       std::uint8_t f = 0;
       if (!(blocked[c] & kBlockCell)) {
         f = kCellFree;
-        if (i + 1 < g.nx && !(blocked[c + 1] & kBlockCell) && !(blocked[c] & kBlockEast)) f |= kEdgeEast;
-        if (j + 1 < g.ny && !(blocked[c + static_cast<std::size_t>(g.nx)] & kBlockCell) &&
-            !(blocked[c] & kBlockNorth)) {
+        if (i + 1 < g.nx && !(blocked[g.index(i + 1, j)] & kBlockCell) && !(blocked[c] & kBlockEast)) f |= kEdgeEast;
+        if (j + 1 < g.ny && !(blocked[g.index(i, j + 1)] & kBlockCell) && !(blocked[c] & kBlockNorth)) {
           f |= kEdgeNorth;
         }
         if (rotate_by != 0.0 && !(blocked[c] & kBlockRotate)) f |= kRotateNext;
@@ -247,17 +243,16 @@ void PolygonValidityChecker::classify_layer(const GridLayout& g, double theta, d
 // ---- decomposition ------------------------------------------------------------
 
 std::optional<std::vector<Pose>> decompose_motion(const ValidityChecker& checker, const Pose& a, const Pose& b) {
-  const bool moves = (b.position() - a.position()).norm() > 1e-9;
-  const bool turns = std::abs(geom::wrap_angle(b.theta - a.theta)) > 1e-12;
-  if (!moves && !turns) {
+  const bool moving = moves(a, b), turning = turns(a, b);
+  if (!moving && !turning) {
     if (!checker.pose_valid(a)) return std::nullopt;
     return std::vector<Pose>{a};
   }
-  if (!turns) {
+  if (!turning) {
     if (!checker.translation_valid(a, b)) return std::nullopt;
     return std::vector<Pose>{a, Pose{b.x, b.y, a.theta}};
   }
-  if (!moves) {
+  if (!moving) {
     if (!checker.rotation_valid(a, b)) return std::nullopt;
     return std::vector<Pose>{a, Pose{a.x, a.y, b.theta}};
   }

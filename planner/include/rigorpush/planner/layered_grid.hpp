@@ -32,6 +32,10 @@ class LayeredGrid {
   int layers() const { return layers_; }
   /// Heading of layer k, rad.
   double heading(int layer) const;
+  /// Pose of C at a vertex: (i·d, j·d, heading(layer)).
+  geom::Pose vertex_pose(int layer, std::size_t cell) const {
+    return {layout_.column(cell) * layout_.spacing, layout_.row(cell) * layout_.spacing, heading(layer)};
+  }
   /// Nearest layer to theta, or -1 if theta is not within 1e-9 of one.
   int layer_of(double theta) const;
   std::uint8_t flags(int layer, std::size_t cell) const {

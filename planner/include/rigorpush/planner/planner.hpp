@@ -110,6 +110,16 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const scenario::S
 /// PlanParams from the scenario's planner section.
 PlanParams plan_params(const scenario::Scenario& s);
 
+/// Counts and sums of a pose list: translations (segments) and their length
+/// (px), rotations, and Σ motion_cost.
+struct PathTotals {
+  double cost = 0.0;
+  double length = 0.0;
+  int segments = 0;
+  int rotations = 0;
+};
+PathTotals path_totals(const std::vector<geom::Pose>& poses, const PlanParams& params);
+
 /// Drops repeated poses, merges collinear same-direction translations and
 /// same-direction rotations (while the merged turn stays under 180°), then
 /// recomputes segments, rotations, length and cost.

@@ -8,6 +8,7 @@
 
 #include "rigorpush/common/geometry.hpp"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -22,7 +23,19 @@ struct GridLayout {
   int ny = 0;
   double spacing = 10.0;  ///< d, px (typically 5-50)
   std::size_t cells() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+  std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
+  }
+  int column(std::size_t cell) const { return static_cast<int>(cell % static_cast<std::size_t>(nx)); }
+  int row(std::size_t cell) const { return static_cast<int>(cell / static_cast<std::size_t>(nx)); }
 };
+
+/// C moves between a and b (by more than 1e-9 px): a translation part.
+inline bool moves(const geom::Pose& a, const geom::Pose& b) { return (b.position() - a.position()).norm() > 1e-9; }
+/// The heading changes between a and b (by more than 1e-12 rad): a rotation part.
+inline bool turns(const geom::Pose& a, const geom::Pose& b) {
+  return std::abs(geom::wrap_angle(b.theta - a.theta)) > 1e-12;
+}
 
 /// Bits of one vertex's entry in a classified layer.
 enum CellFlag : std::uint8_t {
