@@ -209,7 +209,7 @@ struct Join {
   std::vector<Pose> poses;  // start -> vertex, or vertex -> goal
   double cost = 0.0;
   std::uint32_t pushes = 0;  // translations among the poses
-  int first_dir = -1;        // grid direction of the first piece if it is an axis translation
+  int first_dir = -1;        // grid direction of the first piece if it is an axis translation, else -1
   int last_dir = kNoDir;     // same for the last piece (kNoDir if a rotation or off-axis)
 };
 
@@ -219,7 +219,7 @@ void describe(Join& j, const PlanParams& params) {
   j.pushes = static_cast<std::uint32_t>(t.segments);
   if (j.poses.size() >= 2) {
     const Pose &a = j.poses[0], &b = j.poses[1];
-    j.first_dir = moves(a, b) ? axis_dir(a, b) : kNoDir;
+    j.first_dir = moves(a, b) ? axis_dir(a, b) : -1;  // a join that turns first continues no push
     const Pose &y = j.poses[j.poses.size() - 2], &z = j.poses.back();
     const int ld = moves(y, z) ? axis_dir(y, z) : kNoDir;
     j.last_dir = ld < 0 ? kNoDir : ld;
