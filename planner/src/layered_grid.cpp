@@ -23,12 +23,6 @@ LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double he
     : heading0_(heading0) {
   const double d = params.grid_spacing;
   if (!(d > 0.0) || !std::isfinite(d)) throw std::invalid_argument("grid_spacing must be a positive number of px");
-  const double rc = params.rotation_cost;
-  if (!(rc >= scenario::PlannerSpec::kMinRotationCost && rc <= scenario::PlannerSpec::kMaxRotationCost)) {
-    throw std::invalid_argument("rotation_cost " + std::to_string(rc) + " is outside [" +
-                                std::to_string(scenario::PlannerSpec::kMinRotationCost) + ", " +
-                                std::to_string(scenario::PlannerSpec::kMaxRotationCost) + "]");
-  }
   const double a = params.angle_step;
   if (!std::isfinite(a) || a < 0.0) throw std::invalid_argument("angle_step must be a non-negative angle");
   if (a > 0.0 && a < 2 * geom::kPi - 1e-9) {
@@ -275,6 +269,16 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
 
 void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
   const Stopwatch clock;
+  // The bound the Dijkstra bucket ring needs (max edge / min edge buckets);
+  // the graph itself does not care.
+  const double rc = params_.rotation_cost;
+  if (!(rc >= scenario::PlannerSpec::kMinRotationCost && rc <= scenario::PlannerSpec::kMaxRotationCost)) {
+    r.code = PlanError::kBadRequest;
+    r.error = "rotation_cost " + std::to_string(rc) + " is outside [" +
+              std::to_string(scenario::PlannerSpec::kMinRotationCost) + ", " +
+              std::to_string(scenario::PlannerSpec::kMaxRotationCost) + "]";
+    return;
+  }
   std::optional<LayeredGrid> built;
   try {
     built.emplace(*checker_, width_, height_, params_, start.theta);
@@ -320,7 +324,6 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
   // A*'s heuristic: to reach the goal through one of its joins costs at least
   // the grid distance to that vertex, the layer changes to its layer, and the
   // join itself; the minimum over joins is consistent.
-  const double rc = params_.rotation_cost;
   auto heuristic = [&](int layer, std::size_t cell) {
     if (search_ == GridSearch::kDijkstra) return 0.0;
     const int i = g.column(cell), j = g.row(cell);
