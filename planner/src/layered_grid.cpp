@@ -57,11 +57,14 @@ LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double he
 
 double LayeredGrid::heading(int layer) const { return layers_ == 1 ? heading0_ : geom::wrap_angle(layer * step_); }
 
+double LayeredGrid::layer_coordinate(double theta) const {
+  const double u = geom::wrap_angle(theta);
+  return (u < 0 ? u + 2 * geom::kPi : u) / step_;
+}
+
 int LayeredGrid::layer_of(double theta) const {
   if (layers_ == 1) return std::abs(geom::wrap_angle(theta - heading0_)) < 1e-9 ? 0 : -1;
-  const double u = geom::wrap_angle(theta);
-  const double k = (u < 0 ? u + 2 * geom::kPi : u) / step_;
-  const int nearest = static_cast<int>(std::lround(k)) % layers_;
+  const int nearest = static_cast<int>(std::lround(layer_coordinate(theta))) % layers_;
   return std::abs(geom::wrap_angle(theta - nearest * step_)) < 1e-9 ? nearest : -1;
 }
 
@@ -231,9 +234,7 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
   if (exact >= 0) {
     layers.push_back(exact);
   } else if (grid.layers() > 1) {
-    double u = geom::wrap_angle(p.theta);
-    if (u < 0) u += 2 * geom::kPi;
-    const int lo = static_cast<int>(std::floor(u / params.angle_step)) % grid.layers();
+    const int lo = static_cast<int>(std::floor(grid.layer_coordinate(p.theta))) % grid.layers();
     layers = {lo, (lo + 1) % grid.layers()};
   } else {
     layers.push_back(0);

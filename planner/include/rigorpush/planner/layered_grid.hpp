@@ -36,6 +36,8 @@ class LayeredGrid {
   geom::Pose vertex_pose(int layer, std::size_t cell) const {
     return {layout_.column(cell) * layout_.spacing, layout_.row(cell) * layout_.spacing, heading(layer)};
   }
+  /// theta in layer units, in [0, layers): layer k sits at k (multi-layer grids).
+  double layer_coordinate(double theta) const;
   /// Nearest layer to theta, or -1 if theta is not within 1e-9 of one.
   int layer_of(double theta) const;
   std::uint8_t flags(int layer, std::size_t cell) const {
