@@ -8,7 +8,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -71,33 +70,28 @@ int main(int argc, char** argv) {
   }
   if (!start.empty()) s.start = rp::geom::Pose{start[0], start[1], rp::geom::deg_to_rad(start[2])};
   if (!goal.empty()) s.goal = rp::geom::Pose{goal[0], goal[1], rp::geom::deg_to_rad(goal[2])};
-  rp::planner::PlanParams params = rp::planner::plan_params(s);
-  if (grid_spacing > 0.0) params.grid_spacing = grid_spacing;
+  rp::planner::PlanOverrides o;
+  o.planner = planner_name;
+  o.grid_spacing = grid_spacing;
   if (angle_step_deg > 0.0) {
     const double layers = 360.0 / angle_step_deg;
     if (std::abs(layers - std::round(layers)) > 1e-9) {
       std::cerr << "rp_plan: --angle-step: must divide 360 degrees into whole layers, got " << angle_step_deg << "\n";
       return 2;
     }
-    params.angle_step = rp::geom::deg_to_rad(angle_step_deg);
+    o.angle_step = rp::geom::deg_to_rad(angle_step_deg);
   }
-  if (rotation_cost > 0.0) params.rotation_cost = rotation_cost;
-  if (buffer >= 0.0) s.planner.buffer = buffer;
-  params.seed = seed;
-  if (planner_name.empty()) planner_name = s.planner.algorithm;
-  const rp::geom::Polygon buffered = s.buffered_object();
-  auto planner = rp::planner::make_planner(planner_name, s, params, buffered);
-  if (!planner) {
-    std::cerr << "rp_plan: --planner: unknown planner '" << planner_name << "' (known: " << names << ")\n";
+  o.rotation_cost = rotation_cost;
+  o.buffer = buffer;
+  o.seed = seed;
+  o.max_iterations = max_iterations;
+  if (budget_ms > 0) o.grid_budget_ms = o.sampling_budget_ms = budget_ms;
+  const rp::planner::PlanJob job(s, o);
+  const rp::planner::PlanResult r = job.run(s.start, s.goal);
+  if (r.code == rp::planner::PlanError::kUnknownPlanner) {
+    std::cerr << "rp_plan: --planner: " << r.error << "\n";
     return 2;
   }
-  if (budget_ms == 0) {
-    budget_ms =
-        rp::planner::is_sampling_planner(planner_name) ? rp::planner::kSamplingBudgetMs : rp::planner::kGridBudgetMs;
-  }
-  rp::planner::Termination budget = rp::planner::Termination::deadline(
-      std::chrono::milliseconds(budget_ms), max_iterations > 0 ? max_iterations : UINT64_MAX);
-  const rp::planner::PlanResult r = planner->plan(s.start, s.goal, budget);
 
   const std::string text = rp::planner::plan_text(r);
   if (quiet && r.ok) {
@@ -105,7 +99,10 @@ int main(int argc, char** argv) {
   } else {
     (r.ok ? std::cout : std::cerr) << text;
   }
-  if (!json_out.empty() && !write_file(json_out, rp::planner::plan_json(s, r, params))) return 2;
-  if (!svg_out.empty() && !write_file(svg_out, rp::planner::plan_svg(s, r, buffered))) return 2;
+  if (!json_out.empty() && !write_file(json_out, rp::planner::plan_json(job.scenario, r, job.params))) return 2;
+  if (!svg_out.empty() &&
+      !write_file(svg_out, rp::planner::plan_svg(job.scenario, r, job.scenario.buffered_object()))) {
+    return 2;
+  }
   return r.ok ? 0 : 1;
 }

@@ -67,6 +67,33 @@ PlanResult Planner::plan(const Pose& start, const Pose& goal, Termination& budge
 
 bool is_sampling_planner(const std::string& name) { return name.rfind("ompl:", 0) == 0; }
 
+PlanJob::PlanJob(const scenario::Scenario& s, const PlanOverrides& o) : scenario(s), overrides(o) {
+  if (o.buffer >= 0.0) scenario.planner.buffer = o.buffer;
+  planner = o.planner.empty() ? scenario.planner.algorithm : o.planner;
+  params = plan_params(scenario);
+  if (o.grid_spacing > 0.0) params.grid_spacing = o.grid_spacing;
+  if (o.angle_step > 0.0) params.angle_step = o.angle_step;
+  if (o.rotation_cost > 0.0) params.rotation_cost = o.rotation_cost;
+  params.seed = o.seed;
+}
+
+PlanResult PlanJob::run(const Pose& start, const Pose& goal) const {
+  auto p = make_planner(planner, scenario, params, scenario.buffered_object());
+  if (!p) {
+    PlanResult bad;
+    std::string known;
+    for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
+    bad.code = PlanError::kUnknownPlanner;
+    bad.planner = planner;
+    bad.error = "unknown planner '" + planner + "' (known: " + known + ")";
+    return bad;
+  }
+  const int ms = is_sampling_planner(planner) ? overrides.sampling_budget_ms : overrides.grid_budget_ms;
+  Termination budget = Termination::deadline(std::chrono::milliseconds(ms),
+                                             overrides.max_iterations > 0 ? overrides.max_iterations : UINT64_MAX);
+  return p->plan(start, goal, budget);
+}
+
 PlanParams plan_params(const scenario::Scenario& s) {
   PlanParams p;
   p.grid_spacing = s.planner.grid_spacing;

@@ -72,28 +72,17 @@ struct PlannerNode::Impl {
       bad.error = "request has a non-finite pose or parameter";
       return bad;
     }
-    scenario::Scenario s = scenario;
-    if (q.buffer() >= 0.0) s.planner.buffer = q.buffer();
-    PlanParams params = plan_params(s);
-    if (q.grid_spacing() > 0.0) params.grid_spacing = q.grid_spacing();
-    if (q.angle_step() > 0.0) params.angle_step = q.angle_step();
-    if (q.rotation_cost() > 0.0) params.rotation_cost = q.rotation_cost();
-    params.seed = q.seed();
-    const std::string name = q.planner().size() == 0 ? s.planner.algorithm : q.planner().to_string();
-    auto planner = make_planner(name, s, params, s.buffered_object());
-    if (!planner) {
-      std::string known;
-      for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
-      bad.code = PlanError::kUnknownPlanner;
-      bad.planner = name;
-      bad.error = "unknown planner '" + name + "' (known: " + known + ")";
-      return bad;
-    }
-    const bool sampling = is_sampling_planner(name);
-    Termination budget =
-        Termination::deadline(std::chrono::milliseconds(sampling ? opts.ompl_budget_ms : opts.budget_ms),
-                              q.max_iterations() > 0 ? q.max_iterations() : UINT64_MAX);
-    return planner->plan(dds::from_msg(q.start()), dds::from_msg(q.goal()), budget);
+    PlanOverrides o;
+    o.planner = q.planner().to_string();
+    o.grid_spacing = q.grid_spacing();
+    o.angle_step = q.angle_step();
+    o.rotation_cost = q.rotation_cost();
+    o.buffer = q.buffer();
+    o.seed = q.seed();
+    o.max_iterations = q.max_iterations();
+    o.grid_budget_ms = opts.budget_ms;
+    o.sampling_budget_ms = opts.ompl_budget_ms;
+    return PlanJob(scenario, o).run(dds::from_msg(q.start()), dds::from_msg(q.goal()));
   }
 
   int run() {

@@ -20,6 +20,11 @@
 
 namespace rp::planner {
 
+/// Default wall-clock budgets, ms: grid planners finish in milliseconds and
+/// get a generous cap; RRT* and PRM* refine until their budget is spent.
+inline constexpr int kGridBudgetMs = 30000;
+inline constexpr int kSamplingBudgetMs = 1000;
+
 struct PlanParams {
   double grid_spacing = 10.0;   ///< d, px (thesis: 10)
   double angle_step = 0.0;      ///< a, radians, divides 2π (thesis: 10°)
@@ -91,10 +96,6 @@ class Planner {
   std::shared_ptr<const ValidityChecker> checker_;
 };
 
-/// Default wall-clock budgets, ms: grid planners finish in milliseconds and
-/// get a generous cap; RRT* and PRM* refine until their budget is spent.
-inline constexpr int kGridBudgetMs = 30000;
-inline constexpr int kSamplingBudgetMs = 1000;
 /// True for the OMPL planners ("ompl:...").
 bool is_sampling_planner(const std::string& name);
 
@@ -106,6 +107,35 @@ const std::vector<std::string>& planner_names();
 /// shape (normally M') as the moving body. Unknown names give nullptr.
 std::unique_ptr<Planner> make_planner(const std::string& name, const scenario::Scenario& s, const PlanParams& params,
                                       const geom::Polygon& shape);
+
+/// What a caller (rp_plan's flags, an rp/plan_request) may change of a
+/// scenario's planning. A value <= 0 (buffer < 0, an empty name) keeps the
+/// scenario's.
+struct PlanOverrides {
+  std::string planner;                         ///< "" = the scenario's planner.algorithm
+  double grid_spacing = 0.0;                   ///< px
+  double angle_step = 0.0;                     ///< rad
+  double rotation_cost = 0.0;                  ///< per layer change
+  double buffer = -1.0;                        ///< px per side of M
+  std::uint32_t seed = 1;                      ///< sampling planners
+  std::uint64_t max_iterations = 0;            ///< 0 = no iteration cap
+  int grid_budget_ms = kGridBudgetMs;          ///< wall-clock cap of the grid planners
+  int sampling_budget_ms = kSamplingBudgetMs;  ///< of the OMPL planners
+};
+
+/// A scenario with overrides applied once: the planner it names, its
+/// parameters, and the scenario with the buffer that makes M'.
+struct PlanJob {
+  PlanJob(const scenario::Scenario& s, const PlanOverrides& overrides);
+  /// Plans start -> goal with a fresh planner and the overrides' budget; an
+  /// unknown planner name is a kUnknownPlanner result listing the known ones.
+  PlanResult run(const geom::Pose& start, const geom::Pose& goal) const;
+
+  scenario::Scenario scenario;
+  std::string planner;
+  PlanParams params;
+  PlanOverrides overrides;
+};
 
 /// PlanParams from the scenario's planner section.
 PlanParams plan_params(const scenario::Scenario& s);
