@@ -46,18 +46,8 @@ int main(int argc, char** argv) {
   rp::dds::Participant p(flags.participant("rp_plan_request"));
   rp::dds::Writer<rp::msg::PlanRequest> requests(p, rp::topics::kPlanRequest, rp::dds::Qos::Latched);
   rp::dds::Reader<rp::msg::PlanReply> replies(p, rp::topics::kPlanReply, rp::dds::Qos::Latched);
-  rp::msg::PlanRequest q;
-  q.request_id(request_id);
-  q.scenario(s.name);
-  q.planner(planner);
-  q.start(rp::dds::to_msg(pose(start, s.start)));
-  q.goal(rp::dds::to_msg(pose(goal, s.goal)));
-  q.grid_spacing(0.0);
-  q.angle_step(0.0);
-  q.rotation_cost(0.0);
-  q.buffer(-1.0);
-  q.seed(seed);
-  q.max_iterations(max_iterations);
+  const rp::msg::PlanRequest q = rp::dds::plan_request(request_id, s.name, planner, pose(start, s.start),
+                                                       pose(goal, s.goal), seed, max_iterations);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   auto last_sent = std::chrono::steady_clock::time_point{};
   while (std::chrono::steady_clock::now() < deadline) {

@@ -205,19 +205,8 @@ struct ControllerNode::Impl {
   }
 
   void send_plan_request() {
-    msg::PlanRequest q;
-    q.request_id(1);
-    q.scenario(scenario.name);
-    q.planner(scenario.planner.algorithm);
-    q.start(dds::to_msg(scenario.start));
-    q.goal(dds::to_msg(scenario.goal));
-    q.grid_spacing(0.0);
-    q.angle_step(0.0);
-    q.rotation_cost(0.0);
-    q.buffer(-1.0);
-    q.seed(static_cast<std::uint32_t>(opts.seed));
-    q.max_iterations(0);
-    plan_writer.write(q);
+    plan_writer.write(dds::plan_request(1, scenario.name, scenario.planner.algorithm, scenario.start, scenario.goal,
+                                        static_cast<std::uint32_t>(opts.seed)));
     plan_sent = Clock::now();
   }
 

@@ -4,6 +4,9 @@
 
 #include "rigorpush/common/geometry.hpp"
 
+#include <cstdint>
+#include <string>
+
 #include <rigorpush.h>
 
 namespace rp::dds {
@@ -22,6 +25,26 @@ inline msg::Pose2D to_msg(const geom::Pose& p) {
   m.y(p.y);
   m.theta(p.theta);
   return m;
+}
+
+/// A plan request that keeps the scenario's grid spacing, angle step,
+/// rotation cost and buffer (the fields' "keep" values, see the IDL).
+inline msg::PlanRequest plan_request(std::uint32_t id, const std::string& scenario, const std::string& planner,
+                                     const geom::Pose& start, const geom::Pose& goal, std::uint32_t seed,
+                                     std::uint64_t max_iterations = 0) {
+  msg::PlanRequest q;
+  q.request_id(id);
+  q.scenario(scenario);
+  q.planner(planner);
+  q.start(to_msg(start));
+  q.goal(to_msg(goal));
+  q.grid_spacing(0.0);
+  q.angle_step(0.0);
+  q.rotation_cost(0.0);
+  q.buffer(-1.0);
+  q.seed(seed);
+  q.max_iterations(max_iterations);
+  return q;
 }
 
 }  // namespace rp::dds
