@@ -314,9 +314,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   r.optional(pl, "planner", "algorithm", s.planner.algorithm, [&](const YAML::Node& n, const std::string& f) {
     std::string name = r.string(n, f);
     if (std::find(kPlannerNames.begin(), kPlannerNames.end(), name) == kPlannerNames.end()) {
-      std::string known;
-      for (std::string_view k : kPlannerNames) known += (known.empty() ? "" : ", ") + std::string(k);
-      r.fail(f, "unknown planner '" + name + "' (known: " + known + ")");
+      r.fail(f, "unknown planner '" + name + "' (known: " + planner_name_list() + ")");
     }
     return name;
   });

@@ -2,6 +2,7 @@
 // writes the plan as JSON and SVG. Exit 0: a path; 1: no path (unreachable,
 // budget spent); 2: bad input.
 
+#include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/planner/plan_output.hpp"
 #include "rigorpush/planner/planner.hpp"
@@ -36,8 +37,7 @@ int main(int argc, char** argv) {
   std::uint64_t max_iterations = 0;
   bool quiet = false;
   std::vector<double> start, goal;
-  std::string names;
-  for (const auto& n : rp::planner::planner_names()) names += (names.empty() ? "" : ", ") + n;
+  const std::string names = rp::planner_name_list();
   CLI::App app{"rp_plan: plan a rigorpush scenario offline"};
   app.add_option("--scenario", file, "scenario YAML file")->required();
   app.add_option("--planner", planner_name, "planner: " + names + " (default: the scenario's)");

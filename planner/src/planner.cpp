@@ -81,11 +81,9 @@ PlanResult PlanJob::run(const Pose& start, const Pose& goal) const {
   auto p = make_planner(planner, scenario, params, scenario.buffered_object());
   if (!p) {
     PlanResult bad;
-    std::string known;
-    for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
     bad.code = PlanError::kUnknownPlanner;
     bad.planner = planner;
-    bad.error = "unknown planner '" + planner + "' (known: " + known + ")";
+    bad.error = "unknown planner '" + planner + "' (known: " + planner_name_list() + ")";
     return bad;
   }
   const int ms = is_sampling_planner(planner) ? overrides.sampling_budget_ms : overrides.grid_budget_ms;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace rp {
@@ -140,5 +141,11 @@ inline constexpr std::uint16_t kNoRobot = 0xFFFF;
 /// Planner names rp/plan_request accepts (and a scenario's planner.algorithm).
 inline constexpr std::array<std::string_view, 5> kPlannerNames{"dijkstra", "astar", "ompl:rrtconnect", "ompl:rrtstar",
                                                                "ompl:prmstar"};
+/// "dijkstra, astar, ..." for messages and help texts.
+inline std::string planner_name_list() {
+  std::string out;
+  for (std::string_view n : kPlannerNames) (out += out.empty() ? "" : ", ") += n;
+  return out;
+}
 
 }  // namespace rp
