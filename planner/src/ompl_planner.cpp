@@ -32,8 +32,8 @@ std::optional<OmplAlgorithm> ompl_algorithm(const std::string& name) {
 }
 
 double ompl_heading_weight(const PlanParams& params) {
-  const double step = params.angle_step > 0.0 ? params.angle_step : geom::deg_to_rad(10.0);
-  return params.rotation_cost * params.grid_spacing / step;
+  // d times what turning by one radian costs: OMPL's length = our cost · d.
+  return params.grid_spacing * motion_cost(Pose{0.0, 0.0, 0.0}, Pose{0.0, 0.0, 1.0}, params);
 }
 
 namespace {
