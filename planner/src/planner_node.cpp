@@ -23,7 +23,6 @@ struct PlannerNode::Impl {
   dds::Writer<msg::PlanReply> replies;
   dds::NodeReporter reporter;
   dds::Waiter waiter;
-  DropCounter drops;
   std::map<std::uint32_t, msg::PlanReply> answered;
 
   explicit Impl(const PlannerNodeOptions& o)
@@ -108,7 +107,8 @@ struct PlannerNode::Impl {
         replies.write(it->second);  // a retried request gets the same answer again
       }
     }
-    reporter.publish(dds::make_node_report("planner", kNoRobot, participant.traffic(), drops.total()));
+    // Nothing a planner receives is dropped: a bad request gets an error reply.
+    reporter.publish(dds::make_node_report("planner", kNoRobot, participant.traffic(), 0));
     spdlog::info("stopped");
     return 0;
   }
