@@ -19,7 +19,6 @@ class Termination {
 
   /// Counts one iteration; true once the budget is spent.
   bool tick();
-  bool exhausted() const { return exhausted_; }
   std::uint64_t max_iterations() const { return max_iterations_; }
   std::uint64_t count() const { return count_; }
   /// True once the deadline (if any) has passed. Safe from any thread.
