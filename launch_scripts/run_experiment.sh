@@ -19,6 +19,7 @@ timeout=900
 robot_timeout=5
 log_level=info
 max_steps=""
+robot_trace=""
 capture=0
 inject_loss=0
 
@@ -26,7 +27,7 @@ usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
                         [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
-                        [--log-level LEVEL] [--max-steps N] [--capture]
+                        [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
 
   --scenario FILE       scenario YAML (default: scenarios/corridor.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -37,6 +38,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
+  --robot-trace         also write DIR/robots.csv: every robot's position and behaviour per step
   --inject-loss P       test aid: every process silently drops this share of its lockstep samples
   --capture             with --transport udp: capture the run on lo with tshark and add the bytes
                         on the wire per topic to summary.json (traffic.rtps_bytes); needs root
@@ -58,6 +60,7 @@ while [ $# -gt 0 ]; do
     --robot-timeout) robot_timeout="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
     --max-steps) max_steps="$2"; shift 2 ;;
+    --robot-trace) robot_trace=1; shift ;;
     --capture) capture=1; shift ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
@@ -147,6 +150,7 @@ start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
 [ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
+[ -n "$robot_trace" ] && controller_args+=(--robot-trace)
 start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
 controller_pid="${pids[2]}"
 for i in $(seq 1 "$count"); do

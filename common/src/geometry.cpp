@@ -491,6 +491,31 @@ Polygon offset_convex(const Polygon& poly, double d) {
   return out;
 }
 
+Polygon offset_convex_round(const Polygon& poly, double d, double max_step) {
+  const std::size_t n = poly.size();
+  if (n < 3 || d <= 0.0) return poly;
+  Polygon out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e_in = poly[i] - poly[(i + n - 1) % n];
+    const Vec2 e_out = poly[(i + 1) % n] - poly[i];
+    const double a0 = std::atan2(-e_in.x(), e_in.y());  // outward normal of the edge ending here
+    double turn = std::atan2(cross(e_in, e_out), e_in.dot(e_out));
+    if (turn < 0.0) turn = 0.0;  // collinear or numerically reflex: no arc
+    const int pieces = std::max(1, static_cast<int>(std::ceil(turn / max_step)));
+    const double step = turn / pieces;
+    // Points on the circle of radius d / cos(step / 2) make each chord tangent
+    // to the true arc, so the arc never pokes outside the polygon's inside.
+    const double r = d / std::cos(0.5 * step);
+    out.push_back(poly[i] + Vec2{std::cos(a0), std::sin(a0)} * d);
+    for (int k = 0; k < pieces; ++k) {
+      const double a = a0 + (k + 0.5) * step;
+      out.push_back(poly[i] + Vec2{std::cos(a), std::sin(a)} * r);
+    }
+    out.push_back(poly[i] + Vec2{std::cos(a0 + turn), std::sin(a0 + turn)} * d);
+  }
+  return out;
+}
+
 Polygon square(double h) { return {{-h, -h}, {h, -h}, {h, h}, {-h, h}}; }
 
 Polygon disk_polygon(double radius, int sides) {

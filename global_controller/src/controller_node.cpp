@@ -14,6 +14,7 @@
 #include "rigorpush/controller/target_provider.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -127,6 +128,7 @@ struct ControllerNode::Impl {
   std::map<std::uint16_t, std::uint32_t> joined_step;  // robots that joined a running experiment
   std::map<std::string, msg::NodeReport> reports;      // "physics", "planner", "robot_7"
   std::ofstream trace;
+  std::ofstream robot_trace;
   std::vector<TraceSample> samples;  // for the plots
   std::vector<geom::Pose> plan_poses;
 
@@ -153,6 +155,11 @@ struct ControllerNode::Impl {
     trace.open(std::filesystem::path(opts.out_dir) / "trace.csv");
     if (!trace) throw std::runtime_error(opts.out_dir + "/trace.csv: cannot be written");
     trace << trace_header();
+    if (opts.robot_trace) {
+      robot_trace.open(std::filesystem::path(opts.out_dir) / "robots.csv");
+      if (!robot_trace) throw std::runtime_error(opts.out_dir + "/robots.csv: cannot be written");
+      robot_trace << "step,id,specialty,x,y,behavior\n";
+    }
   }
 
   static scenario::Scenario load(const ControllerNodeOptions& o) {
@@ -360,6 +367,10 @@ struct ControllerNode::Impl {
         positions[rk.id()] = v.position;
         const auto b = static_cast<Behavior>(rk.behavior());
         metrics.add_behavior(b);
+        if (robot_trace.is_open()) {
+          robot_trace << fmt::format("{},{},{},{:.2f},{:.2f},{}\n", k, rk.id(), to_string(v.specialty), v.position.x(),
+                                     v.position.y(), to_string(b));
+        }
         taxiing = taxiing || b == Behavior::Taxiing;
       }
     }
@@ -601,6 +612,7 @@ struct ControllerNode::Impl {
     }
     wall_s = started_at == Clock::time_point{} ? 0.0 : seconds_since(started_at);
     trace.flush();
+    robot_trace.flush();
     // The other nodes stop on the terminal status and report their traffic.
     const auto wait_from = Clock::now();
     while (!all_reports_in() && seconds_since(wait_from) < opts.report_timeout_s) {

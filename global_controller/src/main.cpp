@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.add_option("--planner", opts.planner, "planner name (overrides the scenario)");
   app.add_option("--max-steps", opts.max_steps, "end the run after this many time-steps (overrides the scenario)")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--robot-trace", opts.robot_trace,
+               "also write robots.csv: every robot's position and winning behaviour per step");
   app.add_option("--register-timeout", opts.register_timeout_s, "seconds to wait for every robot to register")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

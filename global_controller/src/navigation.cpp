@@ -114,7 +114,7 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
 }  // namespace
 
 std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object) const {
-  const Polygon lane = geom::offset_convex(object, params_.reposition_clearance);
+  const Polygon lane = geom::offset_convex_round(object, params_.reposition_clearance);
   const std::size_t n = lane.size();
   std::vector<double> cum(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + (lane[(i + 1) % n] - lane[i]).norm();
@@ -153,11 +153,16 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
 
 bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& target_normal, const Polygon& object) const {
   const Vec2 stop = target + target_normal * params_.robot_radius;
-  return geom::distance_segment_convex(robot, stop, object) >= 0.8 * params_.robot_radius;
+  // A target on M ends touching it, so the way there may come as close as
+  // that; a way to a point off M must keep a gap, or the robot rubs M's
+  // side (and turns it) on the way.
+  const bool on_object = target_normal.squaredNorm() > 0.0;
+  const double clearance = on_object ? 0.8 * params_.robot_radius : 1.6 * params_.robot_radius;
+  return geom::distance_segment_convex(robot, stop, object) >= clearance;
 }
 
 Vec2 Navigator::lane_point_behind(const Polygon& object, const Vec2& center, const Vec2& axis) const {
-  const Polygon lane = geom::offset_convex(object, params_.reposition_clearance);
+  const Polygon lane = geom::offset_convex_round(object, params_.reposition_clearance);
   const auto hit = geom::ray_exit(center, -axis, lane);
   return hit ? hit->point : center;
 }

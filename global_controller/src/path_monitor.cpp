@@ -57,9 +57,36 @@ PointType PathMonitor::rest_point(Specialty s) const {
   return PointType::PushRest;
 }
 
-double PathMonitor::speed_scale(Specialty s) const {
+double PathMonitor::speed_scale(Specialty s, const std::optional<Vec2>& robot) const {
   const Task& t = task();
   auto ramp = [&](double err, double full) { return std::clamp(err / full, params_.min_speed_scale, 1.0); };
+  if (t.type == TaskType::Rotate && subtask_ != SubTask::TemporaryPush) {
+    // The couple turns M at about speed / radius; slowing it as the target
+    // heading nears lets the 0.5° window catch it (at full speed M turns
+    // more than a degree per step and would sail past).
+    if (s == Specialty::Pusher) return 1.0;
+    // The couple starts only when both sides are manned: a side that
+    // arrives first waits at its point instead of shoving M off p_i alone.
+    if (!rotation_manned_ && robot &&
+        (*robot - stabilizer_.point(wanted_rotation_point(s))).norm() < kMannedRadius * params_.robot_diameter) {
+      return 0.0;
+    }
+    const double base = std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle));
+    // Hold C on p_i: the couple's two pushes are never exactly equal, and
+    // whatever the difference beats the floor's friction moves C. The side
+    // whose push direction C has drifted along eases off (the other side
+    // then pushes C back), in proportion to the drift.
+    const PointType p = wanted_rotation_point(s);
+    const Vec2 push_dir = -stabilizer_.world_normal(p);
+    const double along = (object_.position() - tasks_[index_].from).dot(push_dir);
+    const double gain = 1.0 / std::max(1e-6, 0.5 * params_.rotation_recentre);
+    return base * std::clamp(1.0 - gain * along, 0.25, 1.75);
+  }
+  if (t.type == TaskType::Rotate) {
+    // Temporary push back to p_i: the pushers push, slowing as C nears it.
+    if (s != Specialty::Pusher) return 1.0;
+    return std::min(params_.correcting_speed_scale, ramp(deviation_, 2.0 * params_.rotation_recentre));
+  }
   if (t.type != TaskType::Push) return 1.0;
   switch (subtask_) {
     case SubTask::TurnedCw:
@@ -87,13 +114,37 @@ double PathMonitor::progress() const {
 void PathMonitor::begin_task(std::uint32_t step) {
   task_started_ = step;
   subtask_ = SubTask::None;
+  rotation_manned_ = false;
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
 }
 
 void PathMonitor::update_stabilizer() {
+  if (subtask_ == SubTask::TemporaryPush) {
+    // Algorithm 4.6: a temporary stabilizer tool whose push runs from where
+    // C is towards p_i, fixed in M's body when the push began.
+    stabilizer_.update(object_, temp_axis_body_);
+    return;
+  }
   const Task& ft = frame_task();
   stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
+}
+
+bool PathMonitor::rotation_manned(const std::vector<RobotView>& robots) const {
+  bool left = false, right = false;
+  for (const RobotView& r : robots) {
+    if (r.lost || r.specialty == Specialty::Pusher) continue;
+    const bool near =
+        (r.position - stabilizer_.point(wanted_rotation_point(r.specialty))).norm() < kMannedRadius * params_.robot_diameter;
+    (r.specialty == Specialty::LeftAdjuster ? left : right) |= near;
+  }
+  return left && right;
+}
+
+PointType PathMonitor::wanted_rotation_point(Specialty s) const {
+  const bool ccw = frame_task().rotation_dir > 0;
+  if (s == Specialty::LeftAdjuster) return ccw ? PointType::LeftRotCcw : PointType::LeftRotCw;
+  return ccw ? PointType::RightRotCcw : PointType::RightRotCw;
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
@@ -144,6 +195,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       lateral_ = 0.0;
       remaining_ = 0.0;
       heading_error_ = geom::wrap_angle(object.theta - ft.target_theta);
+      rotation_remaining_ = ft.rotation_dir != 0 ? -heading_error_ * ft.rotation_dir : std::abs(heading_error_);
       deviation_ = (c - ft.from).norm();
       deviation_rotate_ = ft.type == TaskType::Rotate;
     }
@@ -154,7 +206,10 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         complete = remaining_ <= params_.push_end_tolerance;
         break;
       case TaskType::Rotate:
-        complete = std::abs(heading_error_) <= params_.angle_tolerance;
+        // Past the target counts as done too: the next push's reorientation
+        // takes back a small overshoot, where waiting for the window again
+        // would cost a whole extra turn.
+        complete = rotation_remaining_ <= params_.angle_tolerance;
         break;
       case TaskType::Reposition:
         complete =
@@ -189,12 +244,22 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         subtask_ = SubTask::None;
       }
     } else if (t.type == TaskType::Rotate) {
+      if (!rotation_manned_ && subtask_ == SubTask::None) rotation_manned_ = rotation_manned(robots);
       const double off = (c - t.from).norm();
-      if (subtask_ == SubTask::TemporaryPush ? off > params_.release_fraction * params_.rotation_recentre
-                                             : off > params_.rotation_recentre) {
-        subtask_ = SubTask::TemporaryPush;
-      } else {
+      const bool pushing_back = subtask_ == SubTask::TemporaryPush;
+      if (pushing_back ? off > params_.release_fraction * params_.rotation_recentre
+                       : off > params_.rotation_recentre) {
+        if (!pushing_back) {
+          subtask_ = SubTask::TemporaryPush;
+          temp_axis_body_ = geom::rotate((t.from - c).normalized(), -object.theta);
+          stabilizer_.reset_memory();
+          update_stabilizer();
+        }
+      } else if (pushing_back) {
         subtask_ = SubTask::None;
+        rotation_manned_ = false;
+        stabilizer_.reset_memory();
+        update_stabilizer();
       }
     } else {
       subtask_ = SubTask::None;

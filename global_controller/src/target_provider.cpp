@@ -23,13 +23,9 @@ bool on_boundary(PointType t) {
 }
 }  // namespace
 
-Vec2 TargetProvider::outward_normal(PointType t, const geom::Pose& pose) const {
+Vec2 TargetProvider::outward_normal(PointType t) const {
   if (!on_boundary(t)) return {0, 0};
-  const Stabilizer& st = monitor_.stabilizer();
-  const geom::Polygon& shape = st.shape();
-  const std::size_t e = st.edge_of(t);
-  const Vec2 edge = shape[(e + 1) % shape.size()] - shape[e];
-  return geom::rotate(Vec2{edge.y(), -edge.x()}.normalized(), pose.theta);
+  return monitor_.stabilizer().world_normal(t);
 }
 
 Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const geom::Pose& pose,
@@ -53,14 +49,14 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   a.rotation_dir = monitor_.frame_task().rotation_dir;
   a.object_theta = pose.theta;
   a.axis_angle = monitor_.stabilizer().axis_angle();
-  a.speed_scale = monitor_.speed_scale(*m->specialty);
+  a.speed_scale = monitor_.speed_scale(*m->specialty, q.position);
   const Stabilizer& st = monitor_.stabilizer();
   if (q.queries & query::kTargets) {
     for (PointType p : q.targets) a.points.emplace_back(p, st.point(p));
   }
   if (q.queries & query::kVisibility) {
     a.visible =
-        nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target, pose), object);
+        nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) {
     a.path = nav_.reposition_path(q.position, st.point(q.visibility_target), object);

@@ -44,6 +44,18 @@ RobotBrain::Want RobotBrain::wanted_point(Specialty s, TaskType task, SubTask su
         return {ccw ? PointType::RightRotCcw : PointType::RightRotCw, Behavior::Rotating, true};
     }
   }
+  if (task == TaskType::Rotate) {
+    // The temporary push of Algorithm 4.6: a push back to p_i with the
+    // adjusters standing by.
+    switch (s) {
+      case Specialty::Pusher:
+        return {PointType::PushBalance, Behavior::Pushing, true};
+      case Specialty::LeftAdjuster:
+        return {PointType::LeftRest, Behavior::Repositioning, false};
+      case Specialty::RightAdjuster:
+        return {PointType::RightRest, Behavior::Repositioning, false};
+    }
+  }
   // Repositioning, settling, or anything else: each robot to its rest point.
   switch (s) {
     case Specialty::Pusher:
@@ -162,7 +174,10 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
       reposition_for_ = want.point;
       reposition_since_ = self.step;
     }
-    while (reposition_path_.size() > 1 && (reposition_path_.front() - self.position).norm() < params_.diameter) {
+    // Follow the lane closely: cutting a waypoint early cuts its corner
+    // towards M.
+    while (reposition_path_.size() > 1 &&
+           (reposition_path_.front() - self.position).norm() < 0.3 * params_.diameter) {
       reposition_path_.pop_front();
     }
     last_want_ = want.point;

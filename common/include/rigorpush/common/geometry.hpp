@@ -127,6 +127,11 @@ std::optional<RayHit> ray_exit(const Vec2& origin, const Vec2& dir, const Polygo
 /// Offsets a convex CCW polygon outward by distance d (edges moved out, miter
 /// corners). d >= 0.
 Polygon offset_convex(const Polygon& poly, double d);
+/// Same with round corners: every point of the result is at least d from
+/// the polygon (a mitred corner would leave a chord cutting it closer). Each
+/// corner's arc is split into pieces of at most max_step rad; the points lie
+/// on the circumscribing arcs so the polygon contains the true offset.
+Polygon offset_convex_round(const Polygon& poly, double d, double max_step = 0.35);
 
 /// Axis-aligned square of half-size h centred at the origin, CCW.
 Polygon square(double half_size);

@@ -35,6 +35,10 @@ struct MonitorParams {
   /// Pushers' share while a realignment or reorientation is under way, so
   /// the adjusters' correction is not outrun.
   double correcting_speed_scale = 0.3;
+  /// Rotating adjusters' top speed as a share of MAX_SPEED, and the
+  /// remaining turn (rad) below which they slow down towards min_speed_scale.
+  double rotate_speed_scale = 0.5;
+  double rotate_slow_angle = 0.35;
   int ready_timeout_steps = 1200;
   double robot_diameter = 10.0;
   double settle_speed = 0.2;  ///< px/s: M counts as at rest below this
@@ -75,7 +79,9 @@ class PathMonitor {
   PointType rest_point(Specialty s) const;
   /// Share of MAX_SPEED a robot seeking a balance point should use now
   /// (slows the pushers near a segment end, gentle small corrections).
-  double speed_scale(Specialty s) const;
+  /// `robot` is the asking robot's position, px, when known: an adjuster
+  /// that reached its rotation point before the other side waits there.
+  double speed_scale(Specialty s, const std::optional<geom::Vec2>& robot = std::nullopt) const;
 
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return deviation_; }
@@ -87,6 +93,11 @@ class PathMonitor {
   void begin_task(std::uint32_t step);
   void update_stabilizer();
   bool robots_ready(const std::vector<RobotView>& robots) const;
+  /// The rotation point an adjuster of `s` turns M at in the current rotation.
+  PointType wanted_rotation_point(Specialty s) const;
+  /// True when an adjuster of each side stands at its rotation point.
+  bool rotation_manned(const std::vector<RobotView>& robots) const;
+  static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
 
   std::vector<Task> tasks_;
   Stabilizer stabilizer_;
@@ -102,6 +113,9 @@ class PathMonitor {
   bool deviation_rotate_ = false;
   double lateral_ = 0.0;        ///< signed px, + left of the segment
   double heading_error_ = 0.0;  ///< rad, + counter-clockwise
+  double rotation_remaining_ = 0.0;
+  geom::Vec2 temp_axis_body_{1, 0};
+  bool rotation_manned_ = false;  ///< the current rotation's couple has begun  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
   double remaining_ = 0.0;      ///< px to the segment end
   Task done_task_{};
   double total_length_ = 0.0;

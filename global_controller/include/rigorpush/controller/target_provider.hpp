@@ -55,7 +55,7 @@ class TargetProvider {
                 const RobotPositions& robots) const;
 
  private:
-  geom::Vec2 outward_normal(PointType t, const geom::Pose& pose) const;
+  geom::Vec2 outward_normal(PointType t) const;
 
   const Fleet& fleet_;
   const PathMonitor& monitor_;
