@@ -57,7 +57,7 @@ PointType PathMonitor::rest_point(Specialty s) const {
   return PointType::PushRest;
 }
 
-double PathMonitor::speed_scale(Specialty s, const std::optional<Vec2>& robot) const {
+double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& robot) const {
   const Task& t = task();
   auto ramp = [&](double err, double full) { return std::clamp(err / full, params_.min_speed_scale, 1.0); };
   if (t.type == TaskType::Rotate && subtask_ != SubTask::TemporaryPush) {
@@ -68,7 +68,8 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<Vec2>& robot) c
     // The couple starts only when both sides are manned: a side that
     // arrives first waits at its point instead of shoving M off p_i alone.
     if (!rotation_manned_ && robot &&
-        (*robot - stabilizer_.point(wanted_rotation_point(s))).norm() < kMannedRadius * params_.robot_diameter) {
+        (robot->position - point_for(wanted_rotation_point(s), robot->id, s)).norm() <
+            kMannedRadius * params_.robot_diameter) {
       return 0.0;
     }
     const double base = std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle));
@@ -134,8 +135,8 @@ bool PathMonitor::rotation_manned(const std::vector<RobotView>& robots) const {
   bool left = false, right = false;
   for (const RobotView& r : robots) {
     if (r.lost || r.specialty == Specialty::Pusher) continue;
-    const bool near =
-        (r.position - stabilizer_.point(wanted_rotation_point(r.specialty))).norm() < kMannedRadius * params_.robot_diameter;
+    const bool near = (r.position - point_for(wanted_rotation_point(r.specialty), r.id, r.specialty)).norm() <
+                      kMannedRadius * params_.robot_diameter;
     (r.specialty == Specialty::LeftAdjuster ? left : right) |= near;
   }
   return left && right;
@@ -147,16 +148,22 @@ PointType PathMonitor::wanted_rotation_point(Specialty s) const {
   return ccw ? PointType::RightRotCcw : PointType::RightRotCw;
 }
 
+TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
+  const auto it = teams_.find(s);
+  return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second);
+}
+
+Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
+  return formation_point(stabilizer_, t, slot(id, s), params_.robot_diameter);
+}
+
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
-  std::map<Specialty, int> members;
-  for (const RobotView& r : robots) {
-    if (!r.lost) ++members[r.specialty];
-  }
   for (const RobotView& r : robots) {
     if (r.lost) continue;
-    // A team of n robots crowds its rest point in a cluster of about this radius.
-    const double radius = params_.robot_diameter * (1.0 + 0.75 * std::sqrt(static_cast<double>(members[r.specialty])));
-    if ((r.position - stabilizer_.point(rest_point(r.specialty))).norm() > radius) return false;
+    // Each member has a rest slot of its own (formation.hpp): ready means at it.
+    if ((r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm() > kReadyRadius * params_.robot_diameter) {
+      return false;
+    }
   }
   return true;
 }
@@ -164,6 +171,10 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
 void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec2& velocity,
                          const std::vector<RobotView>& robots) {
   object_ = object;
+  teams_.clear();
+  for (const RobotView& r : robots) {
+    if (!r.lost) teams_[r.specialty].push_back(r.id);
+  }
   if (!started_) {
     started_ = true;
     begin_task(step);
@@ -247,11 +258,16 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       if (!rotation_manned_ && subtask_ == SubTask::None) rotation_manned_ = rotation_manned(robots);
       const double off = (c - t.from).norm();
       const bool pushing_back = subtask_ == SubTask::TemporaryPush;
-      if (pushing_back ? off > params_.release_fraction * params_.rotation_recentre
-                       : off > params_.rotation_recentre) {
+      // The temporary push is a push task of its own from where C was to
+      // p_i: it ends at p_i's foot on its line even if C is not exactly
+      // back (a new one starts, along the new direction, if still needed).
+      const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
+      if (short_of_target && (pushing_back ? off > params_.release_fraction * params_.rotation_recentre
+                                           : off > params_.rotation_recentre)) {
         if (!pushing_back) {
           subtask_ = SubTask::TemporaryPush;
-          temp_axis_body_ = geom::rotate((t.from - c).normalized(), -object.theta);
+          temp_axis_world_ = (t.from - c).normalized();
+          temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
           stabilizer_.reset_memory();
           update_stabilizer();
         }

@@ -127,13 +127,13 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
     world_[i] = geom::rotate(body_[i], pose.theta) + pose.position();
   }
   axis_angle_ = std::atan2(axis.y(), axis.x()) + pose.theta;
-  theta_ = pose.theta;
+  pose_ = pose;
 }
 
 Vec2 Stabilizer::world_normal(PointType t) const {
   const std::size_t e = edge_of(t);
   const Vec2 edge = shape_[(e + 1) % shape_.size()] - shape_[e];
-  return geom::rotate(Vec2{edge.y(), -edge.x()}.normalized(), theta_);
+  return geom::rotate(Vec2{edge.y(), -edge.x()}.normalized(), pose_.theta);
 }
 
 }  // namespace rp::controller

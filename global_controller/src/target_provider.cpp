@@ -49,17 +49,18 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   a.rotation_dir = monitor_.frame_task().rotation_dir;
   a.object_theta = pose.theta;
   a.axis_angle = monitor_.stabilizer().axis_angle();
-  a.speed_scale = monitor_.speed_scale(*m->specialty, q.position);
-  const Stabilizer& st = monitor_.stabilizer();
+  const Specialty spec = *m->specialty;
+  a.speed_scale = monitor_.speed_scale(spec, RobotView{q.robot_id, spec, q.position, false});
+  // Every point is this robot's own slot of it (formation.hpp).
+  auto point = [&](PointType p) { return monitor_.point_for(p, q.robot_id, spec); };
   if (q.queries & query::kTargets) {
-    for (PointType p : q.targets) a.points.emplace_back(p, st.point(p));
+    for (PointType p : q.targets) a.points.emplace_back(p, point(p));
   }
   if (q.queries & query::kVisibility) {
-    a.visible =
-        nav_.visible(q.position, st.point(q.visibility_target), outward_normal(q.visibility_target), object);
+    a.visible = nav_.visible(q.position, point(q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) {
-    a.path = nav_.reposition_path(q.position, st.point(q.visibility_target), object);
+    a.path = nav_.reposition_path(q.position, point(q.visibility_target), object);
   }
   if (q.queries & query::kTaxiPath) {
     // Taxi to q0, the lane point behind M opposite its first push.

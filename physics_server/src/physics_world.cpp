@@ -200,6 +200,9 @@ PhysicsWorld::PhysicsWorld(const scenario::Scenario& s, const PhysicsWorldDef& d
   const double normal = def_.object_mass * def_.gravity;
   fj.maxForce = static_cast<float>(def_.object_floor_friction * normal);
   fj.maxTorque = static_cast<float>(def_.object_floor_friction * normal * mean_radius(s.object.vertices) * m.k);
+  // The joint ties M to the ground body, which also holds the walls and
+  // obstacles; Box2D skips collisions between jointed bodies unless told.
+  fj.collideConnected = true;
   m.world.CreateJoint(&fj);
 }
 

@@ -134,6 +134,25 @@ TEST(PhysicsWorld, WallsAndObstaclesStopRobots) {
   EXPECT_LT(w.robot(1).position.x(), 700.0);
 }
 
+TEST(PhysicsWorld, ObstaclesAndWallsStopTheObject) {
+  // M is jointed to the ground body (floor friction) that also holds the
+  // walls and obstacles; a robot driving M at the obstacle must not push it
+  // through (Box2D skips collisions of jointed bodies unless told).
+  scenario::Scenario s = open_field();
+  s.start = {600, 400, 0};
+  physics::PhysicsWorld w(s, golden_def());
+  w.add_robot(1, {540, 400});
+  bool hit = false;
+  for (int i = 0; i < 600; ++i) {
+    w.set_command(1, {10, 0}, 0);
+    w.step();
+    for (const auto& c : w.contacts()) hit = hit || c.kind == ContactKind::ObjectObstacle;
+  }
+  EXPECT_TRUE(hit);
+  EXPECT_LT(w.object().position.x(), 700.0 - 50.0 + 1.0);  // its right edge at the obstacle's face
+  EXPECT_GT(w.object().position.x(), 640.0);
+}
+
 TEST(PhysicsWorld, ManyVertexObjectBecomesSeveralFixtures) {
   auto s = open_field();
   s.object.vertices.clear();
@@ -173,5 +192,5 @@ TEST(PhysicsWorld, GoldenHash) {
     w.set_command(2, {0.5, 7}, 0);
     w.step();
   }
-  EXPECT_EQ(w.state_hash(), 7565543427410994354ull) << "state hash is " << w.state_hash();
+  EXPECT_EQ(w.state_hash(), 5136476906621344778ull) << "state hash is " << w.state_hash();
 }

@@ -10,6 +10,7 @@
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/controller/formation.hpp"
 #include "rigorpush/controller/stabilizer.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
@@ -79,9 +80,15 @@ class PathMonitor {
   PointType rest_point(Specialty s) const;
   /// Share of MAX_SPEED a robot seeking a balance point should use now
   /// (slows the pushers near a segment end, gentle small corrections).
-  /// `robot` is the asking robot's position, px, when known: an adjuster
-  /// that reached its rotation point before the other side waits there.
-  double speed_scale(Specialty s, const std::optional<geom::Vec2>& robot = std::nullopt) const;
+  /// `robot` is the asking robot (id and position, px) when known: an
+  /// adjuster that reached its rotation point before the other side waits
+  /// there.
+  double speed_scale(Specialty s, const std::optional<RobotView>& robot = std::nullopt) const;
+
+  /// A member's place in its team as of the last update (formation.hpp).
+  TeamSlot slot(std::uint16_t id, Specialty s) const;
+  /// Where robot `id` of specialty `s` stands for point `t` now, px.
+  geom::Vec2 point_for(PointType t, std::uint16_t id, Specialty s) const;
 
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return deviation_; }
@@ -98,6 +105,7 @@ class PathMonitor {
   /// True when an adjuster of each side stands at its rotation point.
   bool rotation_manned(const std::vector<RobotView>& robots) const;
   static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
+  static constexpr double kReadyRadius = 1.0;   ///< robot diameters from its rest slot
 
   std::vector<Task> tasks_;
   Stabilizer stabilizer_;
@@ -114,7 +122,9 @@ class PathMonitor {
   double lateral_ = 0.0;        ///< signed px, + left of the segment
   double heading_error_ = 0.0;  ///< rad, + counter-clockwise
   double rotation_remaining_ = 0.0;
+  std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   geom::Vec2 temp_axis_body_{1, 0};
+  geom::Vec2 temp_axis_world_{1, 0};
   bool rotation_manned_ = false;  ///< the current rotation's couple has begun  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
   double remaining_ = 0.0;      ///< px to the segment end
   Task done_task_{};

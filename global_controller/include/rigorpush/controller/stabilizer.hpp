@@ -38,6 +38,8 @@ class Stabilizer {
   const geom::Vec2& point(PointType t) const { return world_[static_cast<std::size_t>(t)]; }
   /// Same in M's body frame.
   const geom::Vec2& body_point(PointType t) const { return body_[static_cast<std::size_t>(t)]; }
+  /// A point of M's body frame in the world at the last update, px.
+  geom::Vec2 body_to_world(const geom::Vec2& b) const { return geom::rotate(b, pose_.theta) + pose_.position(); }
   /// Outward unit normal (world) of the edge the point lies on.
   geom::Vec2 world_normal(PointType t) const;
   /// Edge index (edge i joins vertex i and i+1) the point lies on.
@@ -62,7 +64,7 @@ class Stabilizer {
   std::array<geom::Vec2, static_cast<std::size_t>(PointType::Count)> world_{};
   std::array<std::size_t, static_cast<std::size_t>(PointType::Count)> edge_{};
   double axis_angle_ = 0.0;
-  double theta_ = 0.0;  ///< M's heading at the last update, rad
+  geom::Pose pose_{};  ///< M's pose at the last update
   double gamma_used_ = 0.0;
 };
 

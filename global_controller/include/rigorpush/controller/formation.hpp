@@ -1,0 +1,41 @@
+#pragma once
+// Where each member of a team stands when a team has more than one robot.
+//
+// The thesis sends every robot of a specialty to the same point, so a team
+// of 16 crowds it, its members shove each other and M (its Tables 3-13 count
+// hundreds of such collisions per run and M strays at 48 robots). Here the
+// controller gives each member its own slot around the stabilizer's point:
+//  - rest points: a row parallel to the point's edge, 1.6 diameters apart,
+//    further rows outwards;
+//  - balance and rotation points: columns along the point's edge, a little
+//    more than a diameter apart, placed symmetrically about the point so the
+//    team's pushes still act through it (rotation points stay on their side
+//    of the balance point, so every push turns M the same way); members
+//    beyond the columns queue behind them and push the robot in front;
+//  - orientation points: one column at the point (they act at a corner).
+// A robot still asks for a point by its type and gets its own slot; it
+// never learns about the others. Units: px.
+
+#include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/controller/stabilizer.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace rp::controller {
+
+/// A member's place in its team: rank 0..size-1 in ascending id order.
+struct TeamSlot {
+  int rank = 0;
+  int size = 1;
+};
+
+/// Rank of `id` among `team_ids` (the active members of its specialty).
+TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids);
+
+/// World position of member `slot` at point `t` of the stabilizer's current
+/// frame. A team of one gets the point itself.
+geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
+
+}  // namespace rp::controller

@@ -1,0 +1,110 @@
+#include "rigorpush/controller/formation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids) {
+  std::sort(team_ids.begin(), team_ids.end());
+  TeamSlot s;
+  s.size = std::max<int>(1, static_cast<int>(team_ids.size()));
+  const auto it = std::find(team_ids.begin(), team_ids.end(), id);
+  s.rank = it == team_ids.end() ? 0 : static_cast<int>(it - team_ids.begin());
+  return s;
+}
+
+namespace {
+
+enum class Kind { Rest, Balance, Rotation, Orientation };
+
+Kind kind_of(PointType t) {
+  switch (t) {
+    case PointType::PushRest:
+    case PointType::LeftRest:
+    case PointType::RightRest:
+      return Kind::Rest;
+    case PointType::LeftOrientL:
+    case PointType::LeftOrientR:
+      return Kind::Orientation;
+    case PointType::LeftRotCcw:
+    case PointType::LeftRotCw:
+    case PointType::RightRotCcw:
+    case PointType::RightRotCw:
+      return Kind::Rotation;
+    default:
+      return Kind::Balance;
+  }
+}
+
+PointType balance_of(PointType t) {
+  switch (t) {
+    case PointType::LeftRotCcw:
+    case PointType::LeftRotCw:
+      return PointType::LeftBalance;
+    default:
+      return PointType::RightBalance;
+  }
+}
+
+// Column k of a centred row of `columns`: 0, +1, -1, +2, -2, ... so a row
+// filled in rank order stays as symmetric as its count allows.
+double centred_offset(int k, int columns) {
+  if (columns % 2 == 1) {
+    const int i = (k + 1) / 2;
+    return k == 0 ? 0.0 : (k % 2 == 1 ? i : -i);
+  }
+  const int i = k / 2;
+  return (k % 2 == 0 ? 0.5 : -0.5) + (k % 2 == 0 ? i : -i);
+}
+
+}  // namespace
+
+Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
+  const Vec2 p = st.point(t);
+  if (slot.size <= 1) return p;
+  const Kind kind = kind_of(t);
+  if (kind == Kind::Orientation) return p;
+  const geom::Polygon& shape = st.shape();
+  const std::size_t e = st.edge_of(t);
+  const Vec2 a = st.body_to_world(shape[e]);
+  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
+  const double len = (b - a).norm();
+  const Vec2 along = (b - a) / len;
+  if (kind == Kind::Rest) {
+    const double spacing = 1.6 * d;
+    const int per_row = std::max(3, static_cast<int>(len / spacing));
+    const int row = slot.rank / per_row;
+    const int in_row = std::min(per_row, slot.size - row * per_row);
+    const double off = centred_offset(slot.rank % per_row, in_row);
+    return p + along * (off * spacing) + st.world_normal(t) * (row * spacing);
+  }
+  // Columns on the edge: the usable stretch keeps a robot's contact point
+  // more than half a diameter from either corner.
+  double lo = 0.6 * d, hi = len - 0.6 * d;
+  const double at = (p - a).dot(along);
+  if (kind == Kind::Rotation) {
+    // Stay on the rotation point's side of the balance point (the foot of
+    // the perpendicular from C): a push beyond it would turn M backwards.
+    const double foot = (st.point(balance_of(t)) - a).dot(along);
+    if (at >= foot) {
+      lo = std::max(lo, foot + 0.6 * d);
+    } else {
+      hi = std::min(hi, foot - 0.6 * d);
+    }
+  }
+  if (hi <= lo) return p;
+  const double spacing = 1.1 * d;
+  const int columns = std::max(1, std::min(slot.size, static_cast<int>((hi - lo) / spacing) + 1));
+  const int row = slot.rank / columns;
+  const int in_row = std::min(columns, slot.size - row * columns);
+  // Centre the row on the point, shifted as a block to fit the stretch.
+  const double half = 0.5 * (in_row - 1) * spacing;
+  const double centre = std::clamp(at, lo + half, std::max(lo + half, hi - half));
+  const double s = centre + centred_offset(slot.rank % columns, in_row) * spacing;
+  return a + along * std::clamp(s, lo, hi);
+}
+
+}  // namespace rp::controller
