@@ -241,6 +241,7 @@ struct ControllerNode::Impl {
     sp.rest_distance = scenario.rest_distance();
     sp.gamma = scenario.controller.rotation_gamma;
     monitor.emplace(std::move(tasks), scenario.object.vertices, sp, MonitorParams::from_scenario(scenario));
+    monitor->set_free_space([this](const geom::Vec2& p) { return navigator.point_free(p); });
     provider.emplace(fleet, *monitor, navigator, scenario.robots.diameter);
     spdlog::info("plan: {} segments, {} rotations, length {:.1f}, {} tasks", r.segments(), r.rotations(), r.length(),
                  monitor->task_count());
@@ -613,6 +614,10 @@ struct ControllerNode::Impl {
     wall_s = started_at == Clock::time_point{} ? 0.0 : seconds_since(started_at);
     trace.flush();
     robot_trace.flush();
+    // The results first, so nothing is lost if the teardown goes wrong (with
+    // 48 participants leaving at once Fast DDS 2.9's discovery has aborted
+    // on an internal assertion); rewritten below with the traffic reports.
+    write_summary();
     // The other nodes stop on the terminal status and report their traffic.
     const auto wait_from = Clock::now();
     while (!all_reports_in() && seconds_since(wait_from) < opts.report_timeout_s) {

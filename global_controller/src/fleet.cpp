@@ -20,7 +20,9 @@ std::vector<Vec2> Fleet::spawn_slots(const scenario::Scenario& s, std::size_t co
     for (const auto& o : s.obstacles) {
       if (geom::point_in_convex(p, o) || geom::distance_point_boundary(p, o) < d) return false;
     }
-    return !geom::point_in_convex(p, m) && geom::distance_point_boundary(p, m) >= 1.5 * d;
+    // Outside M's buffer zone (where the team will work) with a diameter to
+    // spare, so no robot starts in the way of another's taxiing path.
+    return !geom::point_in_convex(p, m) && geom::distance_point_boundary(p, m) >= s.buffer() + d;
   };
   // Rings of a square lattice around h, each ring sorted by distance and
   // then angle, so the nearest free places are taken first.

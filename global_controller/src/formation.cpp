@@ -20,6 +20,8 @@ namespace {
 
 enum class Kind { Rest, Balance, Rotation, Orientation };
 
+constexpr int kMaxRestCandidates = 400;
+
 Kind kind_of(PointType t) {
   switch (t) {
     case PointType::PushRest:
@@ -62,9 +64,9 @@ double centred_offset(int k, int columns) {
 
 }  // namespace
 
-Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
+Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d, const FreePoint& free) {
   const Vec2 p = st.point(t);
-  if (slot.size <= 1) return p;
+  if (slot.size <= 1 && (!free || kind_of(t) != Kind::Rest || free(p))) return p;
   const Kind kind = kind_of(t);
   if (kind == Kind::Orientation) return p;
   const geom::Polygon& shape = st.shape();
@@ -76,10 +78,22 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   if (kind == Kind::Rest) {
     const double spacing = 1.6 * d;
     const int per_row = std::max(3, static_cast<int>(len / spacing));
-    const int row = slot.rank / per_row;
-    const int in_row = std::min(per_row, slot.size - row * per_row);
-    const double off = centred_offset(slot.rank % per_row, in_row);
-    return p + along * (off * spacing) + st.world_normal(t) * (row * spacing);
+    auto candidate = [&](int i, int in_row) -> Vec2 {
+      return p + along * (centred_offset(i % per_row, in_row) * spacing) + st.world_normal(t) * ((i / per_row) * spacing);
+    };
+    if (!free) {
+      const int row = slot.rank / per_row;
+      return candidate(slot.rank, std::min(per_row, slot.size - row * per_row));
+    }
+    // The rank-th free place of the rows (full rows, so skipping one keeps
+    // the others where they were).
+    int seen = 0;
+    for (int i = 0; i < kMaxRestCandidates; ++i) {
+      const Vec2 c = candidate(i, per_row);
+      if (!free(c)) continue;
+      if (seen++ == slot.rank) return c;
+    }
+    return p;
   }
   // Columns on the edge: the usable stretch keeps a robot's contact point
   // more than half a diameter from either corner.

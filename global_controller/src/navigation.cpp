@@ -28,7 +28,10 @@ bool Navigator::segment_clear(const Vec2& a, const Vec2& b, const std::vector<Po
 
 std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object) const {
   std::vector<Polygon> blocks = grown_;
-  blocks.push_back(geom::offset_convex(object, params_.robot_radius + params_.obstacle_clearance));
+  // Round M outside its repositioning lane: a line of robots brushing its
+  // corners would turn it.
+  blocks.push_back(geom::offset_convex(
+      object, std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance)));
   auto containing = [&](const Vec2& p) {
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
@@ -39,7 +42,19 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
     Vec2 p;
     int inside;  // block the node sits in (start or goal may), or -1
   };
-  std::vector<Node> nodes{{from, containing(from)}, {to, containing(to)}};
+  // A robot pushed into M's margin leaves it straight away from M first,
+  // rather than along M's side.
+  Vec2 start = from;
+  std::vector<Vec2> prefix;
+  if (geom::point_strictly_in_convex(from, blocks.back(), 1e-6)) {
+    const Vec2 c = geom::centroid(object);
+    const Vec2 away = (from - c).norm() > 1e-9 ? Vec2((from - c).normalized()) : Vec2{1, 0};
+    if (const auto hit = geom::ray_exit(from, away, blocks.back())) {
+      start = hit->point + away * 1.0;
+      prefix.push_back(start);
+    }
+  }
+  std::vector<Node> nodes{{start, containing(start)}, {to, containing(to)}};
   const double r = params_.robot_radius;
   for (const Polygon& b : blocks) {
     for (const Vec2& v : b) {
@@ -72,9 +87,13 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
       q.emplace(nd, v);
     }
   }
-  if (parent[1] < 0) return {to};
   std::vector<Vec2> path;
-  for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)]) path.push_back(nodes[static_cast<std::size_t>(v)].p);
+  if (parent[1] < 0) {
+    path.push_back(to);
+  } else {
+    for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)]) path.push_back(nodes[static_cast<std::size_t>(v)].p);
+  }
+  path.insert(path.end(), prefix.begin(), prefix.end());
   std::reverse(path.begin(), path.end());
   return path;
 }
@@ -161,10 +180,14 @@ bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& targe
   return geom::distance_segment_convex(robot, stop, object) >= clearance;
 }
 
-Vec2 Navigator::lane_point_behind(const Polygon& object, const Vec2& center, const Vec2& axis) const {
-  const Polygon lane = geom::offset_convex_round(object, params_.reposition_clearance);
-  const auto hit = geom::ray_exit(center, -axis, lane);
-  return hit ? hit->point : center;
+bool Navigator::point_free(const Vec2& p) const {
+  const double r = params_.robot_radius + params_.obstacle_clearance;
+  if (p.x() < r || p.y() < r || p.x() > params_.width - r || p.y() > params_.height - r) return false;
+  for (const Polygon& g : grown_) {
+    if (geom::point_strictly_in_convex(p, g, 1e-6)) return false;
+  }
+  return true;
 }
+
 
 }  // namespace rp::controller

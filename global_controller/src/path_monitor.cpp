@@ -154,7 +154,7 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
 }
 
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
-  return formation_point(stabilizer_, t, slot(id, s), params_.robot_diameter);
+  return formation_point(stabilizer_, t, slot(id, s), params_.robot_diameter, free_);
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {

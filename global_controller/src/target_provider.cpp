@@ -7,8 +7,12 @@ namespace rp::controller {
 using geom::Vec2;
 
 TargetProvider::TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav,
-                               double robot_diameter)
-    : fleet_(fleet), monitor_(monitor), nav_(nav), robot_diameter_(robot_diameter) {}
+                               double robot_diameter, int taxi_interval_steps)
+    : fleet_(fleet),
+      monitor_(monitor),
+      nav_(nav),
+      robot_diameter_(robot_diameter),
+      taxi_interval_steps_(taxi_interval_steps) {}
 
 namespace {
 bool on_boundary(PointType t) {
@@ -63,10 +67,24 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     a.path = nav_.reposition_path(q.position, point(q.visibility_target), object);
   }
   if (q.queries & query::kTaxiPath) {
-    // Taxi to q0, the lane point behind M opposite its first push.
-    const Vec2 q0 =
-        nav_.lane_point_behind(object, pose.position(), Vec2{std::cos(a.axis_angle), std::sin(a.axis_angle)});
-    a.path = nav_.taxi_path(q.position, q0, object);
+    // The thesis taxis every robot to q0, the lane point behind M, and
+    // repositions it from there; a whole team arriving at one point jams it
+    // and shoves M. Each robot taxis to its own rest slot instead, around
+    // the obstacles and M.
+    // The team leaves the entrance one robot at a time, the robot nearest
+    // M first, so nobody's way there runs through robots still waiting.
+    const Vec2 start = monitor_.start_position();
+    auto earlier = [&](const Member& o) {
+      const double mine = (m->spawn - start).norm(), theirs = (o.spawn - start).norm();
+      return theirs < mine || (theirs == mine && o.id < m->id);
+    };
+    std::size_t order = 0;
+    for (const auto& [id, member] : fleet_.members()) order += earlier(member) ? 1 : 0;
+    if (q.step != kNoStep && q.step < order * static_cast<std::size_t>(taxi_interval_steps_)) {
+      a.path.clear();  // an empty taxiing path means: not yet
+    } else {
+      a.path = nav_.taxi_path(q.position, point(monitor_.rest_point(spec)), object);
+    }
   }
   if (q.queries & query::kCollision) {
     for (const auto& [id, p] : robots) {

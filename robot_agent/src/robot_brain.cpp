@@ -127,6 +127,15 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
       return needs;
     }
     if (!needs.empty()) return needs;
+    if (!home_) home_ = self.position;
+    if (info.taxi_path->empty()) {
+      // Not released yet (the controller lets the team leave the entrance
+      // one by one): hold the place it woke up at, against robots brushing
+      // past, and ask again next step.
+      Decision d = seek(self, *home_, 0.5 * params_.max_speed, true, 999);
+      d.behavior = Behavior::Waiting;
+      return d;
+    }
     taxi_path_.assign(info.taxi_path->begin(), info.taxi_path->end());
     phase_ = Phase::Taxiing;
   }

@@ -21,6 +21,7 @@
 #include "rigorpush/controller/stabilizer.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace rp::controller {
@@ -34,8 +35,13 @@ struct TeamSlot {
 /// Rank of `id` among `team_ids` (the active members of its specialty).
 TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids);
 
+/// Where a robot may park: inside the workspace and clear of obstacles.
+using FreePoint = std::function<bool(const geom::Vec2&)>;
+
 /// World position of member `slot` at point `t` of the stabilizer's current
-/// frame. A team of one gets the point itself.
-geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
+/// frame. A team of one gets the point itself. Rest slots that `free`
+/// rejects (a row running into a wall or an obstacle) are skipped.
+geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter,
+                           const FreePoint& free = {});
 
 }  // namespace rp::controller

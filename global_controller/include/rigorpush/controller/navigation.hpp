@@ -40,8 +40,9 @@ class Navigator {
   bool visible(const geom::Vec2& robot, const geom::Vec2& target, const geom::Vec2& target_normal,
                const geom::Polygon& object) const;
 
-  /// The lane point behind M opposite the first push (thesis q0).
-  geom::Vec2 lane_point_behind(const geom::Polygon& object, const geom::Vec2& center, const geom::Vec2& axis) const;
+  /// True if a robot centred at p is inside the workspace and keeps the
+  /// obstacle clearance.
+  bool point_free(const geom::Vec2& p) const;
 
  private:
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,

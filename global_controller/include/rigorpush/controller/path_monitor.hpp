@@ -85,6 +85,8 @@ class PathMonitor {
   /// there.
   double speed_scale(Specialty s, const std::optional<RobotView>& robot = std::nullopt) const;
 
+  /// Where robots may park (rest slots skip the rest); default: anywhere.
+  void set_free_space(FreePoint free) { free_ = std::move(free); }
   /// A member's place in its team as of the last update (formation.hpp).
   TeamSlot slot(std::uint16_t id, Specialty s) const;
   /// Where robot `id` of specialty `s` stands for point `t` now, px.
@@ -93,6 +95,8 @@ class PathMonitor {
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return deviation_; }
   bool deviation_is_rotate() const { return deviation_rotate_; }
+  /// Where M's path begins, px.
+  geom::Vec2 start_position() const { return tasks_.empty() ? object_.position() : tasks_.front().from; }
   /// Progress along the whole path, 0..1.
   double progress() const;
 
@@ -122,7 +126,8 @@ class PathMonitor {
   double lateral_ = 0.0;        ///< signed px, + left of the segment
   double heading_error_ = 0.0;  ///< rad, + counter-clockwise
   double rotation_remaining_ = 0.0;
-  std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
+  std::map<Specialty, std::vector<std::uint16_t>> teams_;
+  FreePoint free_;  ///< active members by specialty
   geom::Vec2 temp_axis_body_{1, 0};
   geom::Vec2 temp_axis_world_{1, 0};
   bool rotation_manned_ = false;  ///< the current rotation's couple has begun  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction

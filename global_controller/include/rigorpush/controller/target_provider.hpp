@@ -48,7 +48,9 @@ using RobotPositions = std::map<std::uint16_t, geom::Vec2>;
 
 class TargetProvider {
  public:
-  TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav, double robot_diameter);
+  /// `taxi_interval_steps`: steps between two robots leaving the entrance.
+  TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav, double robot_diameter,
+                 int taxi_interval_steps = 15);
 
   /// Answers one request for the current step. `object` is M's placed polygon.
   Answer answer(const Query& q, const geom::Polygon& object, const geom::Pose& object_pose,
@@ -61,6 +63,7 @@ class TargetProvider {
   const PathMonitor& monitor_;
   const Navigator& nav_;
   double robot_diameter_;
+  int taxi_interval_steps_;
 };
 
 }  // namespace rp::controller

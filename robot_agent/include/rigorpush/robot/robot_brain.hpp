@@ -102,6 +102,7 @@ class RobotBrain {
   RobotParams params_;
   Phase phase_ = Phase::NeedTaxiPath;
   std::deque<geom::Vec2> taxi_path_;
+  std::optional<geom::Vec2> home_;  ///< where it first found itself (its spawn), px
   std::deque<geom::Vec2> reposition_path_;
   std::optional<PointType> reposition_for_;
   std::uint32_t reposition_since_ = 0;
