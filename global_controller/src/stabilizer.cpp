@@ -110,9 +110,30 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
     g *= 0.5;
   }
   gamma_used_ = g;
+  // Each rotation point lies on its side's balance edge, on the side of the
+  // foot of the perpendicular from C that turns M the wanted way: a push
+  // along the edge's inward normal at foot + s·t (t along the edge in vertex
+  // order) has torque s·f about C, so s > 0 turns M counter-clockwise. How
+  // far from the foot: where the thesis's ray at ±γ meets the edge, but at
+  // least 60% of the way to the edge's end (a ray at 20° from a thin bar's
+  // long side lands so near C that two robots cannot beat the floor's
+  // friction torque) and never closer than a robot diameter to the corner.
+  // For a rectangle with γ = 20° this is the thesis's l_r, l_l, r_r, r_l.
   auto rot_point = [&](int side, double sign) {
+    const std::size_t e = edges[static_cast<std::size_t>(side)];
+    const Vec2& a = shape_[e];
+    const Vec2& b = shape_[(e + 1) % shape_.size()];
+    const double len = (b - a).norm();
+    const Vec2 t = (b - a) / len;
+    const double foot = -a.dot(t);  // distance of the foot from a along the edge
+    const double reach_end = sign > 0 ? len - foot : foot;
+    const double margin = std::min(params_.robot_diameter, 0.25 * len);
+    double s_abs = 0.6 * reach_end;
     const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
-    return hit ? std::make_pair(hit->point, hit->edge) : std::make_pair(Vec2{0, 0}, std::size_t{0});
+    if (hit && hit->edge == e) s_abs = std::max(s_abs, std::abs((hit->point - a).dot(t) - foot));
+    s_abs = std::min(s_abs, reach_end - margin);
+    const double along = std::clamp(foot + sign * s_abs, margin, len - margin);
+    return std::make_pair(Vec2(a + t * along), e);
   };
   const auto [lr, elr] = rot_point(2, +1.0);
   const auto [ll, ell] = rot_point(2, -1.0);

@@ -68,8 +68,11 @@ TEST(Stabilizer, RectanglePointsByHand) {
   // l_o ahead of C turns M clockwise, r_o behind it counter-clockwise.
   expect_point(st.point(PointType::LeftOrientL), 45, 33, "l_o");
   expect_point(st.point(PointType::LeftOrientR), -45, 33, "r_o");
-  // Rotation points: L3/L4 turned by ±20° meet y = ±33 at x = ±33 / tan(70°).
-  const double x = 33.0 / std::tan(geom::deg_to_rad(70));
+  // Rotation points: L3/L4 turned by ±20° meet y = ±33 at x = ±33 / tan(70°)
+  // = 12.0, less than the lever floor of 60% of the 50 px from the foot to
+  // the corner, so they sit at x = ±30 (and more than a diameter from it).
+  ASSERT_LT(33.0 / std::tan(geom::deg_to_rad(70)), 30.0);
+  const double x = 30.0;
   expect_point(st.point(PointType::LeftRotCcw), -x, 33, "l_r");
   expect_point(st.point(PointType::LeftRotCw), x, 33, "l_l");
   expect_point(st.point(PointType::RightRotCcw), x, -33, "r_r");
