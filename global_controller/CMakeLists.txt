@@ -6,6 +6,7 @@ add_library(rp_controller_core STATIC
   src/fleet.cpp
   src/navigation.cpp
   src/target_provider.cpp
+  src/traffic_model.cpp
   src/metrics.cpp
   src/report.cpp)
 target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

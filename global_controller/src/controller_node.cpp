@@ -13,6 +13,7 @@
 #include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/target_provider.hpp"
 #include "rigorpush/controller/task_list.hpp"
+#include "rigorpush/controller/traffic_model.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -129,6 +130,7 @@ struct ControllerNode::Impl {
   std::map<std::string, msg::NodeReport> reports;      // "physics", "planner", "robot_7"
   std::ofstream trace;
   std::ofstream robot_trace;
+  ThesisTrafficModel thesis_model;
   std::vector<TraceSample> samples;  // for the plots
   std::vector<geom::Pose> plan_poses;
 
@@ -269,13 +271,15 @@ struct ControllerNode::Impl {
   void answer(const msg::GcRequest& r) {
     // Built in one expression: GCC 12 falsely warns that a default-made
     // Answer's optional specialty is read uninitialized when reassigned.
-    Answer a = provider ? provider->answer(to_query(r), object_poly, object_pose, positions) : Answer{};
+    const Query query = to_query(r);
+    Answer a = provider ? provider->answer(query, object_poly, object_pose, positions) : Answer{};
     if (!provider) {
       a.status = ReplyStatus::NotRegistered;
       const Member* m = fleet.find(r.robot_id());
       if (m) a.specialty = m->specialty;
     }
     if (is_terminal(phase)) a.status = ReplyStatus::RunOver;
+    if (a.status == ReplyStatus::Ok) thesis_model.add(r.robot_id(), thesis_model_bytes(query, a));
     reply_writer(r.robot_id()).write(to_reply(r, a));
   }
 
@@ -368,6 +372,7 @@ struct ControllerNode::Impl {
         positions[rk.id()] = v.position;
         const auto b = static_cast<Behavior>(rk.behavior());
         metrics.add_behavior(b);
+        thesis_model.commit(rk.id(), b);
         if (robot_trace.is_open()) {
           robot_trace << fmt::format("{},{},{},{:.2f},{:.2f},{}\n", k, rk.id(), to_string(v.specialty), v.position.x(),
                                      v.position.y(), to_string(b));
@@ -487,8 +492,7 @@ struct ControllerNode::Impl {
         {"total", total},
     };
     j["payload_bytes_per_topic"] = per_topic;
-    j["thesis_model"] = {
-        {"per_behavior", nullptr}, {"bytes_per_step_per_robot", nullptr}, {"bytes_per_step_all", nullptr}};
+    j["thesis_model"] = thesis_model.to_json(fleet.size(), applied_step ? final_step + 1 : 0);
     j["rtps_bytes"] = nullptr;
     std::size_t received = 0;
     for (const auto& k : expected_reports()) received += reports.count(k);

@@ -118,6 +118,16 @@ std::string report_markdown(const nlohmann::json& s) {
   o << "## Traffic (thesis Table 14)\n\nSerialized payload bytes written: robot–controller "
     << v(t["payload_bytes"]["robot_controller"]) << ", robot–physics " << v(t["payload_bytes"]["robot_physics"])
     << ", all topics " << v(t["payload_bytes"]["total"]) << ".\n";
+  const auto& tm = t["thesis_model"];
+  if (tm.is_object() && tm["per_behavior"].is_object()) {
+    o << "\nThesis byte model (request 1, point 2, boolean 1, angle 1, task type 1), bytes per robot:\n\n"
+      << "| behaviour | send | receive |\n|---|---:|---:|\n";
+    for (const auto& [name, row] : tm["per_behavior"].items()) {
+      o << "| " << name << " | " << v(row["send"], 1) << " | " << v(row["receive"], 1) << " |\n";
+    }
+    o << "\nPer time-step: " << v(tm["bytes_per_step_per_robot"]) << " bytes per robot, " << v(tm["bytes_per_step_all"])
+      << " for all robots.\n";
+  }
   if (t["rtps_bytes"].is_object()) {
     o << "On the wire (UDP capture): robot–controller " << v(t["rtps_bytes"]["robot_controller"]) << ", robot–physics "
       << v(t["rtps_bytes"]["robot_physics"]) << ", all frames " << v(t["rtps_bytes"]["all_frames"]) << ".\n";
