@@ -96,7 +96,15 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     case SubTask::DriftedLeft:
     case SubTask::DriftedRight:
       if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
-      return std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
+      {
+        // A back edge that is not square to the push (a diamond, a
+        // polygon's oblique side) pushes M sideways as well as forward: the
+        // pushers ease off as the drift grows and stand still beyond three
+        // ε, so the adjuster's correction wins instead of chasing it.
+        const double ease = std::clamp(1.0 - (std::abs(lateral_) - params_.align_epsilon) /
+                                                 (2.0 * params_.align_epsilon), 0.0, 1.0);
+        return ease * std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
+      }
     default:
       break;
   }

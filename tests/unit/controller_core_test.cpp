@@ -174,8 +174,13 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
   m.update(4, {90, 0.7, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
-  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3, 1e-9);         // slowed while the adjusters correct
+  // Slowed while the adjusters correct (0.3), and eased by the drift: 0.2 px
+  // past ε of the 2ε (1 px) over which the pushers stop.
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3 * 0.8, 1e-9);
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.35);  // 0.7 px of a 2 px ramp
+  m.update(5, {91, 1.6, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.0);  // beyond 3ε they stand still
 }
 
 TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
