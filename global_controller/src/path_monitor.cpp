@@ -103,12 +103,14 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
         // ε, so the adjuster's correction wins instead of chasing it.
         const double ease = std::clamp(1.0 - (std::abs(lateral_) - params_.align_epsilon) /
                                                  (2.0 * params_.align_epsilon), 0.0, 1.0);
+        if (remaining_ <= params_.push_end_tolerance) return 0.0;
         return ease * std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
       }
     default:
       break;
   }
   if (s != Specialty::Pusher) return 1.0;
+  if (remaining_ <= params_.push_end_tolerance) return 0.0;  // at the end: hold while the adjusters finish
   return std::min(params_.cruise_speed_scale, ramp(remaining_, params_.slow_distance));
 }
 
@@ -222,7 +224,10 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
     bool complete = false;
     switch (t.type) {
       case TaskType::Push:
-        complete = remaining_ <= params_.push_end_tolerance;
+        // The last push also waits for the adjusters to bring C onto the
+        // line: its end is the goal.
+        complete = remaining_ <= params_.push_end_tolerance &&
+                   (index_ + 1 < tasks_.size() || std::abs(lateral_) <= params_.align_epsilon);
         break;
       case TaskType::Rotate:
         // Past the target counts as done too: the next push's reorientation
