@@ -60,26 +60,35 @@ PointType PathMonitor::rest_point(Specialty s) const {
 double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& robot) const {
   const Task& t = task();
   auto ramp = [&](double err, double full) { return std::clamp(err / full, params_.min_speed_scale, 1.0); };
-  if (t.type == TaskType::Rotate && subtask_ != SubTask::TemporaryPush) {
-    // The couple turns M at about speed / radius; slowing it as the target
-    // heading nears lets the 0.5° window catch it (at full speed M turns
-    // more than a degree per step and would sail past).
+  if (couple_active()) {
+    // A rotation, and a reorientation during a push, are turned by a couple:
+    // the two adjusters push at opposite ends of M (the pushers stand back).
+    // The thesis reorients with the left adjuster alone, which shoves M
+    // sideways as much as it turns it, and a team of them much more.
     if (s == Specialty::Pusher) return 1.0;
     // The couple starts only when both sides are manned: a side that
-    // arrives first waits at its point instead of shoving M off p_i alone.
-    if (!rotation_manned_ && robot &&
-        (robot->position - point_for(wanted_rotation_point(s), robot->id, s)).norm() <
-            kMannedRadius * params_.robot_diameter) {
+    // arrives first waits at its point instead of shoving M alone.
+    if (!couple_manned_ && robot &&
+        (robot->position - point_for(couple_point(s), robot->id, s)).norm() < kMannedRadius * params_.robot_diameter) {
       return 0.0;
     }
-    const double base = std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle));
-    // Hold C on p_i: the couple's two pushes are never exactly equal, and
+    // Slowing the turn as the target heading nears lets the 0.5° window
+    // catch it (at full speed M turns more than a degree per step).
+    const double base = t.type == TaskType::Rotate
+                            ? std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle))
+                            : std::min(params_.rotate_speed_scale,
+                                       ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon));
+    // Hold C in place: the couple's two pushes are never exactly equal, and
     // whatever the difference beats the floor's friction moves C. The side
     // whose push direction C has drifted along eases off (the other side
-    // then pushes C back), in proportion to the drift.
-    const PointType p = wanted_rotation_point(s);
-    const Vec2 push_dir = -stabilizer_.world_normal(p);
-    const double along = (object_.position() - tasks_[index_].from).dot(push_dir);
+    // then pushes C back), in proportion to the drift: from p_i in a
+    // rotation, from the segment's line in a reorientation.
+    const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
+    const Vec2 c = object_.position();
+    const Task& ft = frame_task();
+    const Vec2 ref = t.type == TaskType::Rotate ? Vec2(tasks_[index_].from)
+                                                : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * lateral_);
+    const double along = (c - ref).dot(push_dir);
     const double gain = 1.0 / std::max(1e-6, 0.5 * params_.rotation_recentre);
     return base * std::clamp(1.0 - gain * along, 0.25, 1.75);
   }
@@ -90,9 +99,6 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   }
   if (t.type != TaskType::Push) return 1.0;
   switch (subtask_) {
-    case SubTask::TurnedCw:
-    case SubTask::TurnedCcw:
-      return s == Specialty::LeftAdjuster ? ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon) : 1.0;
     case SubTask::DriftedLeft:
     case SubTask::DriftedRight:
       if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
@@ -125,7 +131,7 @@ double PathMonitor::progress() const {
 void PathMonitor::begin_task(std::uint32_t step) {
   task_started_ = step;
   subtask_ = SubTask::None;
-  rotation_manned_ = false;
+  couple_manned_ = false;
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
 }
@@ -141,19 +147,26 @@ void PathMonitor::update_stabilizer() {
   stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
 }
 
-bool PathMonitor::rotation_manned(const std::vector<RobotView>& robots) const {
+bool PathMonitor::couple_active() const {
+  const Task& t = task();
+  if (t.type == TaskType::Rotate) return subtask_ == SubTask::None;
+  return t.type == TaskType::Push && (subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw);
+}
+
+bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
   bool left = false, right = false;
   for (const RobotView& r : robots) {
     if (r.lost || r.specialty == Specialty::Pusher) continue;
-    const bool near = (r.position - point_for(wanted_rotation_point(r.specialty), r.id, r.specialty)).norm() <
+    const bool near = (r.position - point_for(couple_point(r.specialty), r.id, r.specialty)).norm() <
                       kMannedRadius * params_.robot_diameter;
     (r.specialty == Specialty::LeftAdjuster ? left : right) |= near;
   }
   return left && right;
 }
 
-PointType PathMonitor::wanted_rotation_point(Specialty s) const {
-  const bool ccw = frame_task().rotation_dir > 0;
+PointType PathMonitor::couple_point(Specialty s) const {
+  // M turned clockwise needs a counter-clockwise correction and vice versa.
+  const bool ccw = task().type == TaskType::Push ? subtask_ == SubTask::TurnedCw : frame_task().rotation_dir > 0;
   if (s == Specialty::LeftAdjuster) return ccw ? PointType::LeftRotCcw : PointType::LeftRotCw;
   return ccw ? PointType::RightRotCcw : PointType::RightRotCw;
 }
@@ -251,6 +264,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
     }
 
     // Sub-tasks: reorientation outranks realignment (Figure 30).
+    const SubTask previous_subtask = subtask_;
     if (t.type == TaskType::Push) {
       const double he = heading_error_, la = lateral_;
       const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
@@ -268,7 +282,6 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         subtask_ = SubTask::None;
       }
     } else if (t.type == TaskType::Rotate) {
-      if (!rotation_manned_ && subtask_ == SubTask::None) rotation_manned_ = rotation_manned(robots);
       const double off = (c - t.from).norm();
       const bool pushing_back = subtask_ == SubTask::TemporaryPush;
       // The temporary push is a push task of its own from where C was to
@@ -286,13 +299,15 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         }
       } else if (pushing_back) {
         subtask_ = SubTask::None;
-        rotation_manned_ = false;
+        couple_manned_ = false;
         stabilizer_.reset_memory();
         update_stabilizer();
       }
     } else {
       subtask_ = SubTask::None;
     }
+    if (subtask_ != previous_subtask) couple_manned_ = false;
+    if (couple_active() && !couple_manned_) couple_manned_ = couple_manned(robots);
     return;
   }
 }

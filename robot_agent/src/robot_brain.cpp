@@ -21,13 +21,16 @@ RobotBrain::Want RobotBrain::wanted_point(Specialty s, TaskType task, SubTask su
         if (realign) return {PointType::PushBalance, Behavior::Realignment, true};
         return {PointType::PushBalance, Behavior::Pushing, true};
       case Specialty::LeftAdjuster:
-        if (sub == SubTask::TurnedCw) return {PointType::LeftOrientR, Behavior::Reorientation, true};
-        if (sub == SubTask::TurnedCcw) return {PointType::LeftOrientL, Behavior::Reorientation, true};
+        // Reorientation turns M back by a couple of the two adjusters at the
+        // rotation points (M turned clockwise: a counter-clockwise couple).
+        if (sub == SubTask::TurnedCw) return {PointType::LeftRotCcw, Behavior::Reorientation, true};
+        if (sub == SubTask::TurnedCcw) return {PointType::LeftRotCw, Behavior::Reorientation, true};
         if (sub == SubTask::DriftedLeft) return {PointType::LeftBalance, Behavior::Realignment, true};
         if (sub == SubTask::DriftedRight) return {PointType::LeftRest, Behavior::Realignment, false};
         return {PointType::LeftRest, Behavior::Repositioning, false};
       case Specialty::RightAdjuster:
-        if (reorient) return {PointType::RightRest, Behavior::Reorientation, false};
+        if (sub == SubTask::TurnedCw) return {PointType::RightRotCcw, Behavior::Reorientation, true};
+        if (sub == SubTask::TurnedCcw) return {PointType::RightRotCw, Behavior::Reorientation, true};
         if (sub == SubTask::DriftedRight) return {PointType::RightBalance, Behavior::Realignment, true};
         if (sub == SubTask::DriftedLeft) return {PointType::RightRest, Behavior::Realignment, false};
         return {PointType::RightRest, Behavior::Repositioning, false};

@@ -25,11 +25,12 @@ ControllerInfo working_info(TaskType task, SubTask sub = SubTask::None) {
   return i;
 }
 
-// Walks a fresh brain through its (empty) taxi path so it is working.
+// Walks a fresh brain through a taxi path that ends where it stands, so it
+// is working (an empty path would mean "not released yet").
 RobotBrain working_brain(Specialty s) {
   RobotBrain b(s, params());
   ControllerInfo i = working_info(TaskType::Reposition);
-  i.taxi_path = std::vector<Vec2>{};
+  i.taxi_path = std::vector<Vec2>{{0, 0}};
   auto out = b.decide({0, {0, 0}, {0, 0}}, i);
   EXPECT_TRUE(std::holds_alternative<Needs>(out));  // it now needs its target
   return b;
@@ -48,13 +49,16 @@ TEST(RobotBrain, WantedPointsFollowTheThesisBehaviours) {
             PointType::LeftRest);
   EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point,
             PointType::LeftBalance);
-  // Behaviour 4.12: turned clockwise -> left adjusters push r_o (counter-clockwise).
+  // Behaviour 4.12, as a couple: turned clockwise -> both adjusters push at
+  // the counter-clockwise rotation points (docs/controller.md).
   EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point,
-            PointType::LeftOrientR);
+            PointType::LeftRotCcw);
+  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point,
+            PointType::RightRotCcw);
   EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
-            PointType::LeftOrientL);
+            PointType::LeftRotCw);
   EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
-            PointType::RightRest);
+            PointType::RightRotCw);
   // Behaviour 4.15.
   EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1).point, PointType::LeftRotCcw);
   EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point,

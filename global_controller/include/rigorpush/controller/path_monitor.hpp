@@ -104,10 +104,13 @@ class PathMonitor {
   void begin_task(std::uint32_t step);
   void update_stabilizer();
   bool robots_ready(const std::vector<RobotView>& robots) const;
-  /// The rotation point an adjuster of `s` turns M at in the current rotation.
-  PointType wanted_rotation_point(Specialty s) const;
-  /// True when an adjuster of each side stands at its rotation point.
-  bool rotation_manned(const std::vector<RobotView>& robots) const;
+  /// True while the adjusters turn M by a couple: a rotation, or a
+  /// reorientation during a push.
+  bool couple_active() const;
+  /// The rotation point an adjuster of `s` pushes at in the current couple.
+  PointType couple_point(Specialty s) const;
+  /// True when an adjuster of each side stands at its couple point.
+  bool couple_manned(const std::vector<RobotView>& robots) const;
   static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
   static constexpr double kReadyRadius = 1.0;   ///< robot diameters from its rest slot
 
@@ -130,7 +133,7 @@ class PathMonitor {
   FreePoint free_;  ///< active members by specialty
   geom::Vec2 temp_axis_body_{1, 0};
   geom::Vec2 temp_axis_world_{1, 0};
-  bool rotation_manned_ = false;  ///< the current rotation's couple has begun  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
+  bool couple_manned_ = false;  ///< the current couple has begun (both sides at their points)  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
   double remaining_ = 0.0;      ///< px to the segment end
   Task done_task_{};
   double total_length_ = 0.0;
