@@ -89,8 +89,10 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     const Vec2 ref = t.type == TaskType::Rotate ? Vec2(tasks_[index_].from)
                                                 : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * lateral_);
     const double along = (c - ref).dot(push_dir);
-    const double gain = 1.0 / std::max(1e-6, 0.5 * params_.rotation_recentre);
-    return base * std::clamp(1.0 - gain * along, 0.25, 1.75);
+    // Full easing (that side stops) at a drift of two ε: a couple that keeps
+    // C on its point within about a pixel.
+    const double gain = 1.0 / std::max(1e-6, 2.0 * params_.align_epsilon);
+    return base * std::clamp(1.0 - gain * along, 0.0, 2.0);
   }
   if (t.type == TaskType::Rotate) {
     // Temporary push back to p_i: the pushers push, slowing as C nears it.
