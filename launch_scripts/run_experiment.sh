@@ -9,7 +9,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 bin="${RP_BIN_DIR:-$root/build/bin}"
 
-scenario="$root/scenarios/corridor.yaml"
+scenario="$root/scenarios/exp1_rectangle.yaml"
 robots=""
 out=""
 seed=1
@@ -29,7 +29,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
 
-  --scenario FILE       scenario YAML (default: scenarios/corridor.yaml)
+  --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
   --out DIR             results directory (default: results/<scenario>_<N>r_s<seed>)
   --seed S              seed of the run (default: 1)

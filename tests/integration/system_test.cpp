@@ -173,9 +173,58 @@ TEST(System, CorridorWithThreeRobotsReachesTheGoal) {
   }
 }
 
+// Issue 4's acceptance bounds, as a share of M's diameter: push deviation
+// 2%, rotate 5%, final position 1%, final angle 1°.
+void expect_rigorous(const json& s) {
+  ASSERT_TRUE(s.is_object());
+  EXPECT_TRUE(s["completed"].get<bool>()) << s["failure"];
+  const double d = s["object_diameter"].get<double>();
+  EXPECT_LE(s["deviation"]["push"]["max"].get<double>(), 0.02 * d);
+  if (s["deviation"]["rotate"]["max"].is_number()) {
+    EXPECT_LE(s["deviation"]["rotate"]["max"].get<double>(), 0.05 * d);
+  }
+  EXPECT_LE(s["final_error"]["position"].get<double>(), 0.01 * d);
+  EXPECT_LE(s["final_error"]["angle_deg"].get<double>(), 1.0);
+}
+
+TEST(System, Exp1WithThreeRobotsIsPushedWithinTheBounds) {
+  const RunResult r =
+      run_experiment("exp1_3", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 88");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json& s = r.summary;
+  expect_rigorous(s);
+  EXPECT_NEAR(s["object_diameter"].get<double>(), 120.0, 0.5);
+  EXPECT_GE(s["plan"]["rotations"].get<int>(), 1);
+  EXPECT_TRUE(s["deviation"]["rotate"]["max"].is_number());  // the rotation was measured
+  for (const char* k : {"pushing", "rotating", "realignment", "reorientation", "repositioning", "waiting"}) {
+    EXPECT_TRUE(s["behavior_pct"][k].is_number()) << k;
+  }
+  EXPECT_GT(s["behavior_pct"]["pushing"].get<double>(), 0.0);
+  EXPECT_GT(s["behavior_pct"]["rotating"].get<double>(), 0.0);
+  EXPECT_TRUE(s["collisions_reposition"]["robot_robot"].is_number());
+  EXPECT_TRUE(s["collisions_reposition"]["robot_object"].is_number());
+  const json& tm = s["traffic"]["thesis_model"];
+  EXPECT_GT(tm["bytes_per_step_per_robot"].get<double>(), 0.0);
+  EXPECT_NEAR(tm["bytes_per_step_all"].get<double>(), 3.0 * tm["bytes_per_step_per_robot"].get<double>(), 1e-6);
+  for (const char* k : {"pushing", "rotating", "behavior_arbitration"}) {
+    EXPECT_GT(tm["per_behavior"][k]["send"].get<double>(), 0.0) << k;
+    EXPECT_GT(tm["per_behavior"][k]["receive"].get<double>(), 0.0) << k;
+  }
+}
+
+TEST(System, Exp4WithTwelveRobotsIsPushedWithinTheBounds) {
+  const RunResult r = run_experiment("exp4_12", "--scenario scenarios/exp4_circle.yaml --robots 12 --domain 89");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_rigorous(r.summary);
+  EXPECT_EQ(r.summary["plan"]["rotations"].get<int>(), 0);
+  EXPECT_TRUE(r.summary["deviation"]["rotate"]["max"].is_null());
+}
+
 TEST(System, TwoIdenticalRunsGiveByteIdenticalTraces) {
-  const RunResult a = run_experiment("determinism_a", "--robots 3 --seed 5 --domain 72");
-  const RunResult b = run_experiment("determinism_b", "--robots 3 --seed 5 --domain 72");
+  // A whole experiment 1 run (a rotation, four pushes, repositionings).
+  const std::string exp1 = "--scenario scenarios/exp1_rectangle.yaml --robots 3 --seed 5 --domain 72";
+  const RunResult a = run_experiment("determinism_a", exp1);
+  const RunResult b = run_experiment("determinism_b", exp1);
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
   const std::string ta = read_file(fs::path(kRuns) / "determinism_a" / "trace.csv");
@@ -184,7 +233,9 @@ TEST(System, TwoIdenticalRunsGiveByteIdenticalTraces) {
   EXPECT_TRUE(ta == tb) << "traces of the same scenario, robot count and seed differ";
   EXPECT_EQ(a.summary["final_error"], b.summary["final_error"]);
   // A different seed jitters the spawn points: a different run.
-  const RunResult c = run_experiment("determinism_c", "--robots 3 --seed 6 --domain 72");
+  EXPECT_TRUE(a.summary["completed"].get<bool>());
+  const RunResult c =
+      run_experiment("determinism_c", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --seed 6 --domain 72");
   ASSERT_EQ(c.exit_code, 0) << c.output;
   EXPECT_FALSE(ta == read_file(fs::path(kRuns) / "determinism_c" / "trace.csv"));
 }
@@ -299,6 +350,12 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
     EXPECT_GT(m["joined_step"].get<int>(), 0);
     ASSERT_TRUE(m["steps"].is_number()) << "robot 7 sent no report";
     EXPECT_GT(m["steps"].get<int>(), 0);
+    // It took part: it worked at M, not only taxied and waited.
+    std::int64_t working = 0;
+    for (const char* k : {"pushing", "rotating", "realignment", "reorientation", "repositioning"}) {
+      working += m["behavior_steps"].value(k, 0);
+    }
+    EXPECT_GT(working, 0) << m.dump();
   }
   EXPECT_TRUE(found) << s["fleet"].dump();
 }
