@@ -133,7 +133,14 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
 }  // namespace
 
 std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object) const {
-  const Polygon lane = geom::offset_convex_round(object, params_.reposition_clearance);
+  // A robot already further out than the lane goes round at its own
+  // distance: stepping in to the lane would shove the robots between it and
+  // M into M (the back rows of a team that just pushed). Capped at three
+  // lanes out, which keeps it inside the planner's buffer zone.
+  const double here =
+      geom::point_in_convex(robot, object) ? 0.0 : geom::distance_point_boundary(robot, object);
+  const double clearance = std::clamp(here, params_.reposition_clearance, 3.0 * params_.reposition_clearance);
+  const Polygon lane = geom::offset_convex_round(object, clearance);
   const std::size_t n = lane.size();
   std::vector<double> cum(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) cum[i + 1] = cum[i] + (lane[(i + 1) % n] - lane[i]).norm();

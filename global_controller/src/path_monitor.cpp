@@ -273,7 +273,9 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
       const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
       if (orienting && std::abs(he) > rel * oe) {
-        // keep going until the heading is well inside its threshold
+        // Keep going until the heading is well inside its threshold, the
+        // way the error now says (a turn that overshot comes back).
+        subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
       } else if (std::abs(he) > oe) {
         subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
       } else if (aligning && std::abs(la) > rel * ae) {

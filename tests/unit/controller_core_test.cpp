@@ -200,6 +200,12 @@ TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
   m.update(7, {50, -0.7, geom::deg_to_rad(-1)}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // reorientation outranks realignment
   EXPECT_NEAR(m.deviation(), 0.7, 1e-9);
+  // A correction that overshoots turns back, it does not keep turning the
+  // same way (it did once: M spun a whole turn at 48 robots).
+  m.update(8, {50, -0.7, geom::deg_to_rad(0.4)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
+  m.update(9, {50, -0.7, geom::deg_to_rad(0.1)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedRight);  // well inside: back to the drift
 }
 
 TEST(PathMonitor, RepositionTimesOut) {
