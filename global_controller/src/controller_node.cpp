@@ -243,7 +243,9 @@ struct ControllerNode::Impl {
     sp.rest_distance = scenario.rest_distance();
     sp.gamma = scenario.controller.rotation_gamma;
     monitor.emplace(std::move(tasks), scenario.object.vertices, sp, MonitorParams::from_scenario(scenario));
-    monitor->set_free_space([this](const geom::Vec2& p) { return navigator.point_free(p); });
+    monitor->set_free_space([this](const geom::Vec2& from, const geom::Vec2& p) {
+      return navigator.point_free(p) && navigator.line_free(from, p);
+    });
     provider.emplace(fleet, *monitor, navigator, scenario.robots.diameter);
     spdlog::info("plan: {} segments, {} rotations, length {:.1f}, {} tasks", r.segments(), r.rotations(), r.length(),
                  monitor->task_count());
@@ -382,6 +384,11 @@ struct ControllerNode::Impl {
     }
     if (taxiing) taxi_steps = k + 1;
     monitor->update(k, object_pose, dds::from_msg(w.object_velocity()), views);
+    if (const auto late = monitor->take_timed_out(); !late.empty()) {
+      std::string who;
+      for (const auto& [id, off] : late) who += fmt::format(" {} ({:.0f} px)", id, off);
+      spdlog::warn("step {}: reposition gave up waiting for robots{}", k, who);
+    }
     metrics.add_deviation(monitor->deviation(), monitor->deviation_is_rotate());
     TraceRow row;
     row.step = k;

@@ -51,6 +51,17 @@ PointType balance_of(PointType t) {
   }
 }
 
+PointType balance_of_rest(PointType t) {
+  switch (t) {
+    case PointType::LeftRest:
+      return PointType::LeftBalance;
+    case PointType::RightRest:
+      return PointType::RightBalance;
+    default:
+      return PointType::PushBalance;
+  }
+}
+
 // Column k of a centred row of `columns`: 0, +1, -1, +2, -2, ... so a row
 // filled in rank order stays as symmetric as its count allows.
 double centred_offset(int k, int columns) {
@@ -66,7 +77,9 @@ double centred_offset(int k, int columns) {
 
 Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d, const FreePoint& free) {
   const Vec2 p = st.point(t);
-  if (slot.size <= 1 && (!free || kind_of(t) != Kind::Rest || free(p))) return p;
+  // Rest slots are reached from the balance point they belong to, on M.
+  const Vec2 base = kind_of(t) == Kind::Rest ? st.point(balance_of_rest(t)) : p;
+  if (slot.size <= 1 && (!free || kind_of(t) != Kind::Rest || free(base, p))) return p;
   const Kind kind = kind_of(t);
   if (kind == Kind::Orientation) return p;
   const geom::Polygon& shape = st.shape();
@@ -90,7 +103,7 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     int seen = 0;
     for (int i = 0; i < kMaxRestCandidates; ++i) {
       const Vec2 c = candidate(i, per_row);
-      if (!free(c)) continue;
+      if (!free(base, c)) continue;
       if (seen++ == slot.rank) return c;
     }
     return p;

@@ -251,8 +251,16 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         complete = rotation_remaining_ <= params_.angle_tolerance;
         break;
       case TaskType::Reposition:
-        complete =
-            robots_ready(robots) || step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps);
+        complete = robots_ready(robots);
+        if (!complete && step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps)) {
+          complete = true;
+          timed_out_.clear();
+          for (const RobotView& r : robots) {
+            if (r.lost) continue;
+            const double off = (r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm();
+            if (off > kReadyRadius * params_.robot_diameter) timed_out_.emplace_back(r.id, off);
+          }
+        }
         break;
       default:
         complete = true;

@@ -35,8 +35,10 @@ struct TeamSlot {
 /// Rank of `id` among `team_ids` (the active members of its specialty).
 TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids);
 
-/// Where a robot may park: inside the workspace and clear of obstacles.
-using FreePoint = std::function<bool(const geom::Vec2&)>;
+/// Where a robot may park: `p` inside the workspace, clear of obstacles and
+/// reachable in a straight line from `from` (a slot behind a wall is free
+/// but no robot gets there).
+using FreePoint = std::function<bool(const geom::Vec2& from, const geom::Vec2& p)>;
 
 /// World position of member `slot` at point `t` of the stabilizer's current
 /// frame. A team of one gets the point itself. Rest slots that `free`

@@ -43,6 +43,9 @@ class Navigator {
   /// True if a robot centred at p is inside the workspace and keeps the
   /// obstacle clearance.
   bool point_free(const geom::Vec2& p) const;
+  /// True if the straight way from a to b crosses no obstacle (grown by a
+  /// robot radius and the clearance).
+  bool line_free(const geom::Vec2& a, const geom::Vec2& b) const { return segment_clear(a, b, grown_, -1, -1); }
 
  private:
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,

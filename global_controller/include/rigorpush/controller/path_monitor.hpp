@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace rp::controller {
@@ -85,6 +86,9 @@ class PathMonitor {
   /// there.
   double speed_scale(Specialty s, const std::optional<RobotView>& robot = std::nullopt) const;
 
+  /// Robots (id, px from their rest slot) that had not arrived when the
+  /// last reposition gave up waiting; cleared by the call.
+  std::vector<std::pair<std::uint16_t, double>> take_timed_out() { return std::exchange(timed_out_, {}); }
   /// Where robots may park (rest slots skip the rest); default: anywhere.
   void set_free_space(FreePoint free) { free_ = std::move(free); }
   /// A member's place in its team as of the last update (formation.hpp).
@@ -112,7 +116,9 @@ class PathMonitor {
   /// True when an adjuster of each side stands at its couple point.
   bool couple_manned(const std::vector<RobotView>& robots) const;
   static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
-  static constexpr double kReadyRadius = 1.0;   ///< robot diameters from its rest slot
+  /// Robot diameters from its rest slot: where a robot counts itself parked
+  /// (robot_brain: within half a diameter plus one of its point).
+  static constexpr double kReadyRadius = 1.5;
 
   std::vector<Task> tasks_;
   Stabilizer stabilizer_;
@@ -130,7 +136,8 @@ class PathMonitor {
   double heading_error_ = 0.0;  ///< rad, + counter-clockwise
   double rotation_remaining_ = 0.0;
   std::map<Specialty, std::vector<std::uint16_t>> teams_;
-  FreePoint free_;  ///< active members by specialty
+  FreePoint free_;
+  std::vector<std::pair<std::uint16_t, double>> timed_out_;  ///< active members by specialty
   geom::Vec2 temp_axis_body_{1, 0};
   geom::Vec2 temp_axis_world_{1, 0};
   bool couple_manned_ = false;  ///< the current couple has begun (both sides at their points)  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
