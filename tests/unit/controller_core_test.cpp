@@ -1,4 +1,5 @@
 #include "rigorpush/controller/fleet.hpp"
+#include "rigorpush/controller/formation.hpp"
 #include "rigorpush/controller/metrics.hpp"
 #include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/path_monitor.hpp"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace rp;
@@ -592,4 +594,65 @@ TEST(Stabilizer, Exp3UnevenPentagonEveryPointByConstruction) {
   EXPECT_LT(torque(PointType::LeftRotCw), 0);
   EXPECT_GT(torque(PointType::RightRotCcw), 0);
   EXPECT_LT(torque(PointType::RightRotCw), 0);
+}
+
+// ---- formation slots ----------------------------------------------------------
+
+TEST(Formation, RanksFollowIdsAndATeamOfOneGetsThePoint) {
+  EXPECT_EQ(team_slot(7, {9, 7, 3}).rank, 1);
+  EXPECT_EQ(team_slot(7, {9, 7, 3}).size, 3);
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  const Vec2 p = formation_point(st, PointType::PushBalance, team_slot(1, {1}), 10.0);
+  expect_point(p, -50, 0, "alone at p_u");
+}
+
+TEST(Formation, BalanceColumnsSitOnTheEdgeSymmetricAboutThePoint) {
+  // 4 pushers on the 66 px back edge x = -50: columns 11 px apart centred on
+  // p_u (y = 0): y = ±5.5, ±16.5, so their pushes still act through C.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  std::vector<double> ys;
+  for (int r = 0; r < 4; ++r) {
+    const Vec2 p = formation_point(st, PointType::PushBalance, {r, 4}, 10.0);
+    EXPECT_NEAR(p.x(), -50, 1e-9);
+    ys.push_back(p.y());
+  }
+  std::sort(ys.begin(), ys.end());
+  EXPECT_NEAR(ys[0], -16.5, 1e-9);
+  EXPECT_NEAR(ys[1], -5.5, 1e-9);
+  EXPECT_NEAR(ys[2], 5.5, 1e-9);
+  EXPECT_NEAR(ys[3], 16.5, 1e-9);
+}
+
+TEST(Formation, RotationColumnsStayOnTheirSideOfTheFoot) {
+  // Left adjusters turning M counter-clockwise push the top edge left of
+  // x = 0 (the foot): every slot must have x < 0, or its push would turn M
+  // back.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  for (int r = 0; r < 6; ++r) {
+    const Vec2 p = formation_point(st, PointType::LeftRotCcw, {r, 6}, 10.0);
+    EXPECT_NEAR(p.y(), 33, 1e-9);
+    EXPECT_LT(p.x(), -5.0) << r;
+    EXPECT_GT(p.x(), -50.0 + 5.0) << r;  // and off the corner
+  }
+}
+
+TEST(Formation, RestRowsSkipBlockedPlaces) {
+  // Three pushers rest in a row 25 px behind p_u, 16 px apart; with the
+  // row's middle place blocked the third takes the next free one.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  std::vector<Vec2> row;
+  for (int r = 0; r < 3; ++r) row.push_back(formation_point(st, PointType::PushRest, {r, 3}, 10.0));
+  expect_point(row[0], -75, 0, "middle");
+  EXPECT_NEAR(std::abs(row[1].y()), 16, 1e-9);
+  EXPECT_NEAR(row[1].y(), -row[2].y(), 1e-9);
+  auto not_middle = [](const Vec2&, const Vec2& p) { return p.norm() > 75.5 || std::abs(p.y()) > 1.0; };
+  const Vec2 first = formation_point(st, PointType::PushRest, {0, 3}, 10.0, not_middle);
+  EXPECT_GT((first - Vec2{-75, 0}).norm(), 1.0);
+  // Nothing reachable: the point itself, never a place behind a wall.
+  auto nowhere = [](const Vec2&, const Vec2&) { return false; };
+  expect_point(formation_point(st, PointType::PushRest, {2, 3}, 10.0, nowhere), -75, 0, "fallback");
 }
