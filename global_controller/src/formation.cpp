@@ -62,6 +62,16 @@ PointType balance_of_rest(PointType t) {
   }
 }
 
+PointType rest_of_side(PointType t) {
+  switch (t) {
+    case PointType::LeftRotCcw:
+    case PointType::LeftRotCw:
+      return PointType::LeftRest;
+    default:
+      return PointType::RightRest;
+  }
+}
+
 // Column k of a centred row of `columns`: 0, +1, -1, +2, -2, ... so a row
 // filled in rank order stays as symmetric as its count allows.
 double centred_offset(int k, int columns) {
@@ -92,7 +102,8 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     const double spacing = 1.6 * d;
     const int per_row = std::max(3, static_cast<int>(len / spacing));
     auto candidate = [&](int i, int in_row) -> Vec2 {
-      return p + along * (centred_offset(i % per_row, in_row) * spacing) + st.world_normal(t) * ((i / per_row) * spacing);
+      return p + along * (centred_offset(i % per_row, in_row) * spacing) +
+             st.world_normal(t) * ((i / per_row) * spacing);
     };
     if (!free) {
       const int row = slot.rank / per_row;
@@ -126,12 +137,39 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   const double spacing = 1.1 * d;
   const int columns = std::max(1, std::min(slot.size, static_cast<int>((hi - lo) / spacing) + 1));
   const int row = slot.rank / columns;
+  if (kind == Kind::Rotation && row > 0) {
+    // A couple needs no more force than one row gives, and a crowd queued
+    // behind a turning edge jams and shoves: the rest stand by at their
+    // rest slots.
+    return formation_point(st, rest_of_side(t), slot, d, free);
+  }
   const int in_row = std::min(columns, slot.size - row * columns);
   // Centre the row on the point, shifted as a block to fit the stretch.
   const double half = 0.5 * (in_row - 1) * spacing;
   const double centre = std::clamp(at, lo + half, std::max(lo + half, hi - half));
   const double s = centre + centred_offset(slot.rank % columns, in_row) * spacing;
   return a + along * std::clamp(s, lo, hi);
+}
+
+bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
+  if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
+  const geom::Polygon& shape = st.shape();
+  const std::size_t e = st.edge_of(t);
+  const Vec2 a = st.body_to_world(shape[e]);
+  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
+  const double len = (b - a).norm();
+  const Vec2 along = (b - a) / len;
+  double lo = 0.6 * d, hi = len - 0.6 * d;
+  const double at = (st.point(t) - a).dot(along);
+  const double foot = (st.point(balance_of(t)) - a).dot(along);
+  if (at >= foot) {
+    lo = std::max(lo, foot + 0.6 * d);
+  } else {
+    hi = std::min(hi, foot - 0.6 * d);
+  }
+  if (hi <= lo) return false;
+  const int columns = std::max(1, std::min(slot.size, static_cast<int>((hi - lo) / (1.1 * d)) + 1));
+  return slot.rank >= columns;
 }
 
 }  // namespace rp::controller

@@ -91,7 +91,8 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
   if (parent[1] < 0) {
     path.push_back(to);
   } else {
-    for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)]) path.push_back(nodes[static_cast<std::size_t>(v)].p);
+    for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)])
+      path.push_back(nodes[static_cast<std::size_t>(v)].p);
   }
   path.insert(path.end(), prefix.begin(), prefix.end());
   std::reverse(path.begin(), path.end());
@@ -137,8 +138,7 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // distance: stepping in to the lane would shove the robots between it and
   // M into M (the back rows of a team that just pushed). Capped at three
   // lanes out, which keeps it inside the planner's buffer zone.
-  const double here =
-      geom::point_in_convex(robot, object) ? 0.0 : geom::distance_point_boundary(robot, object);
+  const double here = geom::point_in_convex(robot, object) ? 0.0 : geom::distance_point_boundary(robot, object);
   const double clearance = std::clamp(here, params_.reposition_clearance, 3.0 * params_.reposition_clearance);
   const Polygon lane = geom::offset_convex_round(object, clearance);
   const std::size_t n = lane.size();
@@ -195,6 +195,5 @@ bool Navigator::point_free(const Vec2& p) const {
   }
   return true;
 }
-
 
 }  // namespace rp::controller

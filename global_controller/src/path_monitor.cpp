@@ -66,6 +66,11 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     // The thesis reorients with the left adjuster alone, which shoves M
     // sideways as much as it turns it, and a team of them much more.
     if (s == Specialty::Pusher) return 1.0;
+    if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
+      // Standing by at its rest slot: park there.
+      const double off = (robot->position - point_for(couple_point(s), robot->id, s)).norm();
+      return off < params_.robot_diameter ? 0.0 : params_.correcting_speed_scale;
+    }
     // The couple starts only when both sides are manned: a side that
     // arrives first waits at its point instead of shoving M alone.
     if (!couple_manned_ && robot &&
@@ -74,10 +79,10 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     }
     // Slowing the turn as the target heading nears lets the 0.5° window
     // catch it (at full speed M turns more than a degree per step).
-    const double base = t.type == TaskType::Rotate
-                            ? std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle))
-                            : std::min(params_.rotate_speed_scale,
-                                       ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon));
+    const double base =
+        t.type == TaskType::Rotate
+            ? std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle))
+            : std::min(params_.rotate_speed_scale, ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon));
     // Hold C in place: the couple's two pushes are never exactly equal, and
     // whatever the difference beats the floor's friction moves C. The side
     // whose push direction C has drifted along eases off (the other side
@@ -86,8 +91,8 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
     const Vec2 c = object_.position();
     const Task& ft = frame_task();
-    const Vec2 ref = t.type == TaskType::Rotate ? Vec2(tasks_[index_].from)
-                                                : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * lateral_);
+    const Vec2 ref =
+        t.type == TaskType::Rotate ? Vec2(tasks_[index_].from) : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * lateral_);
     const double along = (c - ref).dot(push_dir);
     // Full easing (that side stops) at a drift of two ε: a couple that keeps
     // C on its point within about a pixel.
@@ -109,8 +114,8 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
         // polygon's oblique side) pushes M sideways as well as forward: the
         // pushers ease off as the drift grows and stand still beyond three
         // ε, so the adjuster's correction wins instead of chasing it.
-        const double ease = std::clamp(1.0 - (std::abs(lateral_) - params_.align_epsilon) /
-                                                 (2.0 * params_.align_epsilon), 0.0, 1.0);
+        const double ease =
+            std::clamp(1.0 - (std::abs(lateral_) - params_.align_epsilon) / (2.0 * params_.align_epsilon), 0.0, 1.0);
         if (remaining_ <= params_.push_end_tolerance) return 0.0;
         return ease * std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
       }
@@ -159,6 +164,9 @@ bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
   bool left = false, right = false;
   for (const RobotView& r : robots) {
     if (r.lost || r.specialty == Specialty::Pusher) continue;
+    if (formation_standby(stabilizer_, couple_point(r.specialty), slot(r.id, r.specialty), params_.robot_diameter)) {
+      continue;
+    }
     const bool near = (r.position - point_for(couple_point(r.specialty), r.id, r.specialty)).norm() <
                       kMannedRadius * params_.robot_diameter;
     (r.specialty == Specialty::LeftAdjuster ? left : right) |= near;
@@ -186,7 +194,8 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   for (const RobotView& r : robots) {
     if (r.lost) continue;
     // Each member has a rest slot of its own (formation.hpp): ready means at it.
-    if ((r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm() > kReadyRadius * params_.robot_diameter) {
+    if ((r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm() >
+        kReadyRadius * params_.robot_diameter) {
       return false;
     }
   }

@@ -188,8 +188,7 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
     }
     // Follow the lane closely: cutting a waypoint early cuts its corner
     // towards M.
-    while (reposition_path_.size() > 1 &&
-           (reposition_path_.front() - self.position).norm() < 0.3 * params_.diameter) {
+    while (reposition_path_.size() > 1 && (reposition_path_.front() - self.position).norm() < 0.3 * params_.diameter) {
       reposition_path_.pop_front();
     }
     last_want_ = want.point;

@@ -188,8 +188,7 @@ void expect_rigorous(const json& s) {
 }
 
 TEST(System, Exp1WithThreeRobotsIsPushedWithinTheBounds) {
-  const RunResult r =
-      run_experiment("exp1_3", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 88");
+  const RunResult r = run_experiment("exp1_3", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 88");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json& s = r.summary;
   expect_rigorous(s);

@@ -553,9 +553,7 @@ TEST(Stabilizer, Exp3UnevenPentagonEveryPointByConstruction) {
   const Polygon p{{-58.38, -23.23}, {34.74, -39.55}, {56.82, 10.37}, {20.34, 39.17}, {-42.06, 29.57}};
   Stabilizer st(p, params());
   st.update({0, 0, 0}, {1, 0});
-  auto expect = [&](PointType t, const Vec2& q, const char* what) {
-    expect_point(st.point(t), q.x(), q.y(), what);
-  };
+  auto expect = [&](PointType t, const Vec2& q, const char* what) { expect_point(st.point(t), q.x(), q.y(), what); };
   ASSERT_GT((ray_meets(180, p[4], p[0]) - p[0]).norm(), 10.0);
   ASSERT_GT((ray_meets(90, p[3], p[4]) - p[4]).norm(), 10.0);
   ASSERT_GT((ray_meets(270, p[0], p[1]) - p[1]).norm(), 10.0);
@@ -631,11 +629,20 @@ TEST(Formation, RotationColumnsStayOnTheirSideOfTheFoot) {
   // back.
   Stabilizer st(kRect, params());
   st.update({0, 0, 0}, {1, 0});
+  // The stretch from 6 px left of the foot to 6 px short of the corner
+  // (38 px) holds four columns 11 px apart; the other two members stand by
+  // at their rest slots, 25 px out.
   for (int r = 0; r < 6; ++r) {
     const Vec2 p = formation_point(st, PointType::LeftRotCcw, {r, 6}, 10.0);
-    EXPECT_NEAR(p.y(), 33, 1e-9);
-    EXPECT_LT(p.x(), -5.0) << r;
-    EXPECT_GT(p.x(), -50.0 + 5.0) << r;  // and off the corner
+    if (r < 4) {
+      EXPECT_FALSE(formation_standby(st, PointType::LeftRotCcw, {r, 6}, 10.0));
+      EXPECT_NEAR(p.y(), 33, 1e-9);
+      EXPECT_LT(p.x(), -5.0) << r;
+      EXPECT_GT(p.x(), -50.0 + 5.0) << r;  // and off the corner
+    } else {
+      EXPECT_TRUE(formation_standby(st, PointType::LeftRotCcw, {r, 6}, 10.0));
+      expect_point(p, formation_point(st, PointType::LeftRest, {r, 6}, 10.0).x(), 58, "standing by");
+    }
   }
 }
 

@@ -18,8 +18,8 @@ struct ControllerNodeOptions {
   std::string out_dir;
   int robots = -1;  ///< overrides the scenario's robots.count when > 0
   std::uint32_t seed = 1;
-  std::string planner;  ///< overrides the scenario's planner.algorithm when set
-  int max_steps = -1;   ///< overrides the scenario's controller.max_steps when > 0
+  std::string planner;       ///< overrides the scenario's planner.algorithm when set
+  int max_steps = -1;        ///< overrides the scenario's controller.max_steps when > 0
   bool robot_trace = false;  ///< also write robots.csv (step, id, specialty, x, y, behaviour)
   double register_timeout_s = 120.0;
   double plan_timeout_s = 60.0;

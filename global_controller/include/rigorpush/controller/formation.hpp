@@ -11,7 +11,8 @@
 //    more than a diameter apart, placed symmetrically about the point so the
 //    team's pushes still act through it (rotation points stay on their side
 //    of the balance point, so every push turns M the same way); members
-//    beyond the columns queue behind them and push the robot in front;
+//    beyond the columns queue behind them and push the robot in front, or
+//    for a rotation point stand by at their rest slots;
 //  - orientation points: one column at the point (they act at a corner).
 // A robot still asks for a point by its type and gets its own slot; it
 // never learns about the others. Units: px.
@@ -45,5 +46,9 @@ using FreePoint = std::function<bool(const geom::Vec2& from, const geom::Vec2& p
 /// rejects (a row running into a wall or an obstacle) are skipped.
 geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter,
                            const FreePoint& free = {});
+
+/// True if member `slot` stands by at its rest slot instead of pushing at
+/// rotation point `t` (beyond the first row of a couple's columns).
+bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
 
 }  // namespace rp::controller

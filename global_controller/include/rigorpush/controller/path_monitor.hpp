@@ -140,7 +140,8 @@ class PathMonitor {
   std::vector<std::pair<std::uint16_t, double>> timed_out_;  ///< active members by specialty
   geom::Vec2 temp_axis_body_{1, 0};
   geom::Vec2 temp_axis_world_{1, 0};
-  bool couple_manned_ = false;  ///< the current couple has begun (both sides at their points)  ///< push direction of a temporary push, M's body frame  ///< rad still to turn in the rotation's direction
+  bool couple_manned_ = false;  ///< the current couple has begun (both sides at their points)  ///< push direction of a
+                                ///< temporary push, M's body frame  ///< rad still to turn in the rotation's direction
   double remaining_ = 0.0;      ///< px to the segment end
   Task done_task_{};
   double total_length_ = 0.0;
