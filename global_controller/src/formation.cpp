@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace rp::controller {
 
@@ -21,6 +22,7 @@ namespace {
 enum class Kind { Rest, Balance, Rotation, Orientation };
 
 constexpr int kMaxRestCandidates = 400;
+constexpr double kColumnSpacing = 1.1;  // robot diameters between two columns on an edge
 
 Kind kind_of(PointType t) {
   switch (t) {
@@ -85,6 +87,45 @@ double centred_offset(int k, int columns) {
 
 }  // namespace
 
+namespace {
+
+// The stretch of point t's edge where a team's columns stand: it keeps a
+// robot's contact point more than half a diameter from either corner and,
+// for a rotation point, on its side of the balance point (the foot of the
+// perpendicular from C: a push beyond it would turn M backwards).
+struct EdgeColumns {
+  Vec2 a{0, 0}, along{1, 0};  // the edge's start (world) and direction
+  double lo = 0.0, hi = 0.0;  // usable stretch, px from a
+  double at = 0.0;            // the point itself, px from a
+  int columns = 1;            // how many fit 1.1 diameters apart (at most the team)
+};
+
+std::optional<EdgeColumns> edge_columns(const Stabilizer& st, PointType t, int team, double d) {
+  const geom::Polygon& shape = st.shape();
+  const std::size_t e = st.edge_of(t);
+  EdgeColumns c;
+  c.a = st.body_to_world(shape[e]);
+  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
+  const double len = (b - c.a).norm();
+  c.along = (b - c.a) / len;
+  c.lo = 0.6 * d;
+  c.hi = len - 0.6 * d;
+  c.at = (st.point(t) - c.a).dot(c.along);
+  if (kind_of(t) == Kind::Rotation) {
+    const double foot = (st.point(balance_of(t)) - c.a).dot(c.along);
+    if (c.at >= foot) {
+      c.lo = std::max(c.lo, foot + 0.6 * d);
+    } else {
+      c.hi = std::min(c.hi, foot - 0.6 * d);
+    }
+  }
+  if (c.hi <= c.lo) return std::nullopt;
+  c.columns = std::max(1, std::min(team, static_cast<int>((c.hi - c.lo) / (kColumnSpacing * d)) + 1));
+  return c;
+}
+
+}  // namespace
+
 Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d, const FreePoint& free) {
   const Vec2 p = st.point(t);
   // Rest slots are reached from the balance point they belong to, on M.
@@ -119,57 +160,28 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     }
     return p;
   }
-  // Columns on the edge: the usable stretch keeps a robot's contact point
-  // more than half a diameter from either corner.
-  double lo = 0.6 * d, hi = len - 0.6 * d;
-  const double at = (p - a).dot(along);
-  if (kind == Kind::Rotation) {
-    // Stay on the rotation point's side of the balance point (the foot of
-    // the perpendicular from C): a push beyond it would turn M backwards.
-    const double foot = (st.point(balance_of(t)) - a).dot(along);
-    if (at >= foot) {
-      lo = std::max(lo, foot + 0.6 * d);
-    } else {
-      hi = std::min(hi, foot - 0.6 * d);
-    }
-  }
-  if (hi <= lo) return p;
-  const double spacing = 1.1 * d;
-  const int columns = std::max(1, std::min(slot.size, static_cast<int>((hi - lo) / spacing) + 1));
-  const int row = slot.rank / columns;
+  const auto c = edge_columns(st, t, slot.size, d);
+  if (!c) return p;
+  const int row = slot.rank / c->columns;
   if (kind == Kind::Rotation && row > 0) {
     // A couple needs no more force than one row gives, and a crowd queued
     // behind a turning edge jams and shoves: the rest stand by at their
     // rest slots.
     return formation_point(st, rest_of_side(t), slot, d, free);
   }
-  const int in_row = std::min(columns, slot.size - row * columns);
+  const int in_row = std::min(c->columns, slot.size - row * c->columns);
   // Centre the row on the point, shifted as a block to fit the stretch.
+  const double spacing = kColumnSpacing * d;
   const double half = 0.5 * (in_row - 1) * spacing;
-  const double centre = std::clamp(at, lo + half, std::max(lo + half, hi - half));
-  const double s = centre + centred_offset(slot.rank % columns, in_row) * spacing;
-  return a + along * std::clamp(s, lo, hi);
+  const double centre = std::clamp(c->at, c->lo + half, std::max(c->lo + half, c->hi - half));
+  const double s = centre + centred_offset(slot.rank % c->columns, in_row) * spacing;
+  return c->a + c->along * std::clamp(s, c->lo, c->hi);
 }
 
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
   if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
-  const geom::Polygon& shape = st.shape();
-  const std::size_t e = st.edge_of(t);
-  const Vec2 a = st.body_to_world(shape[e]);
-  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
-  const double len = (b - a).norm();
-  const Vec2 along = (b - a) / len;
-  double lo = 0.6 * d, hi = len - 0.6 * d;
-  const double at = (st.point(t) - a).dot(along);
-  const double foot = (st.point(balance_of(t)) - a).dot(along);
-  if (at >= foot) {
-    lo = std::max(lo, foot + 0.6 * d);
-  } else {
-    hi = std::min(hi, foot - 0.6 * d);
-  }
-  if (hi <= lo) return false;
-  const int columns = std::max(1, std::min(slot.size, static_cast<int>((hi - lo) / (1.1 * d)) + 1));
-  return slot.rank >= columns;
+  const auto c = edge_columns(st, t, slot.size, d);
+  return c && slot.rank >= c->columns;
 }
 
 }  // namespace rp::controller
