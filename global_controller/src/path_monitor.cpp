@@ -139,6 +139,7 @@ void PathMonitor::begin_task(std::uint32_t step) {
   task_started_ = step;
   subtask_ = SubTask::None;
   couple_manned_ = false;
+  couple_wait_since_ = step;
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
 }
@@ -321,14 +322,20 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       } else if (pushing_back) {
         subtask_ = SubTask::None;
         couple_manned_ = false;
+        couple_wait_since_ = step;
         stabilizer_.reset_memory();
         update_stabilizer();
       }
     } else {
       subtask_ = SubTask::None;
     }
-    if (subtask_ != previous_subtask) couple_manned_ = false;
-    if (couple_active() && !couple_manned_) couple_manned_ = couple_manned(robots);
+    if (subtask_ != previous_subtask) {
+      couple_manned_ = false;
+      couple_wait_since_ = step;
+    }
+    if (couple_active() && !couple_manned_) {
+      couple_manned_ = couple_manned(robots) || step - couple_wait_since_ >= kMannedTimeoutSteps;
+    }
     return;
   }
 }

@@ -663,3 +663,25 @@ TEST(Formation, RestRowsSkipBlockedPlaces) {
   auto nowhere = [](const Vec2&, const Vec2&) { return false; };
   expect_point(formation_point(st, PointType::PushRest, {2, 3}, 10.0, nowhere), -75, 0, "fallback");
 }
+
+TEST(PathMonitor, ACoupleWaitsForBothSidesButNotForEver) {
+  // A rotation: the left adjuster at its point, the right one far away (a
+  // jam, a wall). The left one waits (speed 0) until the right one arrives,
+  // or until the manning timeout (counted from the rotation's start at
+  // step 2: the reposition there has no robot to wait for), then turns.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));  // reposition done
+  m.update(2, {100, 0, 0}, {0, 0}, {});                       // push done, and the reposition with nobody to wait for
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  const Vec2 left_point = m.stabilizer().point(PointType::LeftRotCcw);
+  const std::vector<RobotView> robots{{2, Specialty::LeftAdjuster, left_point, false},
+                                      {3, Specialty::RightAdjuster, {500, 500}, false}};
+  const RobotView left{2, Specialty::LeftAdjuster, left_point, false};
+  m.update(4, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+  m.update(2 + PathMonitor::kMannedTimeoutSteps - 1, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+  m.update(2 + PathMonitor::kMannedTimeoutSteps, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_GT(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+}

@@ -99,6 +99,10 @@ class PathMonitor {
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return deviation_; }
   bool deviation_is_rotate() const { return deviation_rotate_; }
+  /// A couple whose second side cannot get to its point (a wall, a jam)
+  /// starts anyway after this many steps rather than wait for ever; the
+  /// balance feedback then holds C.
+  static constexpr std::uint32_t kMannedTimeoutSteps = 240;
   /// Where M's path begins, px.
   geom::Vec2 start_position() const { return tasks_.empty() ? object_.position() : tasks_.front().from; }
   /// Progress along the whole path, 0..1.
@@ -132,17 +136,17 @@ class PathMonitor {
   geom::Pose object_{};
   double deviation_ = 0.0;
   bool deviation_rotate_ = false;
-  double lateral_ = 0.0;        ///< signed px, + left of the segment
-  double heading_error_ = 0.0;  ///< rad, + counter-clockwise
-  double rotation_remaining_ = 0.0;
-  std::map<Specialty, std::vector<std::uint16_t>> teams_;
+  double lateral_ = 0.0;                                   ///< signed px, + left of the segment
+  double heading_error_ = 0.0;                             ///< rad, + counter-clockwise
+  double rotation_remaining_ = 0.0;                        ///< rad still to turn in the rotation's direction
+  std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   FreePoint free_;
-  std::vector<std::pair<std::uint16_t, double>> timed_out_;  ///< active members by specialty
-  geom::Vec2 temp_axis_body_{1, 0};
+  std::vector<std::pair<std::uint16_t, double>> timed_out_;
+  geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};
-  bool couple_manned_ = false;  ///< the current couple has begun (both sides at their points)  ///< push direction of a
-                                ///< temporary push, M's body frame  ///< rad still to turn in the rotation's direction
-  double remaining_ = 0.0;      ///< px to the segment end
+  bool couple_manned_ = false;           ///< the current couple has begun (both sides at their points)
+  std::uint32_t couple_wait_since_ = 0;  ///< step the current couple began waiting to be manned
+  double remaining_ = 0.0;               ///< px to the segment end
   Task done_task_{};
   double total_length_ = 0.0;
   double done_length_ = 0.0;
