@@ -68,13 +68,11 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
     if (s == Specialty::Pusher) return 1.0;
     if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
       // Standing by at its rest slot: park there.
-      const double off = (robot->position - point_for(couple_point(s), robot->id, s)).norm();
-      return off < params_.robot_diameter ? 0.0 : params_.correcting_speed_scale;
+      return off_slot(couple_point(s), *robot) < params_.robot_diameter ? 0.0 : params_.correcting_speed_scale;
     }
     // The couple starts only when both sides are manned: a side that
     // arrives first waits at its point instead of shoving M alone.
-    if (!couple_manned_ && robot &&
-        (robot->position - point_for(couple_point(s), robot->id, s)).norm() < kMannedRadius * params_.robot_diameter) {
+    if (!couple_manned_ && robot && off_slot(couple_point(s), *robot) < kMannedRadius * params_.robot_diameter) {
       return 0.0;
     }
     // Slowing the turn as the target heading nears lets the 0.5° window
@@ -168,8 +166,7 @@ bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
     if (formation_standby(stabilizer_, couple_point(r.specialty), slot(r.id, r.specialty), params_.robot_diameter)) {
       continue;
     }
-    const bool near = (r.position - point_for(couple_point(r.specialty), r.id, r.specialty)).norm() <
-                      kMannedRadius * params_.robot_diameter;
+    const bool near = off_slot(couple_point(r.specialty), r) < kMannedRadius * params_.robot_diameter;
     (r.specialty == Specialty::LeftAdjuster ? left : right) |= near;
   }
   return left && right;
@@ -191,12 +188,15 @@ Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   return formation_point(stabilizer_, t, slot(id, s), params_.robot_diameter, free_);
 }
 
+double PathMonitor::off_slot(PointType t, const RobotView& r) const {
+  return (r.position - point_for(t, r.id, r.specialty)).norm();
+}
+
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   for (const RobotView& r : robots) {
     if (r.lost) continue;
     // Each member has a rest slot of its own (formation.hpp): ready means at it.
-    if ((r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm() >
-        kReadyRadius * params_.robot_diameter) {
+    if (off_slot(rest_point(r.specialty), r) > kReadyRadius * params_.robot_diameter) {
       return false;
     }
   }
@@ -267,7 +267,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
           timed_out_.clear();
           for (const RobotView& r : robots) {
             if (r.lost) continue;
-            const double off = (r.position - point_for(rest_point(r.specialty), r.id, r.specialty)).norm();
+            const double off = off_slot(rest_point(r.specialty), r);
             if (off > kReadyRadius * params_.robot_diameter) timed_out_.emplace_back(r.id, off);
           }
         }

@@ -112,6 +112,8 @@ class PathMonitor {
   void begin_task(std::uint32_t step);
   void update_stabilizer();
   bool robots_ready(const std::vector<RobotView>& robots) const;
+  /// How far a robot stands from its own slot of point `t`, px.
+  double off_slot(PointType t, const RobotView& r) const;
   /// True while the adjusters turn M by a couple: a rotation, or a
   /// reorientation during a push.
   bool couple_active() const;
