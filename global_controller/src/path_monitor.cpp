@@ -13,6 +13,7 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   p.orient_epsilon = s.controller.orient_epsilon;
   p.rotation_recentre = s.controller.rotation_recentre;
   p.push_end_tolerance = s.controller.push_end_tolerance;
+  p.final_tolerance = std::hypot(p.push_end_tolerance, p.align_epsilon);
   p.angle_tolerance = s.controller.angle_tolerance;
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
   p.robot_diameter = s.robots.diameter;
@@ -22,6 +23,9 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
 
 PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
     : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp) {
+  // Room for a final re-centre, so appending it never moves the task a
+  // reference in update() points at.
+  tasks_.reserve(tasks_.size() + 2);
   for (const Task& t : tasks_) {
     if (t.type == TaskType::Push) total_length_ += t.length();
   }
@@ -142,6 +146,25 @@ void PathMonitor::begin_task(std::uint32_t step) {
   if (index_ >= tasks_.size()) settle_started_ = step;
 }
 
+void PathMonitor::append_final_recentre(const Vec2& c) {
+  final_recentre_added_ = true;
+  const Task& last = tasks_.back();
+  Task push;
+  push.type = TaskType::Push;
+  push.from = c;
+  push.to = last.to;
+  push.theta = push.target_theta = last.target_theta;
+  push.axis = (last.to - c).normalized();
+  push.path_index = last.path_index + 1;
+  Task reposition = push;
+  reposition.type = TaskType::Reposition;
+  reposition.to = c;
+  tasks_.push_back(reposition);
+  tasks_.push_back(push);
+  total_length_ += push.length();
+  done_task_.axis = push.axis;
+}
+
 void PathMonitor::update_stabilizer() {
   if (subtask_ == SubTask::TemporaryPush) {
     // Algorithm 4.6: a temporary stabilizer tool whose push runs from where
@@ -259,6 +282,10 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         // takes back a small overshoot, where waiting for the window again
         // would cost a whole extra turn.
         complete = rotation_remaining_ <= params_.angle_tolerance;
+        if (complete && index_ + 1 == tasks_.size() && !final_recentre_added_ &&
+            (c - t.from).norm() > params_.final_tolerance) {
+          append_final_recentre(c);
+        }
         break;
       case TaskType::Reposition:
         complete = robots_ready(robots);

@@ -685,3 +685,38 @@ TEST(PathMonitor, ACoupleWaitsForBothSidesButNotForEver) {
   m.update(2 + PathMonitor::kMannedTimeoutSteps, {100, 0, 0}, {0, 0}, robots);
   EXPECT_GT(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
 }
+
+TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
+  // The couple left C 2 px off the goal: a reposition and a push from where
+  // C is to the goal follow, at the goal heading, and the run ends only
+  // once that push is done. Within the final tolerance nothing is added.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  for (const double off : {2.0, 0.5}) {
+    SCOPED_TRACE(off);
+    PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {100, 0, 0}, {0, 0}, {});
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    ASSERT_EQ(m.task_count(), 4u);
+    const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+    m.update(3, {100, off, 0.5}, {5, 0}, far);  // still moving: settling, not finished
+    if (off < monitor_params().final_tolerance) {
+      EXPECT_TRUE(m.settling());
+      EXPECT_EQ(m.task_count(), 4u);
+      continue;
+    }
+    ASSERT_EQ(m.task_count(), 6u);
+    ASSERT_EQ(m.task().type, TaskType::Reposition);
+    EXPECT_EQ(m.frame_task().type, TaskType::Push);
+    EXPECT_NEAR(m.frame_task().axis.y(), -1.0, 1e-12);
+    EXPECT_NEAR(m.frame_task().theta, 0.5, 1e-12);
+    m.update(4, {100, off, 0.5}, {0, 0}, robots_at(m.stabilizer()));
+    ASSERT_EQ(m.task().type, TaskType::Push);
+    EXPECT_NEAR(m.deviation(), 0.0, 1e-9);
+    m.update(5, {100, 0.1, 0.5}, {5, 0}, {});
+    EXPECT_TRUE(m.settling());
+    // Once only: a second rotation's drift is not chased for ever.
+    EXPECT_EQ(m.task_count(), 6u);
+  }
+}

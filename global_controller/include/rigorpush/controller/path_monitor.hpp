@@ -28,6 +28,10 @@ struct MonitorParams {
   double release_fraction = 0.3;    ///< a sub-task ends when its error falls below this share of its threshold
   double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
   double push_end_tolerance = 0.5;  ///< px
+  /// px from the goal a path ending in a rotation may leave C at; beyond it
+  /// a re-centring push follows (default: the last push's own end window,
+  /// hypot(push_end_tolerance, align_epsilon)).
+  double final_tolerance = 0.71;
   double angle_tolerance = 0.0087;  ///< rad
   double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
   double min_speed_scale = 0.1;     ///< slowest push, as a share of MAX_SPEED
@@ -110,6 +114,9 @@ class PathMonitor {
 
  private:
   void begin_task(std::uint32_t step);
+  /// A path that ends in a rotation leaves C where the couple's drift put
+  /// it: one more push (with its reposition) brings C back onto the goal.
+  void append_final_recentre(const geom::Vec2& c);
   void update_stabilizer();
   bool robots_ready(const std::vector<RobotView>& robots) const;
   /// How far a robot stands from its own slot of point `t`, px.
@@ -152,6 +159,7 @@ class PathMonitor {
   Task done_task_{};
   double total_length_ = 0.0;
   double done_length_ = 0.0;
+  bool final_recentre_added_ = false;
 };
 
 }  // namespace rp::controller
