@@ -137,8 +137,24 @@ double PathMonitor::progress() const {
   return std::clamp(along / total_length_, 0.0, 1.0);
 }
 
-void PathMonitor::begin_task(std::uint32_t step) {
+void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& robots) {
   task_started_ = step;
+  reposition_order_.clear();
+  if (index_ < tasks_.size() && tasks_[index_].type == TaskType::Reposition) {
+    // The order each team leaves in: nearest M first, so the robots still
+    // waiting never squeeze the ones that go into M.
+    const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
+    std::map<Specialty, std::vector<std::pair<double, std::uint16_t>>> by_team;
+    for (const RobotView& r : robots) {
+      if (r.lost) continue;
+      const double d = geom::point_in_convex(r.position, m) ? 0.0 : geom::distance_point_boundary(r.position, m);
+      by_team[r.specialty].emplace_back(d, r.id);
+    }
+    for (auto& [s, team] : by_team) {
+      std::sort(team.begin(), team.end());
+      for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[team[i].second] = static_cast<int>(i);
+    }
+  }
   subtask_ = SubTask::None;
   couple_manned_ = false;
   couple_wait_since_ = step;
@@ -174,6 +190,14 @@ void PathMonitor::update_stabilizer() {
   }
   const Task& ft = frame_task();
   stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
+}
+
+bool PathMonitor::reposition_released(std::uint16_t id, std::uint32_t step) const {
+  const auto it = reposition_order_.find(id);
+  if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Reposition || it == reposition_order_.end()) {
+    return true;
+  }
+  return step >= task_started_ + static_cast<std::uint32_t>(it->second * params_.reposition_interval_steps);
 }
 
 bool PathMonitor::couple_active() const {
@@ -235,7 +259,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
   }
   if (!started_) {
     started_ = true;
-    begin_task(step);
+    begin_task(step, robots);
   }
   const Vec2 c = object.position();
   // Completing one task can complete the next in the same step (a push
@@ -306,7 +330,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
     if (complete) {
       if (t.type == TaskType::Push) done_length_ += t.length();
       ++index_;
-      begin_task(step);
+      begin_task(step, robots);
       continue;
     }
 
@@ -317,7 +341,19 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
       const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
       const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
-      if (orienting && std::abs(he) > rel * oe) {
+      if (orienting && std::abs(he) < orient_best_ - kProgressEpsilon) {
+        orient_best_ = std::abs(he);
+        orient_best_step_ = step;
+      }
+      // A couple that has stopped gaining (friction beats its levers) lets
+      // go once the heading is within its threshold, rather than hold the
+      // push for ever for the hysteresis' sake.
+      const bool stalled = orienting && std::abs(he) <= oe && step - orient_best_step_ >= kOrientStallSteps;
+      // Nor does the hysteresis outrank a drift: a couple on non-parallel
+      // edges slides M as it turns, and within the threshold the drift is
+      // the larger error (exp3 at 48: 2.8 px while the heading sat at 0.48°).
+      const bool drifting = std::abs(he) <= oe && std::abs(la) > ae;
+      if (orienting && std::abs(he) > rel * oe && !stalled && !drifting) {
         // Keep going until the heading is well inside its threshold, the
         // way the error now says (a turn that overshot comes back).
         subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
@@ -359,6 +395,8 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
     if (subtask_ != previous_subtask) {
       couple_manned_ = false;
       couple_wait_since_ = step;
+      orient_best_ = std::abs(heading_error_);
+      orient_best_step_ = step;
     }
     if (couple_active() && !couple_manned_) {
       couple_manned_ = couple_manned(robots) || step - couple_wait_since_ >= kMannedTimeoutSteps;

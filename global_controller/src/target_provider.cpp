@@ -64,7 +64,11 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     a.visible = nav_.visible(q.position, point(q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) {
-    a.path = nav_.reposition_path(q.position, point(q.visibility_target), object);
+    // An empty repositioning path means: wait your turn (the team goes round
+    // M one by one).
+    if (q.step == kNoStep || monitor_.reposition_released(q.robot_id, static_cast<std::uint32_t>(q.step))) {
+      a.path = nav_.reposition_path(q.position, point(q.visibility_target), object);
+    }
   }
   if (q.queries & query::kTaxiPath) {
     // The thesis taxis every robot to q0, the lane point behind M, and

@@ -85,7 +85,8 @@ Needs RobotBrain::initial_needs() const {
   return n;
 }
 
-Decision RobotBrain::seek(const SelfState& self, const Vec2& target, double speed, bool arrive, int target_id) {
+Decision RobotBrain::seek(const SelfState& self, const Vec2& target, double speed, bool arrive, int target_id,
+                          double force_limit) {
   // Reynolds seek (Algorithm 4.8): desired velocity straight at the target
   // at `speed`; arriving ones slow down inside two diameters so they park
   // instead of orbiting their point.
@@ -107,10 +108,10 @@ Decision RobotBrain::seek(const SelfState& self, const Vec2& target, double spee
   const Vec2 dir = desired.norm() > 1e-9 ? Vec2(desired.normalized()) : Vec2{0, 0};
   const double along = steer.dot(dir) * k;  // m/s short of the desired speed
   double i_along = integral_.dot(dir) + params_.drive_ki * along * params_.time_step;
-  i_along = std::clamp(i_along, 0.0, params_.max_force);
+  const double limit = force_limit > 0.0 ? force_limit : params_.max_force;
+  i_along = std::clamp(i_along, 0.0, limit);
   integral_ = dir * i_along;
   Vec2 force = steer * (k * params_.mass / params_.time_step) + integral_;
-  const double limit = params_.max_force;
   if (force.norm() > limit) force = force.normalized() * limit;
   Decision d;
   d.force = force;
@@ -181,6 +182,16 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
       }
       return needs;
     }
+    if (!fresh && info.reposition_path->empty()) {
+      // Not its turn yet (a team goes round M one by one): hold where it
+      // was told so, and ask again next step.
+      if (!hold_) hold_ = self.position;
+      Decision d = seek(self, *hold_, 0.5 * params_.max_speed, true, 998);
+      d.behavior = Behavior::Repositioning;
+      if (crowded) d.flags |= command_flags::kSpin;
+      return d;
+    }
+    hold_.reset();
     if (!fresh) {
       reposition_path_.assign(info.reposition_path->begin(), info.reposition_path->end());
       reposition_for_ = want.point;
@@ -195,22 +206,28 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
     Decision d = seek(self, reposition_path_.front(), params_.max_speed, false,
                       2000 + static_cast<int>(reposition_path_.size()));
     d.behavior = Behavior::Repositioning;
-    if (crowded) d.flags |= command_flags::kSpin | command_flags::kBoost;
-    if (crowded) {
-      // Boost: push through the crowd with the larger force limit.
-      d.force = d.force.norm() > 0 ? Vec2(d.force.normalized() * std::min(d.force.norm() * params_.boost_factor,
-                                                                          params_.max_force * params_.boost_factor))
-                                   : d.force;
-    }
+    if (crowded) d.flags |= command_flags::kSpin;
     return d;
   }
   reposition_path_.clear();
   reposition_for_.reset();
+  hold_.reset();
   last_want_ = want.point;
 
   const Vec2 target = point->second;
   const double speed = params_.max_speed * (want.balance ? std::clamp(info.speed_scale, 0.0, 1.0) : 1.0);
-  Decision d = seek(self, target, speed, !want.balance, static_cast<int>(want.point));
+  // Avoiding's force boost for a robot pressed against M (§4.3.1), given to
+  // a rotation's couple: at the rotation points of an uneven shape its
+  // levers can be too short for two robots at MAX_FORCE to beat the floor's
+  // friction torque, and M then stands still however long they push. Not to
+  // a reorientation's: there the couple's unbalanced part, doubled, slides M
+  // off the line (exp3 at 48: 2.8 px), and a stall within the threshold
+  // ends by itself (PathMonitor::kOrientStallSteps).
+  const bool pressed = want.balance && want.behavior == Behavior::Rotating &&
+                       (target - self.position).norm() < reach + 0.3 * params_.diameter;
+  Decision d = seek(self, target, speed, !want.balance, static_cast<int>(want.point),
+                    pressed ? params_.max_force * params_.boost_factor : 0.0);
+  if (d.force.norm() > params_.max_force + 1e-9) d.flags |= command_flags::kBoost;
   d.behavior = want.behavior;
   if (!want.balance && (target - self.position).norm() < reach + params_.diameter) d.behavior = Behavior::Waiting;
   if (!want.balance && crowded) d.flags |= command_flags::kSpin;

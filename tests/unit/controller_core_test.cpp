@@ -204,7 +204,7 @@ TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
   EXPECT_NEAR(m.deviation(), 0.7, 1e-9);
   // A correction that overshoots turns back, it does not keep turning the
   // same way (it did once: M spun a whole turn at 48 robots).
-  m.update(8, {50, -0.7, geom::deg_to_rad(0.4)}, {0, 0}, {});
+  m.update(8, {50, -0.4, geom::deg_to_rad(0.4)}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
   m.update(9, {50, -0.7, geom::deg_to_rad(0.1)}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedRight);  // well inside: back to the drift
@@ -719,4 +719,38 @@ TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
     // Once only: a second rotation's drift is not chased for ever.
     EXPECT_EQ(m.task_count(), 6u);
   }
+}
+
+TEST(PathMonitor, AStalledReorientationLetsGoOnlyWithinItsThreshold) {
+  // Turned 0.4° (inside the 0.5° threshold, outside the 0.15° release) and
+  // not gaining: the couple holds for kOrientStallSteps, then lets go. At
+  // 2° it never lets go: that error still needs turning.
+  for (const double deg : {0.4, 2.0}) {
+    SCOPED_TRACE(deg);
+    PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {50, 0, geom::deg_to_rad(0.6)}, {0, 0}, {});
+    ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+    m.update(3, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    const std::uint32_t last = 3 + PathMonitor::kOrientStallSteps;
+    for (std::uint32_t k = 4; k < last; ++k) m.update(k, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
+    m.update(last, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), deg < 0.5 ? SubTask::None : SubTask::TurnedCcw);
+  }
+}
+
+TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {50, 0, geom::deg_to_rad(-0.6)}, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCw);
+  m.update(3, {50, 0.4, geom::deg_to_rad(-0.45)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // inside the threshold, no drift: the hysteresis holds
+  m.update(4, {50, 0.7, geom::deg_to_rad(-0.45)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  m.update(5, {50, 0.7, geom::deg_to_rad(-0.6)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // beyond the threshold the heading comes first again
 }

@@ -46,6 +46,10 @@ struct MonitorParams {
   double rotate_speed_scale = 0.5;
   double rotate_slow_angle = 0.35;
   int ready_timeout_steps = 1200;
+  /// Steps between two members of a team setting off in a reposition (one
+  /// diameter apart at MAX_SPEED): a whole team going round M at once jams
+  /// the lane and squeezes its inner members into M.
+  int reposition_interval_steps = 12;
   double robot_diameter = 10.0;
   double settle_speed = 0.2;  ///< px/s: M counts as at rest below this
   int settle_max_steps = 240;
@@ -93,6 +97,10 @@ class PathMonitor {
   /// Robots (id, px from their rest slot) that had not arrived when the
   /// last reposition gave up waiting; cleared by the call.
   std::vector<std::pair<std::uint16_t, double>> take_timed_out() { return std::exchange(timed_out_, {}); }
+  /// True once robot `id` may set off round M in the current reposition
+  /// (teams leave one member every reposition_interval_steps, nearest M
+  /// first); always true outside a reposition.
+  bool reposition_released(std::uint16_t id, std::uint32_t step) const;
   /// Where robots may park (rest slots skip the rest); default: anywhere.
   void set_free_space(FreePoint free) { free_ = std::move(free); }
   /// A member's place in its team as of the last update (formation.hpp).
@@ -107,13 +115,18 @@ class PathMonitor {
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.
   static constexpr std::uint32_t kMannedTimeoutSteps = 240;
+  /// A reorientation within its threshold that has not gained
+  /// kProgressEpsilon rad for this many steps ends (its hysteresis would
+  /// otherwise hold a stalled couple for ever).
+  static constexpr std::uint32_t kOrientStallSteps = 120;
+  static constexpr double kProgressEpsilon = 1e-4;
   /// Where M's path begins, px.
   geom::Vec2 start_position() const { return tasks_.empty() ? object_.position() : tasks_.front().from; }
   /// Progress along the whole path, 0..1.
   double progress() const;
 
  private:
-  void begin_task(std::uint32_t step);
+  void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
   /// A path that ends in a rotation leaves C where the couple's drift put
   /// it: one more push (with its reposition) brings C back onto the goal.
   void append_final_recentre(const geom::Vec2& c);
@@ -149,6 +162,7 @@ class PathMonitor {
   double heading_error_ = 0.0;                             ///< rad, + counter-clockwise
   double rotation_remaining_ = 0.0;                        ///< rad still to turn in the rotation's direction
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
+  std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   FreePoint free_;
   std::vector<std::pair<std::uint16_t, double>> timed_out_;
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
@@ -160,6 +174,8 @@ class PathMonitor {
   double total_length_ = 0.0;
   double done_length_ = 0.0;
   bool final_recentre_added_ = false;
+  double orient_best_ = 0.0;            ///< smallest |heading error| of the current reorientation, rad
+  std::uint32_t orient_best_step_ = 0;  ///< step it was reached
 };
 
 }  // namespace rp::controller

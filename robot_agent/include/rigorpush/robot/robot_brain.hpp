@@ -96,7 +96,10 @@ class RobotBrain {
  private:
   enum class Phase { NeedTaxiPath, Taxiing, Working };
 
-  Decision seek(const SelfState& self, const geom::Vec2& target, double speed, bool arrive, int target_id);
+  /// Seek `target` (px) at `speed` (px/s) with a drive force of at most
+  /// `force_limit` N (0: MAX_FORCE).
+  Decision seek(const SelfState& self, const geom::Vec2& target, double speed, bool arrive, int target_id,
+                double force_limit = 0.0);
 
   Specialty specialty_;
   RobotParams params_;
@@ -104,6 +107,7 @@ class RobotBrain {
   std::deque<geom::Vec2> taxi_path_;
   std::optional<geom::Vec2> home_;  ///< where it first found itself (its spawn), px
   std::deque<geom::Vec2> reposition_path_;
+  std::optional<geom::Vec2> hold_;  ///< where it waits for its turn to go round M, px
   std::optional<PointType> reposition_for_;
   std::uint32_t reposition_since_ = 0;
   PointType last_want_ = PointType::PushRest;
