@@ -306,10 +306,6 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         // takes back a small overshoot, where waiting for the window again
         // would cost a whole extra turn.
         complete = rotation_remaining_ <= params_.angle_tolerance;
-        if (complete && index_ + 1 == tasks_.size() && !final_recentre_added_ &&
-            (c - t.from).norm() > params_.final_tolerance) {
-          append_final_recentre(c);
-        }
         break;
       case TaskType::Reposition:
         complete = robots_ready(robots);
@@ -326,6 +322,12 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       default:
         complete = true;
         break;
+    }
+    if (complete && index_ + 1 == tasks_.size() && !final_recentre_added_ &&
+        (c - t.to).norm() > params_.final_tolerance) {
+      // The last task left C off the goal: a rotation's couple drifts it, and
+      // a push can overrun its end (a reorientation's couple creeps M along).
+      append_final_recentre(c);
     }
     if (complete) {
       if (t.type == TaskType::Push) done_length_ += t.length();
@@ -345,10 +347,12 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         orient_best_ = std::abs(he);
         orient_best_step_ = step;
       }
-      // A couple that has stopped gaining (friction beats its levers) lets
-      // go once the heading is within its threshold, rather than hold the
-      // push for ever for the hysteresis' sake.
-      const bool stalled = orienting && std::abs(he) <= oe && step - orient_best_step_ >= kOrientStallSteps;
+      // A couple that has stopped gaining (friction beats its levers, a side
+      // jammed short of its point) lets go and may not start again for as
+      // long: the push goes on meanwhile and the next couple forms afresh,
+      // where holding would stall the run for ever.
+      const bool stalled = orienting && step - orient_best_step_ >= kOrientStallSteps;
+      if (stalled) orient_blocked_until_ = step + kOrientStallSteps;
       // Nor does the hysteresis outrank a drift: a couple on non-parallel
       // edges slides M as it turns, and within the threshold the drift is
       // the larger error (exp3 at 48: 2.8 px while the heading sat at 0.48°).
@@ -357,7 +361,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
         // Keep going until the heading is well inside its threshold, the
         // way the error now says (a turn that overshot comes back).
         subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
-      } else if (std::abs(he) > oe) {
+      } else if (std::abs(he) > oe && step >= orient_blocked_until_) {
         subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
       } else if (aligning && std::abs(la) > rel * ae) {
         subtask_ = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;

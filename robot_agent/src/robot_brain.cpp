@@ -7,6 +7,11 @@ namespace rp::robot {
 
 using geom::Vec2;
 
+namespace {
+constexpr double kHoldForceShare = 0.25;  ///< of MAX_FORCE, for a robot waiting its turn to reposition
+constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired speed a pushing robot is stalled
+}  // namespace
+
 RobotBrain::RobotBrain(Specialty specialty, RobotParams params) : specialty_(specialty), params_(params) {}
 
 RobotBrain::Want RobotBrain::wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
@@ -185,8 +190,10 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
     if (!fresh && info.reposition_path->empty()) {
       // Not its turn yet (a team goes round M one by one): hold where it
       // was told so, and ask again next step.
+      // It holds gently: the members nearer M leave first and must be able
+      // to shoulder the waiting ones aside instead of being pressed into M.
       if (!hold_) hold_ = self.position;
-      Decision d = seek(self, *hold_, 0.5 * params_.max_speed, true, 998);
+      Decision d = seek(self, *hold_, 0.5 * params_.max_speed, true, 998, kHoldForceShare * params_.max_force);
       d.behavior = Behavior::Repositioning;
       if (crowded) d.flags |= command_flags::kSpin;
       return d;
@@ -217,14 +224,17 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
   const Vec2 target = point->second;
   const double speed = params_.max_speed * (want.balance ? std::clamp(info.speed_scale, 0.0, 1.0) : 1.0);
   // Avoiding's force boost for a robot pressed against M (§4.3.1), given to
-  // a rotation's couple: at the rotation points of an uneven shape its
-  // levers can be too short for two robots at MAX_FORCE to beat the floor's
-  // friction torque, and M then stands still however long they push. Not to
-  // a reorientation's: there the couple's unbalanced part, doubled, slides M
-  // off the line (exp3 at 48: 2.8 px), and a stall within the threshold
-  // ends by itself (PathMonitor::kOrientStallSteps).
-  const bool pressed = want.balance && want.behavior == Behavior::Rotating &&
-                       (target - self.position).norm() < reach + 0.3 * params_.diameter;
+  // a couple: at the rotation points of a short or uneven edge the levers
+  // can be too short for two robots at MAX_FORCE to beat the floor's
+  // friction torque, and M then stands still however long they push (the
+  // maze's bar turned by its 40 px ends). A rotation's couple boosts
+  // whenever pressed; a reorientation's only while stalled, because there
+  // the couple's unbalanced part, doubled, slides M off the line as it turns
+  // (exp3 at 48: 2.8 px).
+  const bool touching = want.balance && (target - self.position).norm() < reach + 0.3 * params_.diameter;
+  const bool stalled = self.velocity.norm() < kStallSpeedShare * speed;
+  const bool pressed = touching && (want.behavior == Behavior::Rotating ||
+                                    (want.behavior == Behavior::Reorientation && stalled));
   Decision d = seek(self, target, speed, !want.balance, static_cast<int>(want.point),
                     pressed ? params_.max_force * params_.boost_factor : 0.0);
   if (d.force.norm() > params_.max_force + 1e-9) d.flags |= command_flags::kBoost;

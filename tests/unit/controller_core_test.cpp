@@ -721,10 +721,11 @@ TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
   }
 }
 
-TEST(PathMonitor, AStalledReorientationLetsGoOnlyWithinItsThreshold) {
-  // Turned 0.4° (inside the 0.5° threshold, outside the 0.15° release) and
-  // not gaining: the couple holds for kOrientStallSteps, then lets go. At
-  // 2° it never lets go: that error still needs turning.
+TEST(PathMonitor, AStalledReorientationLetsGoForAWhile) {
+  // Turned 0.4° (inside the 0.5° threshold, outside the 0.15° release) or
+  // 2°, and not gaining: the couple holds for kOrientStallSteps, then lets
+  // go, and no reorientation starts for as long again (the push goes on),
+  // after which a heading still beyond the threshold starts one afresh.
   for (const double deg : {0.4, 2.0}) {
     SCOPED_TRACE(deg);
     PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
@@ -733,10 +734,14 @@ TEST(PathMonitor, AStalledReorientationLetsGoOnlyWithinItsThreshold) {
     m.update(2, {50, 0, geom::deg_to_rad(0.6)}, {0, 0}, {});
     ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
     m.update(3, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
-    const std::uint32_t last = 3 + PathMonitor::kOrientStallSteps;
-    for (std::uint32_t k = 4; k < last; ++k) m.update(k, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    const std::uint32_t stall = (deg < 0.5 ? 3 : 2) + PathMonitor::kOrientStallSteps;
+    for (std::uint32_t k = 4; k < stall; ++k) m.update(k, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
-    m.update(last, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    m.update(stall, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::None);
+    m.update(stall + PathMonitor::kOrientStallSteps - 1, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::None);
+    m.update(stall + PathMonitor::kOrientStallSteps, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), deg < 0.5 ? SubTask::None : SubTask::TurnedCcw);
   }
 }
@@ -753,4 +758,19 @@ TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
   m.update(5, {50, 0.7, geom::deg_to_rad(-0.6)}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // beyond the threshold the heading comes first again
+}
+
+TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
+  // A reorientation's couple crept M 3 px past the goal: the push counts as
+  // done, and a push back from there (with its reposition) follows.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  m.update(2, {103, 0.2, 0}, {5, 0}, far);
+  ASSERT_EQ(m.task_count(), 4u);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_NEAR(m.frame_task().axis.x(), -1.0, 0.01);
+  EXPECT_FALSE(m.settling());
 }

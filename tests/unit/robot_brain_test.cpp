@@ -161,12 +161,12 @@ TEST(RobotBrain, DriveHoldsSpeedAgainstALoad) {
   EXPECT_NEAR(last, 10.0, 1e-6);
 }
 
-TEST(RobotBrain, ARotatingRobotPressedAgainstMBoostsAndOnlyThen) {
-  // An adjuster of a stalled rotation (velocity 0, touching M at its rotation
+TEST(RobotBrain, ACoupleRobotPressedAgainstMBoostsAndOnlyThen) {
+  // An adjuster of a stalled couple (velocity 0, touching M at its rotation
   // point) raises its force past MAX_FORCE up to the boost and says so; the
   // same robot still on its way there, and a stalled pusher, stay within
   // MAX_FORCE.
-  auto final_force = [](Specialty s, TaskType task, SubTask sub, PointType p, Vec2 at) {
+  auto final_force = [](Specialty s, TaskType task, SubTask sub, PointType p, Vec2 at, Vec2 velocity = {0, 0}) {
     RobotBrain b = working_brain(s);
     ControllerInfo i = working_info(task, sub);
     i.rotation_dir = 1;
@@ -176,7 +176,7 @@ TEST(RobotBrain, ARotatingRobotPressedAgainstMBoostsAndOnlyThen) {
     i.speed_scale = 0.2;
     Decision d;
     for (std::uint32_t k = 10; k < 300; ++k) {
-      auto out = b.decide({k, at, {0, 0}}, i);
+      auto out = b.decide({k, at, velocity}, i);
       EXPECT_TRUE(std::holds_alternative<Decision>(out));
       if (std::holds_alternative<Decision>(out)) d = std::get<Decision>(out);
     }
@@ -188,8 +188,14 @@ TEST(RobotBrain, ARotatingRobotPressedAgainstMBoostsAndOnlyThen) {
   EXPECT_TRUE(rotating.flags & command_flags::kBoost);
   const Decision reorienting =
       final_force(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCw, PointType::RightRotCcw, {95, 0});
-  EXPECT_NEAR(reorienting.force.norm(), 10.0, 1e-6);  // a reorientation's couple does not boost
-  EXPECT_FALSE(reorienting.flags & command_flags::kBoost);
+  EXPECT_NEAR(reorienting.force.norm(), 20.0, 1e-6);  // stalled
+  EXPECT_TRUE(reorienting.flags & command_flags::kBoost);
+  // Turning M (moving at its desired 10 px/s), a reorientation's couple
+  // does not boost.
+  const Decision turning = final_force(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCw,
+                                       PointType::RightRotCcw, {95, 0}, {10, 0});
+  EXPECT_FALSE(turning.flags & command_flags::kBoost);
+  EXPECT_LE(turning.force.norm(), 10.0 + 1e-9);
   const Decision travelling =
       final_force(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, PointType::LeftRotCcw, {50, 0});
   EXPECT_LE(travelling.force.norm(), 10.0 + 1e-9);

@@ -115,9 +115,9 @@ class PathMonitor {
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.
   static constexpr std::uint32_t kMannedTimeoutSteps = 240;
-  /// A reorientation within its threshold that has not gained
-  /// kProgressEpsilon rad for this many steps ends (its hysteresis would
-  /// otherwise hold a stalled couple for ever).
+  /// A reorientation that has not gained kProgressEpsilon rad for this many
+  /// steps ends, and none starts for as many again (a stalled couple would
+  /// otherwise hold the run for ever).
   static constexpr std::uint32_t kOrientStallSteps = 120;
   static constexpr double kProgressEpsilon = 1e-4;
   /// Where M's path begins, px.
@@ -127,8 +127,8 @@ class PathMonitor {
 
  private:
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
-  /// A path that ends in a rotation leaves C where the couple's drift put
-  /// it: one more push (with its reposition) brings C back onto the goal.
+  /// A path whose last task left C off the goal (a rotation's drift, a push
+  /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
   void update_stabilizer();
   bool robots_ready(const std::vector<RobotView>& robots) const;
@@ -176,6 +176,7 @@ class PathMonitor {
   bool final_recentre_added_ = false;
   double orient_best_ = 0.0;            ///< smallest |heading error| of the current reorientation, rad
   std::uint32_t orient_best_step_ = 0;  ///< step it was reached
+  std::uint32_t orient_blocked_until_ = 0;  ///< no reorientation starts before this step (after a stall)
 };
 
 }  // namespace rp::controller
