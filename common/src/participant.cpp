@@ -27,12 +27,12 @@ Transport parse_transport(const std::string& s) {
 
 std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp"; }
 
-void report_write_failure(const std::string& topic_class, const char* what) {
+void report_transport_failure(const char* action, const std::string& topic, const char* what) {
   static std::mutex mutex;
   static std::set<std::string> reported;
   std::lock_guard<std::mutex> lock(mutex);
-  if (reported.insert(topic_class).second) {
-    spdlog::warn("writing {} failed ({}); the sample is lost, later ones are tried again", topic_class, what);
+  if (reported.insert(std::string(action) + " " + topic).second) {
+    spdlog::warn("{} {} failed ({}); the sample is lost, later ones are tried again", action, topic, what);
   }
 }
 

@@ -343,7 +343,8 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
       const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
       const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
-      if (orienting && std::abs(he) < orient_best_ - kProgressEpsilon) {
+      // A couple still waiting to be manned is not stalled: it has not begun.
+      if (orienting && (!couple_manned_ || std::abs(he) < orient_best_ - kProgressEpsilon)) {
         orient_best_ = std::abs(he);
         orient_best_step_ = step;
       }
@@ -352,7 +353,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       // long: the push goes on meanwhile and the next couple forms afresh,
       // where holding would stall the run for ever.
       const bool stalled = orienting && step - orient_best_step_ >= kOrientStallSteps;
-      if (stalled) orient_blocked_until_ = step + kOrientStallSteps;
+      if (stalled) orient_blocked_until_ = step + kOrientRestSteps;
       // Nor does the hysteresis outrank a drift: a couple on non-parallel
       // edges slides M as it turns, and within the threshold the drift is
       // the larger error (exp3 at 48: 2.8 px while the heading sat at 0.48°).

@@ -724,7 +724,7 @@ TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
 TEST(PathMonitor, AStalledReorientationLetsGoForAWhile) {
   // Turned 0.4° (inside the 0.5° threshold, outside the 0.15° release) or
   // 2°, and not gaining: the couple holds for kOrientStallSteps, then lets
-  // go, and no reorientation starts for as long again (the push goes on),
+  // go, and no reorientation starts for kOrientRestSteps (the push goes on),
   // after which a heading still beyond the threshold starts one afresh.
   for (const double deg : {0.4, 2.0}) {
     SCOPED_TRACE(deg);
@@ -734,14 +734,16 @@ TEST(PathMonitor, AStalledReorientationLetsGoForAWhile) {
     m.update(2, {50, 0, geom::deg_to_rad(0.6)}, {0, 0}, {});
     ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
     m.update(3, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
-    const std::uint32_t stall = (deg < 0.5 ? 3 : 2) + PathMonitor::kOrientStallSteps;
+    // Nobody mans the couple here: it begins at the manning timeout, and
+    // only from then on can it stall.
+    const std::uint32_t stall = 2 + PathMonitor::kMannedTimeoutSteps + PathMonitor::kOrientStallSteps;
     for (std::uint32_t k = 4; k < stall; ++k) m.update(k, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
     m.update(stall, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::None);
-    m.update(stall + PathMonitor::kOrientStallSteps - 1, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    m.update(stall + PathMonitor::kOrientRestSteps - 1, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::None);
-    m.update(stall + PathMonitor::kOrientStallSteps, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    m.update(stall + PathMonitor::kOrientRestSteps, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), deg < 0.5 ? SubTask::None : SubTask::TurnedCcw);
   }
 }

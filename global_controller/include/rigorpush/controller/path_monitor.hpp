@@ -115,10 +115,13 @@ class PathMonitor {
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.
   static constexpr std::uint32_t kMannedTimeoutSteps = 240;
-  /// A reorientation that has not gained kProgressEpsilon rad for this many
-  /// steps ends, and none starts for as many again (a stalled couple would
-  /// otherwise hold the run for ever).
+  /// A manned reorientation that has not gained kProgressEpsilon rad for
+  /// this many steps ends, and none starts for kOrientRestSteps (a stalled
+  /// couple would otherwise hold the run for ever; the rest is long enough
+  /// for the pushers to come back from their rest points at a segment's
+  /// slow end and finish it, so the next couple forms afresh).
   static constexpr std::uint32_t kOrientStallSteps = 120;
+  static constexpr std::uint32_t kOrientRestSteps = 480;
   static constexpr double kProgressEpsilon = 1e-4;
   /// Where M's path begins, px.
   geom::Vec2 start_position() const { return tasks_.empty() ? object_.position() : tasks_.front().from; }

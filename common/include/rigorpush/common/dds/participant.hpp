@@ -214,8 +214,9 @@ Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::
   type_ = p.get()->find_type(t->get_type_name()).get();
 }
 
-/// Logs, once per topic class, that a write threw instead of returning.
-void report_write_failure(const std::string& topic_class, const char* what);
+/// Logs, once per action and topic, that a write or take threw instead of
+/// returning.
+void report_transport_failure(const char* action, const std::string& topic, const char* what);
 
 template <typename T>
 bool Writer<T>::write(const T& sample) {
@@ -227,7 +228,7 @@ bool Writer<T>::write(const T& sample) {
     try {
       if (!writer_->write(const_cast<T*>(&sample))) return false;
     } catch (const std::exception& e) {
-      report_write_failure(traffic_class_, e.what());
+      report_transport_failure("writing", traffic_class_, e.what());
       return false;
     }
   }
@@ -265,8 +266,15 @@ Reader<T>::Reader(Participant& p, const std::string& topic, Qos qos) : participa
 template <typename T>
 bool Reader<T>::take(T& out) {
   fdds::SampleInfo info;
-  while (reader_->take_next_sample(&out, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) return true;
+  // The same shared-memory failure can surface on a take (a writer SIGKILLed
+  // while holding a segment's lock): nothing more is read this time, and the
+  // node goes on with its lockstep.
+  try {
+    while (reader_->take_next_sample(&out, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) return true;
+    }
+  } catch (const std::exception& e) {
+    report_transport_failure("taking", reader_->get_topicdescription()->get_name(), e.what());
   }
   return false;
 }
