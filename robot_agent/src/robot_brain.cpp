@@ -8,7 +8,6 @@ namespace rp::robot {
 using geom::Vec2;
 
 namespace {
-constexpr double kHoldForceShare = 0.25;  ///< of MAX_FORCE, for a robot waiting its turn to reposition
 constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired speed a pushing robot is stalled
 }  // namespace
 
@@ -190,10 +189,11 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
     if (!fresh && info.reposition_path->empty()) {
       // Not its turn yet (a team goes round M one by one): hold where it
       // was told so, and ask again next step.
-      // It holds gently: the members nearer M leave first and must be able
-      // to shoulder the waiting ones aside instead of being pressed into M.
+      // It holds firmly: a waiting robot that yields is the one pushed into
+      // M (holding with a quarter of MAX_FORCE took exp1 at 48 robots from
+      // 1.5 to 2.1 px of push deviation, exp3 from 1.6 to 2.9).
       if (!hold_) hold_ = self.position;
-      Decision d = seek(self, *hold_, 0.5 * params_.max_speed, true, 998, kHoldForceShare * params_.max_force);
+      Decision d = seek(self, *hold_, 0.5 * params_.max_speed, true, 998);
       d.behavior = Behavior::Repositioning;
       if (crowded) d.flags |= command_flags::kSpin;
       return d;
