@@ -433,6 +433,10 @@ Vec2 closest_boundary_point(const Vec2& p, const Polygon& poly) {
   return out;
 }
 
+double distance_point_convex(const Vec2& p, const Polygon& poly) {
+  return point_in_convex(p, poly) ? 0.0 : distance_point_boundary(p, poly);
+}
+
 double distance_segment_convex(const Vec2& p, const Vec2& q, const Polygon& poly) {
   if (segment_intersects_convex(p, q, poly)) return 0.0;
   double best = std::min(distance_point_boundary(p, poly), distance_point_boundary(q, poly));

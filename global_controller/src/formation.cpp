@@ -43,15 +43,10 @@ Kind kind_of(PointType t) {
   }
 }
 
-PointType balance_of(PointType t) {
-  switch (t) {
-    case PointType::LeftRotCcw:
-    case PointType::LeftRotCw:
-      return PointType::LeftBalance;
-    default:
-      return PointType::RightBalance;
-  }
-}
+// True for the left adjusters' rotation points (the rest are the right's).
+bool left_rotation(PointType t) { return t == PointType::LeftRotCcw || t == PointType::LeftRotCw; }
+
+PointType balance_of(PointType t) { return left_rotation(t) ? PointType::LeftBalance : PointType::RightBalance; }
 
 PointType balance_of_rest(PointType t) {
   switch (t) {
@@ -64,15 +59,7 @@ PointType balance_of_rest(PointType t) {
   }
 }
 
-PointType rest_of_side(PointType t) {
-  switch (t) {
-    case PointType::LeftRotCcw:
-    case PointType::LeftRotCw:
-      return PointType::LeftRest;
-    default:
-      return PointType::RightRest;
-  }
-}
+PointType rest_of_side(PointType t) { return left_rotation(t) ? PointType::LeftRest : PointType::RightRest; }
 
 // Column k of a centred row of `columns`: 0, +1, -1, +2, -2, ... so a row
 // filled in rank order stays as symmetric as its count allows.
@@ -85,9 +72,22 @@ double centred_offset(int k, int columns) {
   return (k % 2 == 0 ? 0.5 : -0.5) + (k % 2 == 0 ? i : -i);
 }
 
-}  // namespace
+// Point t's edge in the world: its start, unit direction and length (px).
+struct EdgeFrame {
+  Vec2 a{0, 0}, along{1, 0};
+  double len = 0.0;
+};
 
-namespace {
+EdgeFrame edge_frame(const Stabilizer& st, PointType t) {
+  const geom::Polygon& shape = st.shape();
+  const std::size_t e = st.edge_of(t);
+  EdgeFrame f;
+  f.a = st.body_to_world(shape[e]);
+  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
+  f.len = (b - f.a).norm();
+  f.along = (b - f.a) / f.len;
+  return f;
+}
 
 // The stretch of point t's edge where a team's columns stand: it keeps a
 // robot's contact point more than half a diameter from either corner and,
@@ -101,15 +101,12 @@ struct EdgeColumns {
 };
 
 std::optional<EdgeColumns> edge_columns(const Stabilizer& st, PointType t, int team, double d) {
-  const geom::Polygon& shape = st.shape();
-  const std::size_t e = st.edge_of(t);
+  const EdgeFrame f = edge_frame(st, t);
   EdgeColumns c;
-  c.a = st.body_to_world(shape[e]);
-  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
-  const double len = (b - c.a).norm();
-  c.along = (b - c.a) / len;
+  c.a = f.a;
+  c.along = f.along;
   c.lo = 0.6 * d;
-  c.hi = len - 0.6 * d;
+  c.hi = f.len - 0.6 * d;
   c.at = (st.point(t) - c.a).dot(c.along);
   if (kind_of(t) == Kind::Rotation) {
     const double foot = (st.point(balance_of(t)) - c.a).dot(c.along);
@@ -133,17 +130,12 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   if (slot.size <= 1 && (!free || kind_of(t) != Kind::Rest || free(base, p))) return p;
   const Kind kind = kind_of(t);
   if (kind == Kind::Orientation) return p;
-  const geom::Polygon& shape = st.shape();
-  const std::size_t e = st.edge_of(t);
-  const Vec2 a = st.body_to_world(shape[e]);
-  const Vec2 b = st.body_to_world(shape[(e + 1) % shape.size()]);
-  const double len = (b - a).norm();
-  const Vec2 along = (b - a) / len;
   if (kind == Kind::Rest) {
+    const EdgeFrame f = edge_frame(st, t);
     const double spacing = 1.6 * d;
-    const int per_row = std::max(3, static_cast<int>(len / spacing));
+    const int per_row = std::max(3, static_cast<int>(f.len / spacing));
     auto candidate = [&](int i, int in_row) -> Vec2 {
-      return p + along * (centred_offset(i % per_row, in_row) * spacing) +
+      return p + f.along * (centred_offset(i % per_row, in_row) * spacing) +
              st.world_normal(t) * ((i / per_row) * spacing);
     };
     if (!free) {

@@ -138,7 +138,7 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // distance: stepping in to the lane would shove the robots between it and
   // M into M (the back rows of a team that just pushed). Capped at three
   // lanes out, which keeps it inside the planner's buffer zone.
-  const double here = geom::point_in_convex(robot, object) ? 0.0 : geom::distance_point_boundary(robot, object);
+  const double here = geom::distance_point_convex(robot, object);
   const double clearance = std::clamp(here, params_.reposition_clearance, 3.0 * params_.reposition_clearance);
   const Polygon lane = geom::offset_convex_round(object, clearance);
   const std::size_t n = lane.size();

@@ -147,7 +147,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
     std::map<Specialty, std::vector<std::pair<double, std::uint16_t>>> by_team;
     for (const RobotView& r : robots) {
       if (r.lost) continue;
-      const double d = geom::point_in_convex(r.position, m) ? 0.0 : geom::distance_point_boundary(r.position, m);
+      const double d = geom::distance_point_convex(r.position, m);
       by_team[r.specialty].emplace_back(d, r.id);
     }
     for (auto& [s, team] : by_team) {

@@ -233,8 +233,8 @@ std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const Co
   // (exp3 at 48: 2.8 px).
   const bool touching = want.balance && (target - self.position).norm() < reach + 0.3 * params_.diameter;
   const bool stalled = self.velocity.norm() < kStallSpeedShare * speed;
-  const bool pressed = touching && (want.behavior == Behavior::Rotating ||
-                                    (want.behavior == Behavior::Reorientation && stalled));
+  const bool pressed =
+      touching && (want.behavior == Behavior::Rotating || (want.behavior == Behavior::Reorientation && stalled));
   Decision d = seek(self, target, speed, !want.balance, static_cast<int>(want.point),
                     pressed ? params_.max_force * params_.boost_factor : 0.0);
   if (d.force.norm() > params_.max_force + 1e-9) d.flags |= command_flags::kBoost;

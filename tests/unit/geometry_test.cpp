@@ -176,6 +176,9 @@ TEST(Geometry, Distances) {
   EXPECT_NEAR(distance_point_segment({0, 1}, {-1, 0}, {1, 0}), 1.0, 1e-12);
   EXPECT_NEAR(distance_point_segment({3, 0}, {-1, 0}, {1, 0}), 2.0, 1e-12);
   EXPECT_NEAR(distance_point_boundary({0, 0}, a), 1.0, 1e-12);
+  EXPECT_EQ(distance_point_convex({0, 0}, a), 0.0);  // inside: 0, not the way to the boundary
+  EXPECT_EQ(distance_point_convex({1, 0.5}, a), 0.0);
+  EXPECT_NEAR(distance_point_convex({4, 0}, a), 3.0, 1e-12);
   EXPECT_NEAR(distance_convex(a, translate(a, {5, 0})), 3.0, 1e-12);
   EXPECT_EQ(distance_convex(a, translate(a, {1, 0})), 0.0);
   const Vec2 c = closest_boundary_point({5, 0.5}, a);

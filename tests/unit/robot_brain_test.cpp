@@ -200,7 +200,8 @@ TEST(RobotBrain, ACoupleRobotPressedAgainstMBoostsAndOnlyThen) {
       final_force(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, PointType::LeftRotCcw, {50, 0});
   EXPECT_LE(travelling.force.norm(), 10.0 + 1e-9);
   EXPECT_FALSE(travelling.flags & command_flags::kBoost);
-  const Decision pushing = final_force(Specialty::Pusher, TaskType::Push, SubTask::None, PointType::PushBalance, {95, 0});
+  const Decision pushing =
+      final_force(Specialty::Pusher, TaskType::Push, SubTask::None, PointType::PushBalance, {95, 0});
   EXPECT_NEAR(pushing.force.norm(), 10.0, 1e-6);
   EXPECT_FALSE(pushing.flags & command_flags::kBoost);
 }

@@ -107,6 +107,8 @@ bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2&
 double distance_point_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// Distance from p to the polygon's boundary (0 on the boundary).
 double distance_point_boundary(const Vec2& p, const Polygon& poly);
+/// Distance from p to a convex polygon, 0 inside or on it.
+double distance_point_convex(const Vec2& p, const Polygon& poly);
 /// Distance from a segment to a convex polygon, 0 if they touch or overlap.
 double distance_segment_convex(const Vec2& p, const Vec2& q, const Polygon& poly);
 /// Distance between two convex polygons, 0 if they touch or overlap.

@@ -28,9 +28,9 @@ struct MonitorParams {
   double release_fraction = 0.3;    ///< a sub-task ends when its error falls below this share of its threshold
   double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
   double push_end_tolerance = 0.5;  ///< px
-  /// px from the goal a path ending in a rotation may leave C at; beyond it
-  /// a re-centring push follows (default: the last push's own end window,
-  /// hypot(push_end_tolerance, align_epsilon)).
+  /// px from the goal the path's last task may leave C at; beyond it one
+  /// re-centring push follows (from_scenario: the last push's own end
+  /// window, hypot(push_end_tolerance, align_epsilon)).
   double final_tolerance = 0.71;
   double angle_tolerance = 0.0087;  ///< rad
   double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
@@ -177,8 +177,8 @@ class PathMonitor {
   double total_length_ = 0.0;
   double done_length_ = 0.0;
   bool final_recentre_added_ = false;
-  double orient_best_ = 0.0;            ///< smallest |heading error| of the current reorientation, rad
-  std::uint32_t orient_best_step_ = 0;  ///< step it was reached
+  double orient_best_ = 0.0;                ///< smallest |heading error| of the current reorientation, rad
+  std::uint32_t orient_best_step_ = 0;      ///< step it was reached
   std::uint32_t orient_blocked_until_ = 0;  ///< no reorientation starts before this step (after a stall)
 };
 
