@@ -22,6 +22,8 @@ namespace {
 enum class Kind { Rest, Balance, Rotation, Orientation };
 
 constexpr int kMaxRestCandidates = 400;
+constexpr int kWideColumns = 8;  // extra columns each side when the rows are walled in
+constexpr int kWideRows = 6;
 constexpr double kColumnSpacing = 1.1;  // robot diameters between two columns on an edge
 
 Kind kind_of(PointType t) {
@@ -149,6 +151,21 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
       const Vec2 c = candidate(i, per_row);
       if (!free(base, c)) continue;
       if (seen++ == slot.rank) return c;
+    }
+    // A wall close beside the edge leaves room for a row or two: the rest
+    // of the team widens the rows along the edge instead, the columns
+    // nearest the row first (exp4's 16 left adjusters between the 12-gon
+    // and a wall 49 px away; with no place of their own they all crowded
+    // onto the point and pressed the nearest into M).
+    const double half = 0.5 * (per_row - 1);
+    for (int w = 1; w <= kWideColumns; ++w) {
+      for (int row = 0; row < kWideRows; ++row) {
+        for (const double side : {1.0, -1.0}) {
+          const Vec2 c = p + f.along * (side * (half + w) * spacing) + st.world_normal(t) * (row * spacing);
+          if (!free(base, c)) continue;
+          if (seen++ == slot.rank) return c;
+        }
+      }
     }
     return p;
   }

@@ -7,6 +7,13 @@
 
 namespace rp::controller {
 
+namespace {
+constexpr double kMaxLanes = 5.0;  // lanes round M, 14 to 62 px out for a 10 px robot
+// A robot this share of a pitch outside a lane still takes it (it stands in
+// it, give or take a push).
+constexpr double kLaneSlack = 0.05;
+}  // namespace
+
 using geom::Polygon;
 using geom::Vec2;
 
@@ -134,12 +141,49 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
 }  // namespace
 
 std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object) const {
-  // A robot already further out than the lane goes round at its own
-  // distance: stepping in to the lane would shove the robots between it and
-  // M into M (the back rows of a team that just pushed). Capped at three
-  // lanes out, which keeps it inside the planner's buffer zone.
+  // Lanes one pitch apart (a diameter and a fifth), so two robots going
+  // round at once are either in one lane, one behind the other, or clear of
+  // each other; continuous lanes put two of them 2 px apart, the inner one
+  // pressed into M (exp4 at 48 robots). A robot takes the first lane not
+  // nearer M than itself: stepping in would shove the robots between it and
+  // M into M (the back rows of a team that just pushed). At most
+  // kMaxLanes out; where a lane runs into an obstacle both ways round, the
+  // next lane in.
   const double here = geom::distance_point_convex(robot, object);
-  const double clearance = std::clamp(here, params_.reposition_clearance, 3.0 * params_.reposition_clearance);
+  const double pitch = 2.4 * params_.robot_radius;
+  int k = static_cast<int>(
+      std::clamp(std::ceil((here - params_.reposition_clearance) / pitch - kLaneSlack), 0.0, kMaxLanes - 1.0));
+  for (; k >= 0; --k) {
+    if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch)) return *way;
+  }
+  // Blocked both ways in the innermost lane too: the shorter way.
+  return lane_path_any(robot, target, object, params_.reposition_clearance);
+}
+
+std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const Vec2& target, const Polygon& object,
+                                                      double clearance) const {
+  auto [a, b] = lane_ways(robot, target, object, clearance);
+  if (!blocked(a)) return a;
+  if (!blocked(b)) return b;
+  return std::nullopt;
+}
+
+std::vector<Vec2> Navigator::lane_path_any(const Vec2& robot, const Vec2& target, const Polygon& object,
+                                           double clearance) const {
+  return lane_ways(robot, target, object, clearance).first;
+}
+
+bool Navigator::blocked(const std::vector<Vec2>& path) const {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    for (const Polygon& o : obstacles_) {
+      if (geom::distance_segment_convex(path[i], path[i + 1], o) < params_.robot_radius) return true;
+    }
+  }
+  return false;
+}
+
+std::pair<std::vector<Vec2>, std::vector<Vec2>> Navigator::lane_ways(const Vec2& robot, const Vec2& target,
+                                                                     const Polygon& object, double clearance) const {
   const Polygon lane = geom::offset_convex_round(object, clearance);
   const std::size_t n = lane.size();
   std::vector<double> cum(n + 1, 0.0);
@@ -163,18 +207,35 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
     out.push_back(target);
     return std::make_pair(span, out);
   };
-  auto blocked = [&](const std::vector<Vec2>& path) {
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-      for (const Polygon& o : obstacles_) {
-        if (geom::distance_segment_convex(path[i], path[i + 1], o) < params_.robot_radius) return true;
-      }
-    }
-    return false;
-  };
   auto a = build(+1), b = build(-1);
   if (b.first < a.first) std::swap(a, b);
-  if (blocked(a.second) && !blocked(b.second)) return b.second;
-  return a.second;
+  return {a.second, b.second};  // the shorter way first
+}
+
+bool Navigator::way_clear(const Vec2& from, const std::vector<Vec2>& path, const std::vector<Vec2>& others,
+                          double look_ahead, double clearance) {
+  // The stretch ahead, cut to look_ahead px of travel.
+  std::vector<Vec2> stretch{from};
+  double left = look_ahead;
+  for (const Vec2& w : path) {
+    const double l = (w - stretch.back()).norm();
+    if (l < 1e-9) continue;
+    if (l >= left) {
+      stretch.push_back(stretch.back() + (w - stretch.back()) * (left / l));
+      break;
+    }
+    stretch.push_back(w);
+    left -= l;
+  }
+  if (stretch.size() < 2) return true;
+  const Vec2 heading = (stretch[1] - from).normalized();
+  for (const Vec2& o : others) {
+    if ((o - from).dot(heading) <= 0.0) continue;  // behind: it follows, or is left behind
+    for (std::size_t i = 0; i + 1 < stretch.size(); ++i) {
+      if (geom::distance_point_segment(o, stretch[i], stretch[i + 1]) < clearance) return false;
+    }
+  }
+  return true;
 }
 
 bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& target_normal, const Polygon& object) const {

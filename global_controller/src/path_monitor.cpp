@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rp::controller {
 
@@ -141,14 +142,18 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
   task_started_ = step;
   reposition_order_.clear();
   if (index_ < tasks_.size() && tasks_[index_].type == TaskType::Reposition) {
-    // The order each team leaves in: nearest M first, so the robots still
-    // waiting never squeeze the ones that go into M.
+    // The order each team leaves in: outermost first. Each goes round in a
+    // lane no nearer M than itself (Navigator::reposition_path), so it passes
+    // outside the inner ones still holding; leaving nearest first, the inner
+    // ones stepped out into the rows behind them and a row pushed its inner
+    // neighbour into M (the maze at 48 robots: 3.9% push deviation, 1.4%
+    // outermost first).
     const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
     std::map<Specialty, std::vector<std::pair<double, std::uint16_t>>> by_team;
     for (const RobotView& r : robots) {
       if (r.lost) continue;
       const double d = geom::distance_point_convex(r.position, m);
-      by_team[r.specialty].emplace_back(d, r.id);
+      by_team[r.specialty].emplace_back(-d, r.id);
     }
     for (auto& [s, team] : by_team) {
       std::sort(team.begin(), team.end());
@@ -192,12 +197,13 @@ void PathMonitor::update_stabilizer() {
   stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
 }
 
-bool PathMonitor::reposition_released(std::uint16_t id, std::uint32_t step) const {
+std::int64_t PathMonitor::steps_since_turn(std::uint16_t id, std::uint32_t step) const {
   const auto it = reposition_order_.find(id);
   if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Reposition || it == reposition_order_.end()) {
-    return true;
+    return std::numeric_limits<std::int32_t>::max();
   }
-  return step >= task_started_ + static_cast<std::uint32_t>(it->second * params_.reposition_interval_steps);
+  return static_cast<std::int64_t>(step) - task_started_ -
+         static_cast<std::int64_t>(it->second) * params_.reposition_interval_steps;
 }
 
 bool PathMonitor::couple_active() const {

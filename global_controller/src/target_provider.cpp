@@ -1,6 +1,7 @@
 #include "rigorpush/controller/target_provider.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace rp::controller {
 
@@ -66,8 +67,22 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   if (q.queries & query::kRepositionPath) {
     // An empty repositioning path means: wait your turn (the team goes round
     // M one by one).
-    if (q.step == kNoStep || monitor_.reposition_released(q.robot_id, static_cast<std::uint32_t>(q.step))) {
-      a.path = nav_.reposition_path(q.position, point(q.visibility_target), object);
+    const std::int64_t since = q.step == kNoStep
+                                   ? std::numeric_limits<std::int64_t>::max()
+                                   : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
+    if (since >= 0) {
+      std::vector<Vec2> path = nav_.reposition_path(q.position, point(q.visibility_target), object);
+      // Its turn come, it still waits while someone stands in its way: going
+      // through would squeeze one of the two into M. Not for ever (two may
+      // stand in each other's way).
+      std::vector<Vec2> others;
+      for (const auto& [id, p] : robots) {
+        if (id != q.robot_id) others.push_back(p);
+      }
+      if (since >= kWayWaitSteps ||
+          Navigator::way_clear(q.position, path, others, 2.5 * robot_diameter_, 0.95 * robot_diameter_)) {
+        a.path = std::move(path);
+      }
     }
   }
   if (q.queries & query::kTaxiPath) {

@@ -311,6 +311,62 @@ TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {
   EXPECT_EQ(path.back(), front);
 }
 
+TEST(Navigation, RepositionLanesArePitchedAndNeverNearerMThanTheRobot) {
+  // Lanes 14, 26, 38, 50, 62 px from M: a robot touching M (5 px out) goes
+  // round in the first; one at 16 px in the second (stepping in would
+  // squeeze whoever is between it and M); one in a lane stays in it; one
+  // far out goes round in the outermost.
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  Navigator nav({}, p);
+  const Polygon m = geom::translate(kRect, {300, 300});
+  const std::vector<std::pair<double, double>> cases{{5, 14}, {16, 26}, {26, 26}, {27.5, 38}, {200, 62}};
+  for (const auto& [out, lane] : cases) {
+    SCOPED_TRACE(out);
+    const auto path = nav.reposition_path({250 - out, 300}, {375, 300}, m);
+    ASSERT_GE(path.size(), 3u);
+    EXPECT_NEAR(geom::distance_point_convex(path.front(), m), lane, 1e-6);  // straight out (or in) to the lane
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      // Round corners are circumscribed: their vertices stand a little out.
+      const double d = geom::distance_point_convex(path[i], m);
+      EXPECT_GE(d, lane - 1e-6) << i;
+      EXPECT_LE(d, lane + 1.0) << i;
+    }
+  }
+}
+
+TEST(Navigation, ALaneThatRunsIntoAWallBothWaysRoundStepsIn) {
+  // Walls 40 px above and below M: the 38 px lane of a robot 30 px behind M
+  // passes 2 px from them either way, so it goes round 26 px out instead.
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  const Polygon m = geom::translate(kRect, {300, 300});
+  Navigator nav({{{0, 373}, {1000, 373}, {1000, 400}, {0, 400}}, {{0, 200}, {1000, 200}, {1000, 227}, {0, 227}}}, p);
+  const auto path = nav.reposition_path({220, 300}, {375, 300}, m);
+  ASSERT_GE(path.size(), 3u);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = geom::distance_point_convex(path[i], m);
+    EXPECT_GE(d, 26 - 1e-6) << i;
+    EXPECT_LE(d, 27) << i;
+  }
+}
+
+TEST(Navigation, TheWayIsClearUnlessSomeoneStandsInItsFirstStretch) {
+  const std::vector<Vec2> path{{100, 0}};
+  const double look = 25, clearance = 9.5;
+  auto clear = [&](std::vector<Vec2> others) { return Navigator::way_clear({0, 0}, path, others, look, clearance); };
+  EXPECT_TRUE(clear({}));
+  EXPECT_FALSE(clear({{20, 0}}));  // in the way
+  EXPECT_FALSE(clear({{20, 9}}));  // it would rub past
+  EXPECT_TRUE(clear({{20, 10}}));  // a diameter beside the way
+  EXPECT_TRUE(clear({{-5, 0}}));   // behind
+  EXPECT_TRUE(clear({{40, 0}}));   // beyond the first stretch
+  // The stretch follows the path round its corner.
+  EXPECT_FALSE(Navigator::way_clear({0, 0}, {{10, 0}, {10, 100}}, {{12, 20}}, look, clearance));
+}
+
 TEST(Metrics, RunningStatsAndBehaviourShares) {
   RunningStats s;
   EXPECT_TRUE(s.to_json()["max"].is_null());
@@ -662,6 +718,47 @@ TEST(Formation, RestRowsSkipBlockedPlaces) {
   // Nothing reachable: the point itself, never a place behind a wall.
   auto nowhere = [](const Vec2&, const Vec2&) { return false; };
   expect_point(formation_point(st, PointType::PushRest, {2, 3}, 10.0, nowhere), -75, 0, "fallback");
+}
+
+TEST(PathMonitor, TeamsGoRoundMOneByOneOutermostFirst) {
+  // Three pushers 5, 30 and 60 px behind M and a left adjuster: each team
+  // sets off one member every reposition_interval_steps, outermost first
+  // (the inner ones would otherwise be squeezed into M by those passing).
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> robots{{1, Specialty::Pusher, {-55, 0}, false},
+                                      {2, Specialty::Pusher, {-80, 0}, false},
+                                      {3, Specialty::Pusher, {-110, 0}, false},
+                                      {4, Specialty::LeftAdjuster, {0, 40}, false}};
+  m.update(10, {0, 0, 0}, {0, 0}, robots);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  const int every = monitor_params().reposition_interval_steps;
+  EXPECT_EQ(m.steps_since_turn(3, 10), 0);
+  EXPECT_EQ(m.steps_since_turn(2, 10), -every);
+  EXPECT_EQ(m.steps_since_turn(1, 10), -2 * every);
+  EXPECT_EQ(m.steps_since_turn(4, 10), 0);  // first of its own team
+  EXPECT_FALSE(m.reposition_released(1, 10 + 2 * every - 1));
+  EXPECT_TRUE(m.reposition_released(1, 10 + 2 * every));
+}
+
+TEST(Formation, WalledInRestRowsWidenAlongTheEdge) {
+  // A wall 45 px behind the back edge (x = -50) leaves two rows of four
+  // (x = -75, -91; y = ±8, ±24); the ninth and tenth pushers rest in the
+  // columns next to the rows (y = ±40), each place its own.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  auto before_wall = [](const Vec2&, const Vec2& c) { return c.x() > -95; };
+  std::vector<Vec2> slots;
+  for (int r = 0; r < 10; ++r) {
+    slots.push_back(formation_point(st, PointType::PushRest, {r, 10}, 10.0, before_wall));
+    EXPECT_GT(slots.back().x(), -95) << r;
+  }
+  for (int r = 8; r < 10; ++r) {
+    EXPECT_NEAR(slots[r].x(), -75, 1e-9) << r;
+    EXPECT_NEAR(std::abs(slots[r].y()), 40, 1e-9) << r;
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    for (std::size_t j = i + 1; j < slots.size(); ++j) EXPECT_GE((slots[i] - slots[j]).norm(), 16 - 1e-9);
+  }
 }
 
 TEST(PathMonitor, ACoupleWaitsForBothSidesButNotForEver) {

@@ -1,4 +1,6 @@
 #pragma once
+
+#include <optional>
 // Paths for robots: the taxiing path from the entrance to M through a
 // visibility graph around the obstacles (thesis Figure 23), the repositioning
 // path around M inside its buffer zone (Figures 22 and 24), and the
@@ -34,6 +36,12 @@ class Navigator {
   std::vector<geom::Vec2> reposition_path(const geom::Vec2& robot, const geom::Vec2& target,
                                           const geom::Polygon& object) const;
 
+  /// True if no robot in `others` stands in the first `look_ahead` px of
+  /// `path` from `from`: within `clearance` px of that stretch and not
+  /// behind `from` (px; typically 2.5 and 0.95 robot diameters).
+  static bool way_clear(const geom::Vec2& from, const std::vector<geom::Vec2>& path,
+                        const std::vector<geom::Vec2>& others, double look_ahead, double clearance);
+
   /// True if a robot can drive straight from `robot` to `target` without
   /// touching M. `target_normal` is M's outward normal where the target
   /// lies on its boundary, or zero for a target off M.
@@ -48,6 +56,18 @@ class Navigator {
   bool line_free(const geom::Vec2& a, const geom::Vec2& b) const { return segment_clear(a, b, grown_, -1, -1); }
 
  private:
+  // Both ways round M at `clearance` px from it, the shorter first.
+  std::pair<std::vector<geom::Vec2>, std::vector<geom::Vec2>> lane_ways(const geom::Vec2& robot,
+                                                                        const geom::Vec2& target,
+                                                                        const geom::Polygon& object,
+                                                                        double clearance) const;
+  // The shorter way round that no obstacle blocks, if any.
+  std::optional<std::vector<geom::Vec2>> lane_path(const geom::Vec2& robot, const geom::Vec2& target,
+                                                   const geom::Polygon& object, double clearance) const;
+  std::vector<geom::Vec2> lane_path_any(const geom::Vec2& robot, const geom::Vec2& target, const geom::Polygon& object,
+                                        double clearance) const;
+  // True if a robot on `path` would touch an obstacle.
+  bool blocked(const std::vector<geom::Vec2>& path) const;
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
                      int skip_b) const;
 

@@ -98,9 +98,12 @@ class PathMonitor {
   /// last reposition gave up waiting; cleared by the call.
   std::vector<std::pair<std::uint16_t, double>> take_timed_out() { return std::exchange(timed_out_, {}); }
   /// True once robot `id` may set off round M in the current reposition
-  /// (teams leave one member every reposition_interval_steps, nearest M
-  /// first); always true outside a reposition.
-  bool reposition_released(std::uint16_t id, std::uint32_t step) const;
+  /// (teams leave one member every reposition_interval_steps, the one
+  /// furthest from M first); always true outside a reposition.
+  bool reposition_released(std::uint16_t id, std::uint32_t step) const { return steps_since_turn(id, step) >= 0; }
+  /// Time-steps since robot `id`'s turn to set off came in the current
+  /// reposition: negative before it, a large number outside a reposition.
+  std::int64_t steps_since_turn(std::uint16_t id, std::uint32_t step) const;
   /// Where robots may park (rest slots skip the rest); default: anywhere.
   void set_free_space(FreePoint free) { free_ = std::move(free); }
   /// A member's place in its team as of the last update (formation.hpp).

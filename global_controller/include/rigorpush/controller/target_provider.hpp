@@ -48,6 +48,10 @@ using RobotPositions = std::map<std::uint16_t, geom::Vec2>;
 
 class TargetProvider {
  public:
+  /// Longest a robot whose turn to go round M has come waits for its way to
+  /// clear (time-steps).
+  static constexpr std::int64_t kWayWaitSteps = 240;
+
   /// `taxi_interval_steps`: steps between two robots leaving the entrance.
   TargetProvider(const Fleet& fleet, const PathMonitor& monitor, const Navigator& nav, double robot_diameter,
                  int taxi_interval_steps = 15);
