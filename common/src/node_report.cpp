@@ -4,6 +4,7 @@
 #include "rigorpush/common/dds/topics.hpp"
 
 #include <algorithm>
+#include <thread>
 
 namespace rp::dds {
 
@@ -27,9 +28,13 @@ msg::NodeReport make_node_report(const std::string& node, std::uint16_t robot_id
 
 NodeReporter::NodeReporter(Participant& p) : writer_(p, topics::kNodeReport, Qos::Latched, kUncounted) {}
 
-void NodeReporter::publish(const msg::NodeReport& report) {
+void NodeReporter::publish(const msg::NodeReport& report, std::chrono::milliseconds linger) {
   writer_.write(report);
   writer_.wait_for_acks(std::chrono::milliseconds(2000));
+  const auto until = std::chrono::steady_clock::now() + linger;
+  while (writer_.matched() > 0 && std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 }  // namespace rp::dds

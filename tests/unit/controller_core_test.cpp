@@ -292,12 +292,32 @@ TEST(Navigation, TaxiPathGoesAroundObstacles) {
   EXPECT_EQ(path.back(), Vec2(600, 100));
 }
 
-TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {
+namespace {
+// A 1000 x 800 px workspace; kRect placed at (300, 300) in it.
+NavigationParams workspace() {
   NavigationParams p;
   p.width = 1000;
   p.height = 800;
+  return p;
+}
+const Polygon kPlacedRect = geom::translate(kRect, {300, 300});
+
+// Every waypoint but the target on the lane `lane` px from m (round corners
+// are circumscribed: their vertices stand a little out).
+void expect_lane(const std::vector<Vec2>& path, const Polygon& m, double lane) {
+  ASSERT_GE(path.size(), 3u);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double d = geom::distance_point_convex(path[i], m);
+    EXPECT_GE(d, lane - 1e-6) << i;
+    EXPECT_LE(d, lane + 1.0) << i;
+  }
+}
+}  // namespace
+
+TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {
+  const NavigationParams p = workspace();
   Navigator nav({}, p);
-  const Polygon m = geom::translate(kRect, {300, 300});
+  const Polygon& m = kPlacedRect;
   const Vec2 behind{225, 300}, front{375, 300};
   EXPECT_FALSE(nav.visible(behind, {350, 300}, {1, 0}, m));
   EXPECT_TRUE(nav.visible({300, 400}, {300, 333}, {0, 1}, m));
@@ -316,41 +336,22 @@ TEST(Navigation, RepositionLanesArePitchedAndNeverNearerMThanTheRobot) {
   // round in the first; one at 16 px in the second (stepping in would
   // squeeze whoever is between it and M); one in a lane stays in it; one
   // far out goes round in the outermost.
-  NavigationParams p;
-  p.width = 1000;
-  p.height = 800;
-  Navigator nav({}, p);
-  const Polygon m = geom::translate(kRect, {300, 300});
+  Navigator nav({}, workspace());
   const std::vector<std::pair<double, double>> cases{{5, 14}, {16, 26}, {26, 26}, {27.5, 38}, {200, 62}};
   for (const auto& [out, lane] : cases) {
     SCOPED_TRACE(out);
-    const auto path = nav.reposition_path({250 - out, 300}, {375, 300}, m);
-    ASSERT_GE(path.size(), 3u);
-    EXPECT_NEAR(geom::distance_point_convex(path.front(), m), lane, 1e-6);  // straight out (or in) to the lane
-    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-      // Round corners are circumscribed: their vertices stand a little out.
-      const double d = geom::distance_point_convex(path[i], m);
-      EXPECT_GE(d, lane - 1e-6) << i;
-      EXPECT_LE(d, lane + 1.0) << i;
-    }
+    const auto path = nav.reposition_path({250 - out, 300}, {375, 300}, kPlacedRect);
+    expect_lane(path, kPlacedRect, lane);
+    EXPECT_NEAR(geom::distance_point_convex(path.front(), kPlacedRect), lane, 1e-6);  // straight to the lane
   }
 }
 
 TEST(Navigation, ALaneThatRunsIntoAWallBothWaysRoundStepsIn) {
   // Walls 40 px above and below M: the 38 px lane of a robot 30 px behind M
   // passes 2 px from them either way, so it goes round 26 px out instead.
-  NavigationParams p;
-  p.width = 1000;
-  p.height = 800;
-  const Polygon m = geom::translate(kRect, {300, 300});
-  Navigator nav({{{0, 373}, {1000, 373}, {1000, 400}, {0, 400}}, {{0, 200}, {1000, 200}, {1000, 227}, {0, 227}}}, p);
-  const auto path = nav.reposition_path({220, 300}, {375, 300}, m);
-  ASSERT_GE(path.size(), 3u);
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const double d = geom::distance_point_convex(path[i], m);
-    EXPECT_GE(d, 26 - 1e-6) << i;
-    EXPECT_LE(d, 27) << i;
-  }
+  Navigator nav({{{0, 373}, {1000, 373}, {1000, 400}, {0, 400}}, {{0, 200}, {1000, 200}, {1000, 227}, {0, 227}}},
+                workspace());
+  expect_lane(nav.reposition_path({220, 300}, {375, 300}, kPlacedRect), kPlacedRect, 26);
 }
 
 TEST(Navigation, TheWayIsClearUnlessSomeoneStandsInItsFirstStretch) {

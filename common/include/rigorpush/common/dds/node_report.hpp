@@ -7,6 +7,7 @@
 
 #include <rigorpush.h>
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -21,7 +22,13 @@ msg::NodeReport make_node_report(const std::string& node, std::uint16_t robot_id
 class NodeReporter {
  public:
   explicit NodeReporter(Participant& p);
-  void publish(const msg::NodeReport& report);
+  /// Publishes the report, waits for its delivery, then lingers until its
+  /// reader (the controller) has left, at most `linger`. The controller
+  /// thus leaves first and never sees 50 participants go at once: Fast DDS
+  /// 2.9's discovery has aborted on an internal assertion
+  /// (PDP::check_remote_participant_liveliness) in a controller watching
+  /// 48 robots leave, after the run was over, failing a completed run.
+  void publish(const msg::NodeReport& report, std::chrono::milliseconds linger = std::chrono::milliseconds(3000));
 
  private:
   Writer<msg::NodeReport> writer_;
