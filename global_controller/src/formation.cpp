@@ -136,10 +136,11 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     const EdgeFrame f = edge_frame(st, t);
     const double spacing = 1.6 * d;
     const int per_row = std::max(3, static_cast<int>(f.len / spacing));
-    auto candidate = [&](int i, int in_row) -> Vec2 {
-      return p + f.along * (centred_offset(i % per_row, in_row) * spacing) +
-             st.world_normal(t) * ((i / per_row) * spacing);
+    // The place `column` spacings along the edge from p, `row` rows out.
+    auto place = [&](double column, int row) -> Vec2 {
+      return p + f.along * (column * spacing) + st.world_normal(t) * (row * spacing);
     };
+    auto candidate = [&](int i, int in_row) { return place(centred_offset(i % per_row, in_row), i / per_row); };
     if (!free) {
       const int row = slot.rank / per_row;
       return candidate(slot.rank, std::min(per_row, slot.size - row * per_row));
@@ -161,7 +162,7 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     for (int w = 1; w <= kWideColumns; ++w) {
       for (int row = 0; row < kWideRows; ++row) {
         for (const double side : {1.0, -1.0}) {
-          const Vec2 c = p + f.along * (side * (half + w) * spacing) + st.world_normal(t) * (row * spacing);
+          const Vec2 c = place(side * (half + w), row);
           if (!free(base, c)) continue;
           if (seen++ == slot.rank) return c;
         }

@@ -8,7 +8,7 @@
 namespace rp::controller {
 
 namespace {
-constexpr double kMaxLanes = 5.0;  // lanes round M, 14 to 62 px out for a 10 px robot
+constexpr int kLanes = 5;  // lanes round M, 14 to 62 px out for a 10 px robot
 // A robot this share of a pitch outside a lane still takes it (it stands in
 // it, give or take a push).
 constexpr double kLaneSlack = 0.05;
@@ -147,17 +147,17 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // pressed into M (exp4 at 48 robots). A robot takes the first lane not
   // nearer M than itself: stepping in would shove the robots between it and
   // M into M (the back rows of a team that just pushed). At most
-  // kMaxLanes out; where a lane runs into an obstacle both ways round, the
+  // kLanes out; where a lane runs into an obstacle both ways round, the
   // next lane in.
   const double here = geom::distance_point_convex(robot, object);
   const double pitch = 2.4 * params_.robot_radius;
-  int k = static_cast<int>(
-      std::clamp(std::ceil((here - params_.reposition_clearance) / pitch - kLaneSlack), 0.0, kMaxLanes - 1.0));
+  int k = std::clamp(static_cast<int>(std::ceil((here - params_.reposition_clearance) / pitch - kLaneSlack)), 0,
+                     kLanes - 1);
   for (; k >= 0; --k) {
     if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch)) return *way;
   }
   // Blocked both ways in the innermost lane too: the shorter way.
-  return lane_path_any(robot, target, object, params_.reposition_clearance);
+  return lane_ways(robot, target, object, params_.reposition_clearance).first;
 }
 
 std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const Vec2& target, const Polygon& object,
@@ -166,11 +166,6 @@ std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const V
   if (!blocked(a)) return a;
   if (!blocked(b)) return b;
   return std::nullopt;
-}
-
-std::vector<Vec2> Navigator::lane_path_any(const Vec2& robot, const Vec2& target, const Polygon& object,
-                                           double clearance) const {
-  return lane_ways(robot, target, object, clearance).first;
 }
 
 bool Navigator::blocked(const std::vector<Vec2>& path) const {

@@ -75,14 +75,15 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
       // Its turn come, it still waits while someone stands in its way: going
       // through would squeeze one of the two into M. Not for ever (two may
       // stand in each other's way).
-      std::vector<Vec2> others;
-      for (const auto& [id, p] : robots) {
-        if (id != q.robot_id) others.push_back(p);
+      bool go = since >= kWayWaitSteps;
+      if (!go) {
+        std::vector<Vec2> others;
+        for (const auto& [id, p] : robots) {
+          if (id != q.robot_id) others.push_back(p);
+        }
+        go = Navigator::way_clear(q.position, path, others, 2.5 * robot_diameter_, 0.95 * robot_diameter_);
       }
-      if (since >= kWayWaitSteps ||
-          Navigator::way_clear(q.position, path, others, 2.5 * robot_diameter_, 0.95 * robot_diameter_)) {
-        a.path = std::move(path);
-      }
+      if (go) a.path = std::move(path);
     }
   }
   if (q.queries & query::kTaxiPath) {

@@ -1,6 +1,4 @@
 #pragma once
-
-#include <optional>
 // Paths for robots: the taxiing path from the entrance to M through a
 // visibility graph around the obstacles (thesis Figure 23), the repositioning
 // path around M inside its buffer zone (Figures 22 and 24), and the
@@ -9,6 +7,7 @@
 
 #include "rigorpush/common/geometry.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace rp::controller {
@@ -64,8 +63,6 @@ class Navigator {
   // The shorter way round that no obstacle blocks, if any.
   std::optional<std::vector<geom::Vec2>> lane_path(const geom::Vec2& robot, const geom::Vec2& target,
                                                    const geom::Polygon& object, double clearance) const;
-  std::vector<geom::Vec2> lane_path_any(const geom::Vec2& robot, const geom::Vec2& target, const geom::Polygon& object,
-                                        double clearance) const;
   // True if a robot on `path` would touch an obstacle.
   bool blocked(const std::vector<geom::Vec2>& path) const;
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
