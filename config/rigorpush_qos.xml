@@ -17,8 +17,18 @@
      acknacks on every sample (measured: 48 robots 51 -> 68 steps/s).
      Reliable writers heartbeat every 20 ms, so a lost reliable sample is
      repaired within a step or two instead of after Fast DDS's default 3 s.
-     Each role has a "_udp" twin with data-sharing off, so that with the udp
-     transport every user sample really crosses UDPv4 and can be captured. -->
+     Each role has a "_no_sharing" twin with data-sharing off. The udp
+     transport uses them for every endpoint, so that every user sample really
+     crosses UDPv4 and can be captured. With shm, the readers of the nodes that
+     must outlive a crashed writer (controller, physics server, planner) use
+     them too: Fast DDS 2.9's data-sharing listener locks a mutex in the
+     reader's segment that every writer takes to notify it, and when a writer
+     is killed holding it the reader's process aborts ("Interprocess mutex
+     timeout when locking", uncaught in DataSharingListener::run). The SHM
+     transport behind them marks such a port as broken and rebuilds it.
+     Robots keep data-sharing: the one-to-many world traffic is where it
+     saves most, and a robot reads only from the controller and the physics
+     server, without which the run is over anyway. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
 <profiles>
   <transport_descriptors>
@@ -183,9 +193,10 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <!-- ===== UDPv4 only ===== -->
+  <!-- ===== data-sharing off: the udp transport, and the readers of nodes that
+       must outlive their writers ===== -->
 
-  <data_writer profile_name="rp_writer_lockstep_udp">
+  <data_writer profile_name="rp_writer_lockstep_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
@@ -197,7 +208,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
 
-  <data_reader profile_name="rp_reader_lockstep_udp">
+  <data_reader profile_name="rp_reader_lockstep_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
@@ -209,7 +220,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_writer profile_name="rp_writer_lockstep_keyed_udp">
+  <data_writer profile_name="rp_writer_lockstep_keyed_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
@@ -221,7 +232,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
 
-  <data_reader profile_name="rp_reader_lockstep_keyed_udp">
+  <data_reader profile_name="rp_reader_lockstep_keyed_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
       <resourceLimitsQos>
@@ -238,7 +249,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_writer profile_name="rp_writer_step_udp">
+  <data_writer profile_name="rp_writer_step_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
@@ -254,7 +265,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
 
-  <data_reader profile_name="rp_reader_step_udp">
+  <data_reader profile_name="rp_reader_step_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
@@ -266,7 +277,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_writer profile_name="rp_writer_latched_udp">
+  <data_writer profile_name="rp_writer_latched_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
     </topic>
@@ -282,7 +293,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_writer>
 
-  <data_reader profile_name="rp_reader_latched_udp">
+  <data_reader profile_name="rp_reader_latched_no_sharing">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
     </topic>
@@ -294,7 +305,7 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_reader profile_name="rp_reader_collect_udp">
+  <data_reader profile_name="rp_reader_collect_no_sharing">
     <topic>
       <historyQos><kind>KEEP_ALL</kind></historyQos>
       <resourceLimitsQos>

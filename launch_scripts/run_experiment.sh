@@ -34,7 +34,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --out DIR             results directory (default: results/<scenario>_<N>r_s<seed>)
   --seed S              seed of the run (default: 1)
   --domain D            DDS domain id (default: 0); parallel runs need different ones
-  --transport shm|udp   shm: shared memory + data-sharing; udp: all user data on UDPv4
+  --transport shm|udp   shm: shared memory (robots: + data-sharing); udp: all user data on UDPv4
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     return v.empty() ? fallback : rp::geom::Pose{v[0], v[1], rp::geom::deg_to_rad(v[2])};
   };
   using namespace std::chrono_literals;
-  rp::dds::Participant p(flags.participant("rp_plan_request"));
+  rp::dds::Participant p(flags.participant("rp_plan_request", true));
   rp::dds::Writer<rp::msg::PlanRequest> requests(p, rp::topics::kPlanRequest, rp::dds::Qos::Latched);
   rp::dds::Reader<rp::msg::PlanReply> replies(p, rp::topics::kPlanReply, rp::dds::Qos::Latched);
   const rp::msg::PlanRequest q = rp::dds::plan_request(request_id, s.name, planner, pose(start, s.start),

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   flags.setup_logging("traffic");
   try {
-    rp::dds::Participant p(flags.participant("rp_traffic"));
+    rp::dds::Participant p(flags.participant("rp_traffic", true));
     // Readers before the waiter: the waiter detaches from them when it goes.
     std::vector<std::unique_ptr<Watched>> watched;
     // The status and fleet readers are kept apart: they steer the display.

@@ -61,7 +61,8 @@ void load_profiles_once(const std::string& file) {
 
 }  // namespace
 
-Participant::Participant(const ParticipantOptions& opts) : transport_(opts.transport), inject_loss_(opts.inject_loss) {
+Participant::Participant(const ParticipantOptions& opts)
+    : transport_(opts.transport), inject_loss_(opts.inject_loss), outlives_writers_(opts.outlives_writers) {
   for (char c : opts.name) loss_state_ = (loss_state_ ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
   load_profiles_once(resolve_qos_file(opts.qos_file));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -101,7 +102,7 @@ fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSuppor
   return t;
 }
 
-std::string Participant::profile(Qos qos, bool writer) const {
+std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers) {
   std::string base;
   switch (qos) {
     case Qos::Lockstep:
@@ -120,7 +121,12 @@ std::string Participant::profile(Qos qos, bool writer) const {
       base = writer ? "latched" : "collect";
       break;
   }
-  return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (transport_ == Transport::Udp ? "_udp" : "");
+  const bool sharing = transport == Transport::Shm && (writer || !outlives_writers);
+  return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (sharing ? "" : "_no_sharing");
+}
+
+std::string Participant::profile(Qos qos, bool writer) const {
+  return qos_profile_name(qos, writer, transport_, outlives_writers_);
 }
 
 fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos) {

@@ -137,7 +137,7 @@ struct ControllerNode::Impl {
   explicit Impl(const ControllerNodeOptions& o)
       : opts(o),
         scenario(load(o)),
-        participant(o.common.participant("rp_controller")),
+        participant(o.common.participant("rp_controller", true)),
         plan_reader(participant, topics::kPlanReply, dds::Qos::Latched),
         world_reader(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_reader(participant, topics::kContact, dds::Qos::Step),

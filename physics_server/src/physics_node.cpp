@@ -50,7 +50,7 @@ struct PhysicsNode::Impl {
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         world(scenario),
-        participant(o.common.participant("rp_physics")),
+        participant(o.common.participant("rp_physics", true)),
         fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
         command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),

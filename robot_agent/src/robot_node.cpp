@@ -92,7 +92,7 @@ struct RobotNode::Impl {
       : opts(o),
         id(static_cast<std::uint16_t>(o.id)),
         scenario(scenario::load_scenario(o.scenario_file)),
-        participant(o.common.participant("rp_robot_" + std::to_string(o.id))),
+        participant(o.common.participant("rp_robot_" + std::to_string(o.id), false)),
         state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
         reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),

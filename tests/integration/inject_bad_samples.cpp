@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   flags.add_to(app);
   CLI11_PARSE(app, argc, argv);
   using namespace std::chrono_literals;
-  rp::dds::Participant p(flags.participant("rp_inject"));
+  rp::dds::Participant p(flags.participant("rp_inject", false));
   rp::dds::Reader<rp::msg::World> world(p, rp::topics::kWorld, rp::dds::Qos::Lockstep);
   rp::dds::Writer<rp::msg::RobotCommand> commands(p, rp::topics::kRobotCommand, rp::dds::Qos::LockstepKeyed);
   rp::dds::Writer<rp::msg::GcRequest> requests(p, rp::topics::kGcRequest, rp::dds::Qos::LockstepKeyed);

@@ -22,7 +22,7 @@ struct CommonFlags {
     app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
         ->check(CLI::Range(0, 232))
         ->capture_default_str();
-    app.add_option("--transport", transport, "shm: shared memory + data-sharing; udp: all user data on UDPv4")
+    app.add_option("--transport", transport, "shm: shared memory (+ data-sharing); udp: all user data on UDPv4")
         ->check(CLI::IsMember({"shm", "udp"}))
         ->capture_default_str();
     app.add_option("--qos", qos_file,
@@ -35,13 +35,15 @@ struct CommonFlags {
         ->group("Testing");
   }
 
-  ParticipantOptions participant(const std::string& name) const {
+  /// `outlives_writers`: see ParticipantOptions.
+  ParticipantOptions participant(const std::string& name, bool outlives_writers) const {
     ParticipantOptions o;
     o.domain = domain;
     o.transport = parse_transport(transport);
     o.name = name;
     o.qos_file = qos_file;
     o.inject_loss = inject_loss;
+    o.outlives_writers = outlives_writers;
     return o;
   }
 

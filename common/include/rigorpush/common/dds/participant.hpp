@@ -36,8 +36,8 @@ enum class Transport { Shm, Udp };
 Transport parse_transport(const std::string& s);
 std::string to_string(Transport t);
 
-/// QoS roles, each an XML profile in config/rigorpush_qos.xml (with a "_udp"
-/// twin that turns data-sharing off).
+/// QoS roles, each an XML profile in config/rigorpush_qos.xml (with a
+/// "_no_sharing" twin that turns data-sharing off).
 enum class Qos {
   Lockstep,       ///< the barrier's per-step traffic: best-effort, repaired by the protocol
   LockstepKeyed,  ///< the same on many-to-one keyed topics (commands, requests)
@@ -45,6 +45,11 @@ enum class Qos {
   Latched,        ///< state that late joiners need: reliable, transient-local, keep-last 1
   Collect,        ///< reader of one latched sample from each of many writers (reports)
 };
+
+/// The XML profile of a role: "rp_<writer|reader>_<role>", with
+/// "_no_sharing" where data-sharing is off (the udp transport, and the readers
+/// of a node that outlives its writers; see ParticipantOptions).
+std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers);
 
 struct ParticipantOptions {
   int domain = 0;
@@ -54,6 +59,12 @@ struct ParticipantOptions {
   /// Test aid: share of lockstep samples silently not sent, as a lossy
   /// network would, to exercise the protocol's repair. 0 in real runs.
   double inject_loss = 0.0;
+  /// True for a node that must outlive any writer it reads from (controller,
+  /// physics server, planner): its readers turn data-sharing off. A writer
+  /// killed while notifying a data-sharing reader leaves a mutex in the
+  /// reader's segment locked, and Fast DDS 2.9 then aborts the reader's
+  /// process; the SHM transport used instead rebuilds such a port.
+  bool outlives_writers = false;
 };
 
 class Participant;
@@ -151,7 +162,8 @@ class Participant {
     if (auto it = topics_.find(name); it != topics_.end()) return it->second;
     return create_topic(name, fdds::TypeSupport(new typename PubSubOf<T>::type()));
   }
-  /// XML profile name for a role on this participant's transport.
+  /// XML profile name for a role on this participant's transport (and, for a
+  /// reader, whether the node outlives its writers).
   std::string profile(Qos qos, bool writer) const;
 
   TrafficCounter& traffic() { return traffic_; }
@@ -169,6 +181,7 @@ class Participant {
   std::map<std::string, fdds::Topic*> topics_;
   TrafficCounter traffic_;
   double inject_loss_ = 0.0;
+  bool outlives_writers_ = false;
   std::uint64_t loss_state_ = 0x9E3779B97F4A7C15ull;
   std::mutex loss_mutex_;
 };
