@@ -41,33 +41,33 @@ class QosProfiles : public ::testing::Test {
   }
 };
 
-TEST_F(QosProfiles, EveryRoleHasAProfileOnEveryTransportForEveryKindOfNode) {
+/// Calls f(name, writer, transport, outlives_writers) for every profile name
+/// the code can ask for.
+template <typename F>
+void for_each_profile(F f) {
   for (Qos role : kRoles) {
     for (bool writer : {true, false}) {
       for (Transport t : {Transport::Shm, Transport::Udp}) {
-        for (bool outlives : {true, false}) {
-          const std::string name = rp::dds::qos_profile_name(role, writer, t, outlives);
-          EXPECT_TRUE(sharing(name, writer).has_value()) << name << " is not in config/rigorpush_qos.xml";
-        }
+        for (bool outlives : {true, false})
+          f(rp::dds::qos_profile_name(role, writer, t, outlives), writer, t, outlives);
       }
     }
   }
 }
 
+TEST_F(QosProfiles, EveryRoleHasAProfileOnEveryTransportForEveryKindOfNode) {
+  for_each_profile([](const std::string& name, bool writer, Transport, bool) {
+    EXPECT_TRUE(sharing(name, writer).has_value()) << name << " is not in config/rigorpush_qos.xml";
+  });
+}
+
 TEST_F(QosProfiles, DataSharingIsOffOnUdpAndForTheReadersOfNodesThatOutliveTheirWriters) {
-  for (Qos role : kRoles) {
-    for (bool writer : {true, false}) {
-      for (Transport t : {Transport::Shm, Transport::Udp}) {
-        for (bool outlives : {true, false}) {
-          const std::string name = rp::dds::qos_profile_name(role, writer, t, outlives);
-          const bool expect_sharing = t == Transport::Shm && (writer || !outlives);
-          const auto kind = sharing(name, writer);
-          ASSERT_TRUE(kind.has_value()) << name;
-          EXPECT_EQ(*kind == DataSharingKind::OFF, !expect_sharing) << name;
-        }
-      }
-    }
-  }
+  for_each_profile([](const std::string& name, bool writer, Transport t, bool outlives) {
+    const bool expect_sharing = t == Transport::Shm && (writer || !outlives);
+    const auto kind = sharing(name, writer);
+    ASSERT_TRUE(kind.has_value()) << name;
+    EXPECT_EQ(*kind == DataSharingKind::OFF, !expect_sharing) << name;
+  });
 }
 
 TEST_F(QosProfiles, ARobotKeepsDataSharingButTheControllerDoesNot) {
