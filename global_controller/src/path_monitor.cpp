@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace rp::controller {
 
@@ -200,7 +199,7 @@ void PathMonitor::update_stabilizer() {
 std::int64_t PathMonitor::steps_since_turn(std::uint16_t id, std::uint32_t step) const {
   const auto it = reposition_order_.find(id);
   if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Reposition || it == reposition_order_.end()) {
-    return std::numeric_limits<std::int32_t>::max();
+    return kLongSince;
   }
   return static_cast<std::int64_t>(step) - task_started_ -
          static_cast<std::int64_t>(it->second) * params_.reposition_interval_steps;

@@ -1,7 +1,6 @@
 #include "rigorpush/controller/target_provider.hpp"
 
 #include <cmath>
-#include <limits>
 
 namespace rp::controller {
 
@@ -68,7 +67,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     // An empty repositioning path means: wait your turn (the team goes round
     // M one by one).
     const std::int64_t since = q.step == kNoStep
-                                   ? std::numeric_limits<std::int64_t>::max()
+                                   ? PathMonitor::kLongSince
                                    : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
     if (since >= 0) {
       std::vector<Vec2> path = nav_.reposition_path(q.position, point(q.visibility_target), object);

@@ -736,7 +736,8 @@ TEST(PathMonitor, TeamsGoRoundMOneByOneOutermostFirst) {
   EXPECT_EQ(m.steps_since_turn(3, 10), 0);
   EXPECT_EQ(m.steps_since_turn(2, 10), -every);
   EXPECT_EQ(m.steps_since_turn(1, 10), -2 * every);
-  EXPECT_EQ(m.steps_since_turn(4, 10), 0);  // first of its own team
+  EXPECT_EQ(m.steps_since_turn(4, 10), 0);                         // first of its own team
+  EXPECT_EQ(m.steps_since_turn(99, 10), PathMonitor::kLongSince);  // not in this reposition
   EXPECT_FALSE(m.reposition_released(1, 10 + 2 * every - 1));
   EXPECT_TRUE(m.reposition_released(1, 10 + 2 * every));
 }

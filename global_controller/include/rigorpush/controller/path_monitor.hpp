@@ -15,6 +15,7 @@
 #include "rigorpush/controller/task_list.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -101,8 +102,10 @@ class PathMonitor {
   /// (teams leave one member every reposition_interval_steps, the one
   /// furthest from M first); always true outside a reposition.
   bool reposition_released(std::uint16_t id, std::uint32_t step) const { return steps_since_turn(id, step) >= 0; }
+  /// What steps_since_turn says outside a reposition: "long since".
+  static constexpr std::int64_t kLongSince = std::numeric_limits<std::int64_t>::max();
   /// Time-steps since robot `id`'s turn to set off came in the current
-  /// reposition: negative before it, a large number outside a reposition.
+  /// reposition: negative before it, kLongSince outside a reposition.
   std::int64_t steps_since_turn(std::uint16_t id, std::uint32_t step) const;
   /// Where robots may park (rest slots skip the rest); default: anywhere.
   void set_free_space(FreePoint free) { free_ = std::move(free); }
