@@ -1,5 +1,6 @@
 add_library(rp_physics_core STATIC
-  src/physics_world.cpp)
+  src/physics_world.cpp
+  src/lockstep_barrier.cpp)
 target_include_directories(rp_physics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_physics_core PUBLIC rp_common PRIVATE rp_options box2d::box2d)
 

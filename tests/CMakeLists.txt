@@ -14,6 +14,7 @@ rp_unit_test(dds_profiles_test unit/dds_profiles_test.cpp rp_dds)
 rp_unit_test(planner_test unit/planner_test.cpp rp_planner_core)
 rp_unit_test(experiments_test unit/experiments_test.cpp rp_planner_core)
 rp_unit_test(physics_world_test unit/physics_world_test.cpp rp_physics_core)
+rp_unit_test(lockstep_barrier_test unit/lockstep_barrier_test.cpp rp_physics_core)
 rp_unit_test(controller_core_test unit/controller_core_test.cpp rp_controller_core)
 rp_unit_test(robot_brain_test unit/robot_brain_test.cpp rp_robot_core)
 

@@ -6,13 +6,13 @@
 #include "rigorpush/common/dds/topics.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/physics/lockstep_barrier.hpp"
 #include "rigorpush/physics/physics_world.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <map>
-#include <set>
 
 namespace rp::physics {
 
@@ -33,18 +33,15 @@ struct PhysicsNode::Impl {
   dds::Waiter waiter;
   DropCounter drops;
 
+  LockstepBarrier barrier;
+  StartGate gate;
+  bool fleet_dealt = false;  // the controller dealt the team: the lockstep may start
   bool started = false;
   bool run_over = false;
-  std::map<std::uint16_t, msg::FleetMember> fleet;       // latest fleet
-  std::set<std::uint16_t> answered;                      // robots whose command for the current step is in
-  std::map<std::uint16_t, std::uint32_t> last_answered;  // per robot: the last step it answered
-  std::map<std::uint16_t, std::uint8_t> behavior;        // per robot: behaviour of its last command
-  msg::World last_world;                                 // the step's samples, kept to re-send
+  std::map<std::uint16_t, msg::FleetMember> fleet;  // latest fleet
+  std::map<std::uint16_t, std::uint8_t> behavior;   // per robot: behaviour of its last command
+  msg::World last_world;                            // the step's samples, kept to re-send
   std::map<std::uint16_t, msg::RobotState> last_states;
-  std::uint64_t resent = 0;
-  Clock::time_point step_published{};
-  Clock::time_point last_send{};
-  Clock::time_point start_requested{};
 
   explicit Impl(const PhysicsNodeOptions& o)
       : opts(o),
@@ -56,7 +53,9 @@ struct PhysicsNode::Impl {
         command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
         world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_writer(participant, topics::kContact, dds::Qos::Step),
-        reporter(participant) {
+        reporter(participant),
+        barrier(LockstepParams{o.robot_timeout_s, o.resend_s}),
+        gate(o.robot_timeout_s) {
     waiter.attach(fleet_reader);
     waiter.attach(status_reader);
     waiter.attach(command_reader);
@@ -69,20 +68,13 @@ struct PhysicsNode::Impl {
     for (const auto& [id, m] : fleet) {
       if (world.has_robot(id)) continue;
       world.add_robot(id, dds::from_msg(m.spawn()));
+      barrier.join(id);  // enters at this step boundary
       state_writers.emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Lockstep,
                                                              topics::kRobotStateClass));
       behavior[id] = static_cast<std::uint8_t>(Behavior::Waiting);
       spdlog::info("robot {} added at ({:.1f}, {:.1f}) at step {}", id, m.spawn().x(), m.spawn().y(),
                    world.step_count());
     }
-  }
-
-  std::vector<std::uint16_t> active_robots() const {
-    std::vector<std::uint16_t> ids;
-    for (std::uint16_t id : world.robot_ids()) {
-      if (!world.is_lost(id)) ids.push_back(id);
-    }
-    return ids;
   }
 
   // The one place this boundary turns world state into samples.
@@ -122,7 +114,8 @@ struct PhysicsNode::Impl {
       }
       contact_writer.write(c);
     }
-    for (std::uint16_t id : active_robots()) {
+    barrier.begin_step(k, Clock::now());
+    for (std::uint16_t id : barrier.active()) {
       const BodyState r = world.robot(id);
       msg::RobotState s;
       s.step(k);
@@ -132,56 +125,47 @@ struct PhysicsNode::Impl {
       state_writers.at(id).write(s);
       last_states[id] = s;
     }
-    answered.clear();
-    step_published = last_send = Clock::now();
   }
 
   // A stalled step: its samples again to whoever has not answered (a lost
   // state, command or world sample is repaired this way; repeats are
   // ignored by everyone who already has them).
-  void resend_step() {
+  void resend_step(const std::vector<std::uint16_t>& silent) {
     world_writer.write(last_world);
-    for (std::uint16_t id : active_robots()) {
-      if (!answered.count(id)) state_writers.at(id).write(last_states.at(id));
-    }
-    ++resent;
-    last_send = Clock::now();
+    for (std::uint16_t id : silent) state_writers.at(id).write(last_states.at(id));
   }
 
   void take_commands() {
+    using V = LockstepBarrier::Verdict;
     msg::RobotCommand c;
     while (command_reader.take(c)) {
       const std::uint16_t id = c.robot_id();
-      if (!world.has_robot(id)) {
-        drop("unknown robot id", "robot " + std::to_string(id));
-        continue;
+      const std::string who = "robot " + std::to_string(id);
+      switch (barrier.offer(id, c.step())) {
+        case V::Unknown:
+          drop("unknown robot id", who);
+          continue;
+        case V::Past:
+          drop("command for a past step", who + " step " + std::to_string(c.step()));
+          continue;
+        case V::Future:
+          drop("command for a future step", who + " step " + std::to_string(c.step()));
+          continue;
+        case V::Lost:
+          drop("command from a lost robot", who);
+          continue;
+        case V::Repeat:
+          continue;
+        case V::Answer:
+          break;
       }
-      if (c.step() < world.step_count()) {
-        // A repeat of the robot's answer to a re-sent step is no fault.
-        const auto last = last_answered.find(id);
-        if (last == last_answered.end() || last->second != c.step()) {
-          drop("command for a past step", "robot " + std::to_string(id) + " step " + std::to_string(c.step()));
-        }
-        continue;
-      }
-      if (c.step() > world.step_count()) {
-        drop("command for a future step", "robot " + std::to_string(id) + " step " + std::to_string(c.step()));
-        continue;
-      }
-      if (answered.count(id)) continue;  // a repeat after a re-sent state
       const CommandError err = world.set_command(id, dds::from_msg(c.force()), c.flags());
-      if (err == CommandError::LostRobot) {
-        drop("command from a lost robot", "robot " + std::to_string(id));
-        continue;
-      }
       if (err != CommandError::None) {
         // The robot is alive and answered this step, but its command is
         // refused: it applies no force now (it never moves a body).
-        drop(to_string(err), "robot " + std::to_string(id));
+        drop(to_string(err), who);
       }
       behavior[id] = c.behavior() < static_cast<std::uint8_t>(Behavior::Count) ? c.behavior() : 0;
-      answered.insert(id);
-      last_answered[id] = c.step();
     }
   }
 
@@ -192,66 +176,67 @@ struct PhysicsNode::Impl {
     return true;
   }
 
+  // Before step 0: the fleet dealt, its bodies added, every state reader matched.
+  void try_start() {
+    if (!fleet_dealt) return;
+    if (!gate.requested()) {
+      add_new_members();
+      gate.request(Clock::now());
+    }
+    if (gate.open(all_matched(), Clock::now())) {
+      started = true;
+      spdlog::info("lockstep starts with {} robots", barrier.active().size());
+      publish_step();
+    }
+  }
+
+  void lockstep() {
+    take_commands();
+    const LockstepBarrier::Decision d = barrier.poll(Clock::now());
+    switch (d.kind) {
+      case LockstepBarrier::Decision::Kind::Wait:
+        return;
+      case LockstepBarrier::Decision::Kind::Resend:
+        resend_step(d.silent);
+        return;
+      case LockstepBarrier::Decision::Kind::Step:
+        break;
+    }
+    for (std::uint16_t id : d.lost) {
+      world.mark_lost(id);
+      spdlog::warn("robot {} lost: no command for step {} within {:.1f} s", id, world.step_count(),
+                   opts.robot_timeout_s);
+    }
+    world.step();
+    add_new_members();  // robots that joined mid-run enter at a step boundary
+    publish_step();
+  }
+
+  void take_control() {
+    msg::RunStatus st;
+    while (status_reader.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+    msg::Fleet f;
+    while (fleet_reader.take(f)) {
+      for (const auto& m : f.members()) fleet[m.id()] = m;
+      fleet_dealt = fleet_dealt || f.started();
+    }
+  }
+
   int run() {
     spdlog::info("physics for scenario '{}' on domain {} ({}), robot timeout {:.1f} s", scenario.name,
                  opts.common.domain, opts.common.transport, opts.robot_timeout_s);
-    const auto timeout =
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.robot_timeout_s));
-    const auto resend = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opts.resend_s));
-    const auto first_resend = std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(20));
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(started ? 2 : 50))) break;
-      msg::RunStatus st;
-      while (status_reader.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
-      msg::Fleet f;
-      bool fleet_started = false;
-      while (fleet_reader.take(f)) {
-        for (const auto& m : f.members()) fleet[m.id()] = m;
-        fleet_started = fleet_started || f.started();
+      take_control();
+      if (started) {
+        lockstep();
+      } else {
+        try_start();
       }
-      if (!started) {
-        if (fleet_started && start_requested == Clock::time_point{}) {
-          add_new_members();
-          start_requested = Clock::now();
-        }
-        // Step 0 goes out once every robot's state reader matched, so none
-        // starts a step late; a robot that never matches is lost later.
-        if (start_requested != Clock::time_point{} && (all_matched() || Clock::now() - start_requested > timeout)) {
-          started = true;
-          spdlog::info("lockstep starts with {} robots", active_robots().size());
-          publish_step();
-        }
-        continue;
-      }
-      take_commands();
-      const auto active = active_robots();
-      bool complete = true;
-      for (std::uint16_t id : active) complete = complete && answered.count(id);
-      if (!complete && Clock::now() - step_published > timeout) {
-        for (std::uint16_t id : active) {
-          if (!answered.count(id)) {
-            world.mark_lost(id);
-            spdlog::warn("robot {} lost: no command for step {} within {:.1f} s", id, world.step_count(),
-                         opts.robot_timeout_s);
-          }
-        }
-        complete = true;
-      }
-      if (!complete) {
-        // Step 0 follows discovery: a robot's reader may not know the
-        // physics writer yet when the writer already knows it, so the first
-        // step is repeated sooner.
-        const auto interval = world.step_count() == 0 ? std::min(resend, first_resend) : resend;
-        if (Clock::now() - last_send > interval) resend_step();
-        continue;
-      }
-      world.step();
-      add_new_members();  // robots that joined mid-run enter at a step boundary
-      publish_step();
     }
     reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total()));
     spdlog::info("stopped at step {} ({} samples dropped, {} stalled steps re-sent)", world.step_count(), drops.total(),
-                 resent);
+                 barrier.resends());
     return 0;
   }
 };
