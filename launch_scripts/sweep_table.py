@@ -12,7 +12,7 @@ import os
 import sys
 
 # Thesis chapter 5: behaviour % (pushing, rotating, realignment,
-# reorientation, repositioning, waiting) and repositioning collisions
+# reorientation, repositioning, avoiding, waiting) and repositioning collisions
 # (robot-robot, robot-M) per experiment and team size.
 THESIS = {
     "exp1_rectangle": {
@@ -69,7 +69,7 @@ THESIS_DEV = {
 }
 # Table 14 (experiment 1 workspace): bytes per time-step per robot, time-steps.
 THESIS_T14 = {3: (41.33, 15952), 12: (38.74, 6307), 24: (34.28, 4908), 48: (30.41, 3773)}
-BEHAVIOURS = ("pushing", "rotating", "realignment", "reorientation", "repositioning", "waiting")
+BEHAVIOURS = ("pushing", "rotating", "realignment", "reorientation", "repositioning", "avoiding", "waiting")
 
 
 def fmt(v, digits=2):
@@ -120,7 +120,7 @@ def main():
             f"| {THESIS_DEV.get((s['scenario'], n), '–')} | {th_col} | {th_beh} "
             f"| {fmt(t14[0]) + ' / ' + str(t14[1]) if t14 else '–'} |")
     head = ("| scenario | robots | completed | time-steps | push max % | rotate max % | final error px (%) / angle "
-            "| repos. collisions r-r/r-M | behaviour % push/rot/realign/reorient/repos/wait "
+            "| repos. collisions r-r/r-M | behaviour % push/rot/realign/reorient/repos/avoid/wait "
             "| model B/step/robot | real B/step/robot | thesis deviation | thesis collisions r-r/r-M "
             "| thesis behaviour % | thesis Table 14 B/step/robot / steps |\n"
             "|---|---:|---|---:|---:|---:|---|---:|---|---:|---:|---|---:|---|---|")

@@ -1,4 +1,15 @@
 add_library(rp_robot_core STATIC
+  src/seek.cpp
+  src/drive.cpp
+  src/behaviors/at_point.cpp
+  src/behaviors/taxiing.cpp
+  src/behaviors/avoiding.cpp
+  src/behaviors/repositioning.cpp
+  src/behaviors/reorientation.cpp
+  src/behaviors/realignment.cpp
+  src/behaviors/pushing.cpp
+  src/behaviors/rotating.cpp
+  src/behaviors/waiting.cpp
   src/robot_brain.cpp)
 target_include_directories(rp_robot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_robot_core PUBLIC rp_common PRIVATE rp_options)

@@ -17,6 +17,9 @@ rp_unit_test(physics_world_test unit/physics_world_test.cpp rp_physics_core)
 rp_unit_test(lockstep_barrier_test unit/lockstep_barrier_test.cpp rp_physics_core)
 rp_unit_test(controller_core_test unit/controller_core_test.cpp rp_controller_core)
 rp_unit_test(robot_brain_test unit/robot_brain_test.cpp rp_robot_core)
+rp_unit_test(behaviors_test unit/behaviors_test.cpp rp_robot_core)
+rp_unit_test(arbiter_test unit/arbiter_test.cpp rp_robot_core)
+rp_unit_test(seek_drive_test unit/seek_drive_test.cpp rp_robot_core)
 
 # Integration tests: real processes on private DDS domains, one at a time so
 # their lockstep runs do not compete for the two cores.

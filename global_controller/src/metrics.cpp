@@ -40,24 +40,22 @@ void RunMetrics::add_behavior(Behavior b) {
 }
 
 void RunMetrics::add_contact(const ContactRecord& c) {
-  const bool a_rep = c.behavior_a == Behavior::Repositioning;
-  const bool b_rep = c.behavior_b == Behavior::Repositioning;
+  // Avoiding is what a robot moving freely does in a crowd (going round M,
+  // to or at its rest point): its contacts count as the reposition's.
+  auto moving = [](Behavior b) { return b == Behavior::Repositioning || b == Behavior::Avoiding; };
+  const bool a_rep = moving(c.behavior_a);
+  const bool b_rep = moving(c.behavior_b);
   if (c.kind == ContactKind::RobotRobot && (a_rep || b_rep)) ++rr_;
   if (c.kind == ContactKind::RobotObject && a_rep) ++ro_;
 }
 
 nlohmann::json RunMetrics::behavior_pct() const {
-  const std::array<std::pair<const char*, Behavior>, 6> listed{{{"pushing", Behavior::Pushing},
-                                                                {"rotating", Behavior::Rotating},
-                                                                {"realignment", Behavior::Realignment},
-                                                                {"reorientation", Behavior::Reorientation},
-                                                                {"repositioning", Behavior::Repositioning},
-                                                                {"waiting", Behavior::Waiting}}};
   std::uint64_t total = 0;
-  for (const auto& [name, b] : listed) total += behavior_steps(b);
+  for (Behavior b : kListedBehaviors) total += behavior_steps(b);
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [name, b] : listed) {
-    j[name] = total ? 100.0 * static_cast<double>(behavior_steps(b)) / static_cast<double>(total) : 0.0;
+  for (Behavior b : kListedBehaviors) {
+    j[std::string(to_string(b))] =
+        total ? 100.0 * static_cast<double>(behavior_steps(b)) / static_cast<double>(total) : 0.0;
   }
   return j;
 }

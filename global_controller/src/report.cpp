@@ -1,5 +1,7 @@
 #include "rigorpush/controller/report.hpp"
 
+#include "rigorpush/controller/metrics.hpp"
+
 #include "rigorpush/common/svg.hpp"
 
 #include <algorithm>
@@ -105,11 +107,12 @@ std::string report_markdown(const nlohmann::json& s) {
   o << "\nFinal error: " << v(s["final_error"]["position"]) << " px (" << pct(s["final_error"]["position"]) << "), "
     << v(s["final_error"]["angle_deg"]) << "°.\n\n";
   o << "## Behaviours (% of robot-steps, thesis Tables 2, 5, 7, 9, 11, 13)\n\n"
-    << "| pushing | rotating | realignment | reorientation | repositioning | waiting "
-       "|\n|---:|---:|---:|---:|---:|---:|\n| ";
-  for (const char* k : {"pushing", "rotating", "realignment", "reorientation", "repositioning", "waiting"}) {
-    o << v(s["behavior_pct"][k], 1) << " | ";
-  }
+    << "|";
+  for (Behavior b : kListedBehaviors) o << " " << to_string(b) << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < kListedBehaviors.size(); ++i) o << "---:|";
+  o << "\n| ";
+  for (Behavior b : kListedBehaviors) o << v(s["behavior_pct"][std::string(to_string(b))], 1) << " | ";
   o << "\n\n## Collisions while repositioning (thesis Tables 3, 4, 6, 8, 10, 12)\n\n| robot-robot | robot-M "
        "|\n|---:|---:|\n| "
     << v(s["collisions_reposition"]["robot_robot"]) << " | " << v(s["collisions_reposition"]["robot_object"])

@@ -18,17 +18,6 @@ namespace rp::robot {
 using Clock = std::chrono::steady_clock;
 
 namespace {
-RobotParams params_from(const scenario::Scenario& s) {
-  RobotParams p;
-  p.diameter = s.robots.diameter;
-  p.mass = s.robots.mass;
-  p.max_speed = s.robots.max_speed;
-  p.max_force = s.robots.max_force;
-  p.boost_factor = s.robots.boost_factor;
-  p.px_per_metre = s.physics.px_per_metre;
-  return p;
-}
-
 // ---- the one place this node converts samples <-> core types -------------
 void merge_reply(const msg::GcReply& r, const Needs& asked, ControllerInfo& info) {
   if (asked.queries & query::kTask) {
@@ -141,7 +130,7 @@ struct RobotNode::Impl {
       auto r = ask(kNoStep, n, geom::Vec2{0, 0});
       if (!r) return false;
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Ok) && r->specialty() < 3) {
-        brain.emplace(static_cast<Specialty>(r->specialty()), params_from(scenario));
+        brain.emplace(static_cast<Specialty>(r->specialty()), robot_params_from_scenario(scenario));
         spdlog::info("registered as {} (spawn {:.1f}, {:.1f})", to_string(brain->specialty()), r->spawn().x(),
                      r->spawn().y());
         return true;

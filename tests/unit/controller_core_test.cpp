@@ -379,13 +379,19 @@ TEST(Metrics, RunningStatsAndBehaviourShares) {
   m.add_behavior(Behavior::Pushing);
   m.add_behavior(Behavior::Waiting);
   m.add_behavior(Behavior::Waiting);
-  m.add_behavior(Behavior::Taxiing);  // not among the six listed shares
-  EXPECT_NEAR(m.behavior_pct()["waiting"].get<double>(), 200.0 / 3.0, 1e-9);
+  m.add_behavior(Behavior::Taxiing);  // not among the listed shares
+  m.add_behavior(Behavior::Avoiding);
+  EXPECT_NEAR(m.behavior_pct()["waiting"].get<double>(), 50.0, 1e-9);
+  EXPECT_NEAR(m.behavior_pct()["avoiding"].get<double>(), 25.0, 1e-9);
+  EXPECT_EQ(m.behavior_pct().size(), kListedBehaviors.size());
   m.add_contact({ContactKind::RobotRobot, Behavior::Repositioning, Behavior::Waiting});
+  m.add_contact({ContactKind::RobotRobot, Behavior::Waiting, Behavior::Avoiding});
+  m.add_contact({ContactKind::RobotRobot, Behavior::Waiting, Behavior::Pushing});
   m.add_contact({ContactKind::RobotObject, Behavior::Pushing, Behavior::Waiting});
   m.add_contact({ContactKind::RobotObject, Behavior::Repositioning, Behavior::Waiting});
-  EXPECT_EQ(m.reposition_robot_robot(), 1u);
-  EXPECT_EQ(m.reposition_robot_object(), 1u);
+  m.add_contact({ContactKind::RobotObject, Behavior::Avoiding, Behavior::Waiting});
+  EXPECT_EQ(m.reposition_robot_robot(), 2u);
+  EXPECT_EQ(m.reposition_robot_object(), 2u);
 }
 
 TEST(Metrics, TraceRowsAreFixedFormat) {

@@ -128,16 +128,21 @@ TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
   EXPECT_EQ(*d.target, Vec2(80, 50));
 }
 
-TEST(RobotBrain, ParkedAtItsRestPointIsWaitingAndCrowdsMakeItSpin) {
+TEST(RobotBrain, ParkedAtItsRestPointIsWaitingAndACrowdMakesItAvoidBySpinning) {
   RobotBrain b = working_brain(Specialty::RightAdjuster);
   ControllerInfo i = working_info(TaskType::Push);
   i.points[PointType::RightRest] = {0, -58};
   i.visibility_of = PointType::RightRest;
   i.visible = true;
-  i.collision = true;
+  i.collision = false;
   auto out = b.decide({9, {1, -57}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Waiting);
+  EXPECT_FALSE(std::get<Decision>(out).flags & command_flags::kSpin);
+  i.collision = true;
+  out = b.decide({10, {1, -57}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Avoiding);
   EXPECT_TRUE(std::get<Decision>(out).flags & command_flags::kSpin);
 }
 

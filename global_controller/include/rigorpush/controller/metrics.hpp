@@ -50,6 +50,13 @@ struct ContactRecord {
   Behavior behavior_b = Behavior::Waiting;
 };
 
+/// The behaviours summary.json's behavior_pct lists, in the thesis's table
+/// order, with avoiding after repositioning (taxiing is counted apart: see
+/// taxi_steps).
+inline constexpr std::array<Behavior, 7> kListedBehaviors{
+    Behavior::Pushing,       Behavior::Rotating, Behavior::Realignment, Behavior::Reorientation,
+    Behavior::Repositioning, Behavior::Avoiding, Behavior::Waiting};
+
 class RunMetrics {
  public:
   void add_deviation(double deviation, bool rotate);

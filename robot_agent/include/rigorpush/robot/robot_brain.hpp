@@ -1,7 +1,7 @@
 #pragma once
-// One robot's mind (thesis §4.3.1): the behaviours, their arbitration in
-// Figure 30's priority order (Algorithm 4.7), Reynolds seek (Algorithm 4.8)
-// and the drive that turns the seek's steering into a force.
+// One robot's mind (thesis §4.3.1): its behaviours (behaviors.hpp), their
+// arbitration in Figure 30's order (arbiter.hpp), Reynolds seek (seek.hpp)
+// and the drive that turns the seek's steering into a force (drive.hpp).
 //
 // A robot knows only its specialty, its own state, and what the controller
 // tells it. Each time-step the node asks the brain what it needs to know,
@@ -12,56 +12,19 @@
 
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/robot/arbiter.hpp"
+#include "rigorpush/robot/behaviors.hpp"
+#include "rigorpush/robot/drive.hpp"
 
 #include <cstdint>
-#include <deque>
-#include <map>
 #include <optional>
 #include <variant>
-#include <vector>
 
 namespace rp::robot {
 
-struct RobotParams {
-  double diameter = 10.0;         ///< px
-  double mass = 0.5;              ///< kg
-  double max_speed = 50.0;        ///< px/s, MAX_SPEED
-  double max_force = 10.0;        ///< N, MAX_FORCE
-  double boost_factor = 2.0;      ///< MAX_FORCE multiplier while boosting through a crowd
-  double px_per_metre = 100.0;    ///< the world's scale, to turn px/s into m/s for forces
-  double time_step = 1.0 / 60.0;  ///< s
-  /// Integral gain of the drive, N per (m/s) per s: lets a robot hold its
-  /// desired speed while it pushes a load, up to MAX_FORCE.
-  double drive_ki = 240.0;
-};
-
-struct SelfState {
-  std::uint32_t step = 0;
-  geom::Vec2 position{0, 0};  ///< px
-  geom::Vec2 velocity{0, 0};  ///< px/s
-};
-
-/// What the controller answered this step (merged over the step's rounds).
-struct ControllerInfo {
-  bool have_task = false;
-  TaskType task = TaskType::None;
-  SubTask subtask = SubTask::None;
-  int rotation_dir = 0;
-  double speed_scale = 1.0;
-  std::map<PointType, geom::Vec2> points;
-  std::optional<PointType> visibility_of;
-  bool visible = false;
-  std::optional<std::vector<geom::Vec2>> reposition_path;
-  std::optional<std::vector<geom::Vec2>> taxi_path;
-  std::optional<bool> collision;
-};
-
-struct Needs {
-  std::uint8_t queries = 0;  ///< rp::query bits
-  std::vector<PointType> targets;
-  PointType visibility_target = PointType::PushRest;
-  bool empty() const { return queries == 0; }
-};
+/// The robot parameters of a scenario (robots.*, physics.px_per_metre).
+RobotParams robot_params_from_scenario(const scenario::Scenario& s);
 
 struct Decision {
   geom::Vec2 force{0, 0};  ///< N
@@ -77,42 +40,28 @@ class RobotBrain {
   /// What to ask in the first round of a step: predicted from the last step.
   Needs initial_needs() const;
   /// Runs the arbiter. Returns what it still needs to know, or the command.
-  /// Internal state changes only when a Decision is returned.
   std::variant<Needs, Decision> decide(const SelfState& self, const ControllerInfo& info);
 
   Specialty specialty() const { return specialty_; }
-  bool taxiing() const { return phase_ != Phase::Working; }
+  bool taxiing() const { return taxiing_.phase() != Taxiing::Phase::Done; }
 
-  /// The point a robot of `s` seeks for a task and sub-task, the behaviour
-  /// that chooses it, and whether it lies on M (a balance point, pushed
-  /// against) or off it (a rest point, parked at).
-  struct Want {
-    PointType point;
-    Behavior behavior;
-    bool balance;
-  };
-  static Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir);
+  /// The point a robot of `s` seeks for a task and sub-task (behaviors.hpp).
+  static Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
+    return robot::wanted_point(s, task, sub, rotation_dir);
+  }
 
  private:
-  enum class Phase { NeedTaxiPath, Taxiing, Working };
-
-  /// Seek `target` (px) at `speed` (px/s) with a drive force of at most
-  /// `force_limit` N (0: MAX_FORCE).
-  Decision seek(const SelfState& self, const geom::Vec2& target, double speed, bool arrive, int target_id,
-                double force_limit = 0.0);
+  /// Behaviour `b`'s outcome this step; `want` is filled on the first
+  /// behaviour at M that is asked.
+  Outcome propose(Behavior b, const Situation& s, std::optional<Want>& want);
+  Decision drive(const Situation& s, const Arbitration& a);
 
   Specialty specialty_;
   RobotParams params_;
-  Phase phase_ = Phase::NeedTaxiPath;
-  std::deque<geom::Vec2> taxi_path_;
-  std::optional<geom::Vec2> home_;  ///< where it first found itself (its spawn), px
-  std::deque<geom::Vec2> reposition_path_;
-  std::optional<geom::Vec2> hold_;  ///< where it waits for its turn to go round M, px
-  std::optional<PointType> reposition_for_;
-  std::uint32_t reposition_since_ = 0;
+  Taxiing taxiing_;
+  Repositioning repositioning_;
+  Drive drive_;
   PointType last_want_ = PointType::PushRest;
-  int last_target_id_ = -1;
-  geom::Vec2 integral_{0, 0};  ///< N
 };
 
 }  // namespace rp::robot

@@ -1,0 +1,70 @@
+// What every behaviour at M shares: the want chain and the motion to a
+// visible stabilizer point.
+#include "rigorpush/robot/behaviors.hpp"
+
+#include <algorithm>
+
+namespace rp::robot {
+
+namespace {
+constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired speed a pushing robot is stalled
+
+PointType rest_of(Specialty s) {
+  switch (s) {
+    case Specialty::Pusher:
+      return PointType::PushRest;
+    case Specialty::LeftAdjuster:
+      return PointType::LeftRest;
+    case Specialty::RightAdjuster:
+      return PointType::RightRest;
+  }
+  return PointType::PushRest;
+}
+}  // namespace
+
+Outcome work_at_point(const Situation& s, const Want& want, Behavior b) {
+  if (want.behavior != b || parked(s, want)) return {};
+  return Proposal{b, point_motion(s, want)};
+}
+
+Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
+  if (auto w = reorientation_want(s, task, sub)) return *w;
+  if (auto w = realignment_want(s, task, sub)) return *w;
+  if (auto w = pushing_want(s, task, sub)) return *w;
+  if (auto w = rotating_want(s, task, sub, rotation_dir)) return *w;
+  // Repositioning, standing by during a push or the temporary push,
+  // settling: each robot to its rest point.
+  return {rest_of(s), Behavior::Repositioning, false};
+}
+
+bool parked(const Situation& s, const Want& want) {
+  const auto point = s.info.points.find(want.point);
+  return !want.balance && point != s.info.points.end() &&
+         (point->second - s.self.position).norm() < 0.5 * s.params.diameter + s.params.diameter;
+}
+
+Motion point_motion(const Situation& s, const Want& want) {
+  const RobotParams& p = s.params;
+  const geom::Vec2 target = s.info.points.at(want.point);
+  const double speed = p.max_speed * (want.balance ? std::clamp(s.info.speed_scale, 0.0, 1.0) : 1.0);
+  // Avoiding's force boost for a robot pressed against M (§4.3.1), given to
+  // a couple: at the rotation points of a short or uneven edge the levers
+  // can be too short for two robots at MAX_FORCE to beat the floor's
+  // friction torque, and M then stands still however long they push (the
+  // maze's bar turned by its 40 px ends). A rotation's couple boosts
+  // whenever pressed; a reorientation's only while stalled, because there
+  // the couple's unbalanced part, doubled, slides M off the line as it turns
+  // (exp3 at 48: 2.8 px).
+  const bool touching = want.balance && (target - s.self.position).norm() < 0.5 * p.diameter + 0.3 * p.diameter;
+  const bool stalled = s.self.velocity.norm() < kStallSpeedShare * speed;
+  const bool pressed =
+      touching && (want.behavior == Behavior::Rotating || (want.behavior == Behavior::Reorientation && stalled));
+  return Motion{target,
+                speed,
+                !want.balance,
+                {DriveTarget::StabilizerPoint, static_cast<int>(want.point)},
+                pressed ? p.max_force * p.boost_factor : 0.0,
+                !want.balance};
+}
+
+}  // namespace rp::robot
