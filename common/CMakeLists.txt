@@ -5,7 +5,7 @@ add_library(rp_common STATIC
   src/svg.cpp
   src/traffic.cpp)
 target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rp_common PUBLIC Eigen3::Eigen PRIVATE rp_options yaml-cpp)
+target_link_libraries(rp_common PUBLIC Eigen3::Eigen spdlog::spdlog PRIVATE rp_options yaml-cpp)
 
 # The DDS glue: participant from the XML profile, RAII endpoints, WaitSet,
 # signal routing, per-topic byte accounting.

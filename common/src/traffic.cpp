@@ -1,5 +1,7 @@
 #include "rigorpush/common/traffic.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace rp {
 
 void TrafficCounter::add(const std::string& topic_class, std::uint64_t bytes) {
@@ -29,5 +31,9 @@ bool DropCounter::note(const std::string& reason) {
 std::uint64_t DropCounter::total() const { return total_; }
 
 std::map<std::string, std::uint64_t> DropCounter::by_reason() const { return counts_; }
+
+void drop_sample(DropCounter& drops, const std::string& reason, const std::string& detail) {
+  if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
+}
 
 }  // namespace rp

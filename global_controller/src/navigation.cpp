@@ -7,6 +7,16 @@
 
 namespace rp::controller {
 
+NavigationParams NavigationParams::from_scenario(const scenario::Scenario& s) {
+  NavigationParams p;
+  p.robot_radius = 0.5 * s.robots.diameter;
+  p.obstacle_clearance = 0.3 * s.robots.diameter;
+  p.reposition_clearance = 1.4 * s.robots.diameter;
+  p.width = s.workspace.width;
+  p.height = s.workspace.height;
+  return p;
+}
+
 namespace {
 constexpr int kLanes = 5;  // lanes round M, 14 to 62 px out for a 10 px robot
 // A robot this share of a pitch outside a lane still takes it (it stands in

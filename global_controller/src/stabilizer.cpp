@@ -5,6 +5,14 @@
 
 namespace rp::controller {
 
+StabilizerParams StabilizerParams::from_scenario(const scenario::Scenario& s) {
+  StabilizerParams p;
+  p.robot_diameter = s.robots.diameter;
+  p.rest_distance = s.rest_distance();
+  p.gamma = s.controller.rotation_gamma;
+  return p;
+}
+
 using geom::Vec2;
 
 Stabilizer::Stabilizer(geom::Polygon shape, StabilizerParams params) : shape_(std::move(shape)), params_(params) {}

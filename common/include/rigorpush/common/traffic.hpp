@@ -40,4 +40,8 @@ class DropCounter {
   std::uint64_t total_ = 0;
 };
 
+/// The bad-input policy for a node or core: count the dropped sample, log
+/// the first of each reason (one line naming the reason and the sample).
+void drop_sample(DropCounter& drops, const std::string& reason, const std::string& detail);
+
 }  // namespace rp

@@ -6,6 +6,7 @@
 // Units: px.
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/scenario.hpp"
 
 #include <optional>
 #include <vector>
@@ -17,6 +18,10 @@ struct NavigationParams {
   double obstacle_clearance = 3.0;     ///< px kept between a taxiing robot and obstacles
   double reposition_clearance = 14.0;  ///< px from M's boundary to the repositioning lane's centre line
   double width = 0.0, height = 0.0;    ///< workspace, px
+
+  /// From the scenario's robot diameter d: radius d/2, 0.3 d from
+  /// obstacles, the lane 1.4 d from M; the scenario's workspace.
+  static NavigationParams from_scenario(const scenario::Scenario& s);
 };
 
 class Navigator {

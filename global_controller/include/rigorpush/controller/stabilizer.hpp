@@ -9,6 +9,7 @@
 
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
 
 #include <array>
 #include <optional>
@@ -19,6 +20,9 @@ struct StabilizerParams {
   double robot_diameter = 10.0;  ///< px: the Figure 19 vertex margin and the contact inset
   double rest_distance = 25.0;   ///< px beyond a balance point (thesis: 2.5 diameters)
   double gamma = 0.349066;       ///< rad, rotation rays at ±γ from L3/L4 (thesis: 20°)
+
+  /// robots.diameter, the scenario's rest distance, controller.rotation_gamma.
+  static StabilizerParams from_scenario(const scenario::Scenario& s);
 };
 
 class Stabilizer {

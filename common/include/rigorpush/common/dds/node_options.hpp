@@ -54,10 +54,7 @@ struct CommonFlags {
   }
 };
 
-/// The bad-input policy for a node: count the dropped sample, log the first
-/// of each reason.
-inline void drop_sample(DropCounter& drops, const std::string& reason, const std::string& detail) {
-  if (drops.note(reason)) spdlog::warn("dropped sample: {} ({}); further ones are only counted", reason, detail);
-}
+/// The bad-input policy for a node (traffic.hpp).
+using rp::drop_sample;
 
 }  // namespace rp::dds

@@ -1,0 +1,201 @@
+#pragma once
+// The run's policy (DESIGN.md "Time-steps", "Bad input"), as a pure core:
+// its phases (planning, waiting for the robots, running, completed or
+// failed), registration and late joiners, lost robots and the
+// missing-specialty failure, requests that wait for their step's world,
+// the step limit and the timeouts. Time is given to every call that needs
+// it; there is no clock inside.
+//
+// The node feeds it samples converted to core types and sends what it puts
+// in its outbox, in order.
+
+#include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/common/traffic.hpp"
+#include "rigorpush/controller/fleet.hpp"
+#include "rigorpush/controller/metrics.hpp"
+#include "rigorpush/controller/navigation.hpp"
+#include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/report.hpp"
+#include "rigorpush/controller/results.hpp"
+#include "rigorpush/controller/target_provider.hpp"
+#include "rigorpush/controller/traffic_model.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace rp::controller {
+
+struct RunParams {
+  std::uint32_t seed = 1;
+  double plan_timeout_s = 60.0;      ///< the planner must answer within this, s
+  double plan_resend_s = 1.0;        ///< the plan request goes again after this, s (a VOLATILE match can miss it)
+  double register_timeout_s = 120.0; ///< every robot must register within this of the launch, s
+  double physics_timeout_s = 10.0;   ///< a running experiment without a world for this long fails, s
+  int status_every_steps = 60;       ///< rp/run_status goes out every this many steps besides phase changes
+};
+
+/// A robot's gc_request, converted.
+struct Request {
+  Query query;
+  std::uint32_t seq = 0;
+  bool register_only() const { return query.queries & query::kRegister; }
+};
+
+/// One gc_reply to send: to robot `robot_id`.
+struct Reply {
+  std::uint16_t robot_id = 0;
+  std::uint32_t step = 0;
+  std::uint32_t seq = 0;
+  Answer answer;
+  bool registration = false;  ///< only status, specialty and spawn are filled
+};
+
+/// A robot as the physics server's world sample reports it.
+struct WorldRobot {
+  std::uint16_t id = 0;
+  geom::Vec2 position{0, 0};  ///< px
+  bool lost = false;
+  Behavior behavior = Behavior::Waiting;  ///< its last command's
+};
+
+/// One rp/world sample, converted.
+struct WorldView {
+  std::uint32_t step = 0;
+  geom::Pose object{};
+  geom::Vec2 object_velocity{0, 0};  ///< px/s
+  std::vector<WorldRobot> robots;
+};
+
+/// What rp/run_status says.
+struct StatusView {
+  RunPhase phase = RunPhase::Planning;
+  std::uint32_t step = 0;
+  std::uint16_t task_index = 0;
+  std::uint16_t task_count = 0;
+  TaskType task_type = TaskType::None;
+  double progress = 0.0;
+  std::string reason;
+};
+
+/// What rp/fleet says.
+struct FleetView {
+  std::uint32_t revision = 0;
+  bool started = false;
+  std::vector<Member> members;  ///< dealt members only
+};
+
+/// The planner request to (re)send.
+struct PlanRequestOut {
+  std::uint32_t request_id = 1;
+};
+
+using Outgoing = std::variant<StatusView, FleetView, Reply, PlanRequestOut>;
+
+class Run {
+ public:
+  using TimePoint = std::chrono::steady_clock::time_point;
+
+  Run(scenario::Scenario scenario, RunParams params, TimePoint launched);
+
+  /// Announces the run and asks for the plan.
+  void begin(TimePoint now);
+  void on_plan(const PlanResult& plan);
+  void on_request(const Request& r);
+  /// A world sample arrived at `now` (the physics server is alive).
+  void on_world(const WorldView& w, TimePoint now);
+  void on_contacts(const std::vector<ContactRecord>& contacts);
+  void on_report(const NodeTraffic& r);
+  /// Timeouts, the plan request's resend, the start once every robot is in.
+  void tick(TimePoint now);
+  /// The user stopped the run (SIGINT/SIGTERM).
+  void interrupt();
+  /// The run has ended at `now` (for its wall time).
+  void end(TimePoint now);
+  /// A sample the node could not convert: dropped, counted, logged once.
+  void drop(const std::string& reason, const std::string& detail);
+
+  /// What to send, in order, since the last call.
+  std::vector<Outgoing> take_outbox() { return std::exchange(outbox_, {}); }
+  /// Trace rows (and robots.csv rows) since the last call.
+  std::vector<TraceRow> take_trace() { return std::exchange(trace_, {}); }
+  std::vector<RobotRow> take_robot_rows() { return std::exchange(robot_rows_, {}); }
+  /// Keep robots.csv rows (off by default).
+  void record_robots(bool on) { record_robots_ = on; }
+
+  RunPhase phase() const { return phase_; }
+  bool over() const { return is_terminal(phase_); }
+  const std::string& failure() const { return failure_; }
+  const Fleet& fleet() const { return fleet_; }
+  const scenario::Scenario& scenario() const { return scenario_; }
+  StatusView status() const;
+  /// Reports still expected ("planner", "physics", each robot not lost).
+  std::vector<std::string> expected_reports() const;
+  bool all_reports_in() const;
+
+  /// summary.json; `own_traffic` is the controller's own writes per topic.
+  nlohmann::json summary(const std::map<std::string, TopicTraffic>& own_traffic) const;
+  const std::vector<geom::Pose>& plan_poses() const { return plan_poses_; }
+  const std::vector<TraceSample>& samples() const { return samples_; }
+
+ private:
+  static NavigationParams navigation_params(const scenario::Scenario& s);
+  void fail(const std::string& reason);
+  void publish_status() { outbox_.emplace_back(status()); }
+  void publish_fleet();
+  void register_robot(const Request& r);
+  void answer(const Request& r);
+  void start(TimePoint now);
+  /// The world's robots as the monitor sees them; books their behaviours and
+  /// notes the ones physics reports lost.
+  std::vector<RobotView> robot_views(const WorldView& w);
+  void lose(std::uint16_t id, std::uint32_t step);
+  void record_step(std::uint32_t k);
+  void answer_pending(std::uint32_t k);
+  double seconds(TimePoint from, TimePoint to) const { return std::chrono::duration<double>(to - from).count(); }
+
+  scenario::Scenario scenario_;
+  RunParams params_;
+  Fleet fleet_;
+  Navigator navigator_;
+  std::optional<PathMonitor> monitor_;
+  std::optional<TargetProvider> provider_;
+  RunMetrics metrics_;
+  ThesisTrafficModel thesis_model_;
+  DropCounter drops_;
+  std::optional<PlanResult> plan_;
+  std::vector<geom::Pose> plan_poses_;
+
+  RunPhase phase_ = RunPhase::Planning;
+  std::string failure_;
+  TimePoint launched_;
+  std::optional<TimePoint> started_at_;
+  std::optional<TimePoint> last_world_at_;
+  TimePoint plan_sent_{};
+  double discovery_s_ = 0.0;
+  double wall_s_ = 0.0;
+  std::optional<std::uint32_t> applied_step_;
+  std::uint32_t taxi_steps_ = 0;
+  std::uint32_t final_step_ = 0;
+  geom::Pose object_pose_{};
+  geom::Polygon object_poly_;
+  RobotPositions positions_;
+  std::map<std::uint16_t, Request> pending_;  ///< requests for a step not applied yet
+  std::vector<std::uint16_t> lost_robots_;
+  std::map<std::uint16_t, std::uint32_t> joined_step_;  ///< robots that joined a running experiment
+  std::map<std::string, NodeTraffic> reports_;
+  std::vector<TraceSample> samples_;  ///< for the plots
+
+  std::vector<Outgoing> outbox_;
+  std::vector<TraceRow> trace_;
+  std::vector<RobotRow> robot_rows_;
+  bool record_robots_ = false;
+};
+
+}  // namespace rp::controller

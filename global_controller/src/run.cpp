@@ -1,0 +1,306 @@
+#include "rigorpush/controller/run.hpp"
+
+#include "rigorpush/controller/task_list.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+namespace rp::controller {
+
+using geom::Vec2;
+
+Run::Run(scenario::Scenario scenario, RunParams params, TimePoint launched)
+    : scenario_(std::move(scenario)),
+      params_(params),
+      fleet_(scenario_),
+      navigator_(scenario_.obstacles, NavigationParams::from_scenario(scenario_)),
+      launched_(launched) {}
+
+void Run::begin(TimePoint now) {
+  publish_status();
+  outbox_.emplace_back(PlanRequestOut{});
+  plan_sent_ = now;
+}
+
+StatusView Run::status() const {
+  StatusView st;
+  st.phase = phase_;
+  st.step = applied_step_.value_or(0);
+  if (monitor_) {
+    st.task_index = static_cast<std::uint16_t>(monitor_->task_index());
+    st.task_count = static_cast<std::uint16_t>(monitor_->task_count());
+    st.task_type = monitor_->task().type;
+    st.progress = monitor_->progress();
+  }
+  st.reason = failure_.substr(0, 255);
+  return st;
+}
+
+void Run::publish_fleet() {
+  FleetView f;
+  f.revision = fleet_.revision();
+  f.started = fleet_.started();
+  for (const auto& [id, m] : fleet_.members()) {
+    if (m.specialty) f.members.push_back(m);
+  }
+  outbox_.emplace_back(std::move(f));
+}
+
+void Run::drop(const std::string& reason, const std::string& detail) { drop_sample(drops_, reason, detail); }
+
+void Run::fail(const std::string& reason) {
+  if (over()) return;
+  failure_ = reason;
+  phase_ = RunPhase::Failed;
+  spdlog::error("run failed: {}", reason);
+  publish_status();
+}
+
+void Run::interrupt() { fail("interrupted (SIGINT/SIGTERM)"); }
+
+void Run::end(TimePoint now) { wall_s_ = started_at_ ? seconds(*started_at_, now) : 0.0; }
+
+void Run::on_plan(const PlanResult& r) {
+  if (plan_ || r.request_id != 1) return;
+  plan_ = r;
+  if (!r.ok) {
+    fail("planner: " + r.error);
+    return;
+  }
+  plan_poses_ = r.poses;
+  monitor_.emplace(build_tasks(r.poses), scenario_.object.vertices, StabilizerParams::from_scenario(scenario_),
+                   MonitorParams::from_scenario(scenario_));
+  monitor_->set_free_space([this](const Vec2& from, const Vec2& p) {
+    return navigator_.point_free(p) && navigator_.line_free(from, p);
+  });
+  provider_.emplace(fleet_, *monitor_, navigator_, scenario_.robots.diameter);
+  spdlog::info("plan: {} segments, {} rotations, length {:.1f}, {} tasks", r.segments, r.rotations, r.length,
+               monitor_->task_count());
+  phase_ = RunPhase::WaitingRobots;
+  publish_status();
+}
+
+void Run::register_robot(const Request& r) {
+  const std::uint16_t id = r.query.robot_id;
+  const bool known = fleet_.find(id) != nullptr;
+  if (!known && fleet_.started() && phase_ != RunPhase::Running) return;  // too late to join
+  std::vector<Vec2> occupied;
+  for (const auto& [other, p] : positions_) occupied.push_back(p);
+  const Member& m = fleet_.register_robot(id, occupied);
+  if (!known) {
+    spdlog::info("robot {} registered ({} of {}){}", id, fleet_.size(), scenario_.robots.count,
+                 m.specialty ? " as " + std::string(to_string(*m.specialty)) : "");
+    if (fleet_.started()) {
+      joined_step_[id] = applied_step_.value_or(0);
+      publish_fleet();
+    }
+  }
+  Reply rep;
+  rep.robot_id = id;
+  rep.step = r.query.step;
+  rep.seq = r.seq;
+  rep.registration = true;
+  rep.answer.status = m.specialty ? ReplyStatus::Ok : ReplyStatus::NotRegistered;
+  rep.answer.specialty = m.specialty;
+  rep.answer.spawn = m.spawn;
+  outbox_.emplace_back(std::move(rep));
+}
+
+void Run::answer(const Request& r) {
+  // Built in one expression: GCC 12 falsely warns that a default-made
+  // Answer's optional specialty is read uninitialized when reassigned.
+  Answer a = provider_ ? provider_->answer(r.query, object_poly_, object_pose_, positions_) : Answer{};
+  if (!provider_) {
+    a.status = ReplyStatus::NotRegistered;
+    if (const Member* m = fleet_.find(r.query.robot_id)) a.specialty = m->specialty;
+  }
+  if (over()) a.status = ReplyStatus::RunOver;
+  if (a.status == ReplyStatus::Ok) thesis_model_.add(r.query.robot_id, thesis_model_bytes(r.query, a));
+  outbox_.emplace_back(Reply{r.query.robot_id, r.query.step, r.seq, std::move(a), false});
+}
+
+void Run::on_request(const Request& r) {
+  const std::uint16_t id = r.query.robot_id;
+  if (r.register_only()) {
+    register_robot(r);
+    return;
+  }
+  if (!fleet_.find(id)) {
+    drop("gc_request from an unregistered robot", "robot " + std::to_string(id));
+    return;
+  }
+  if (!applied_step_ || r.query.step > *applied_step_) {
+    pending_[id] = r;  // answered once the world of that step is applied
+    return;
+  }
+  if (r.query.step < *applied_step_) {
+    drop("gc_request for a past step", "robot " + std::to_string(id) + " step " + std::to_string(r.query.step));
+    return;
+  }
+  answer(r);
+}
+
+void Run::start(TimePoint now) {
+  fleet_.start(params_.seed);
+  discovery_s_ = seconds(launched_, now);
+  started_at_ = now;
+  phase_ = RunPhase::Running;
+  spdlog::info("all {} robots registered after {:.2f} s; run starts", fleet_.size(), discovery_s_);
+  publish_fleet();
+  publish_status();
+}
+
+void Run::tick(TimePoint now) {
+  if (over()) return;
+  if (!plan_) {
+    if (seconds(launched_, now) > params_.plan_timeout_s) {
+      fail("planner did not answer within " + std::to_string(static_cast<int>(params_.plan_timeout_s)) + " s");
+    } else if (seconds(plan_sent_, now) > params_.plan_resend_s) {
+      outbox_.emplace_back(PlanRequestOut{});
+      plan_sent_ = now;
+    }
+    return;
+  }
+  // A physics server that died (or hangs) stops the world: fail the run
+  // rather than wait for a step that never comes.
+  if (started_at_ && last_world_at_ && seconds(*last_world_at_, now) > params_.physics_timeout_s) {
+    fail("physics server silent for " + std::to_string(static_cast<int>(params_.physics_timeout_s)) +
+         " s (no rp/world sample)");
+    return;
+  }
+  if (phase_ != RunPhase::WaitingRobots) return;
+  if (static_cast<int>(fleet_.size()) >= scenario_.robots.count) {
+    start(now);
+  } else if (seconds(launched_, now) > params_.register_timeout_s) {
+    fail("only " + std::to_string(fleet_.size()) + " of " + std::to_string(scenario_.robots.count) +
+         " robots registered within " + std::to_string(static_cast<int>(params_.register_timeout_s)) + " s");
+  }
+}
+
+void Run::on_contacts(const std::vector<ContactRecord>& contacts) {
+  for (const ContactRecord& c : contacts) metrics_.add_contact(c);
+}
+
+void Run::on_report(const NodeTraffic& r) { reports_[r.key()] = r; }
+
+std::vector<std::string> Run::expected_reports() const {
+  std::vector<std::string> keys{"planner", "physics"};
+  for (const auto& [id, m] : fleet_.members()) {
+    if (!m.lost) keys.push_back("robot_" + std::to_string(id));
+  }
+  return keys;
+}
+
+bool Run::all_reports_in() const {
+  for (const auto& k : expected_reports()) {
+    if (!reports_.count(k)) return false;
+  }
+  return true;
+}
+
+nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traffic) const {
+  const std::vector<std::string> expected = expected_reports();
+  return summary_json(RunRecord{scenario_, params_.seed, phase_, failure_, applied_step_, final_step_, taxi_steps_,
+                                wall_s_, discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_,
+                                fleet_, joined_step_, reports_, expected, own_traffic, drops_});
+}
+
+void Run::on_world(const WorldView& w, TimePoint now) {
+  last_world_at_ = now;
+  if (!monitor_ || !fleet_.started()) return;
+  const std::uint32_t k = w.step;
+  if (applied_step_ && k == *applied_step_) return;  // physics re-sent a stalled step
+  if (applied_step_ && k < *applied_step_) {
+    drop("world sample for an old step", "step " + std::to_string(k));
+    return;
+  }
+  applied_step_ = k;
+  object_pose_ = w.object;
+  object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
+  std::vector<RobotView> views = robot_views(w);
+  monitor_->update(k, object_pose_, w.object_velocity, views);
+  if (const auto late = monitor_->take_timed_out(); !late.empty()) {
+    std::string who;
+    for (const auto& [id, off] : late) who += fmt::format(" {} ({:.0f} px)", id, off);
+    spdlog::warn("step {}: reposition gave up waiting for robots{}", k, who);
+  }
+  record_step(k);
+  if (over()) return;
+  if (monitor_->finished()) {
+    phase_ = RunPhase::Completed;
+    spdlog::info("run completed at step {}", k);
+    publish_status();
+    return;
+  }
+  if (k >= static_cast<std::uint32_t>(scenario_.controller.max_steps)) {
+    fail("step limit of " + std::to_string(scenario_.controller.max_steps) + " reached before the goal");
+    return;
+  }
+  if (k % static_cast<std::uint32_t>(params_.status_every_steps) == 0) publish_status();
+  answer_pending(k);
+}
+
+std::vector<RobotView> Run::robot_views(const WorldView& w) {
+  positions_.clear();
+  std::vector<RobotView> views;
+  bool taxiing = false;
+  for (const WorldRobot& rk : w.robots) {
+    const Member* m = fleet_.find(rk.id);
+    if (!m || !m->specialty) continue;
+    if (rk.lost && !m->lost) lose(rk.id, w.step);
+    const RobotView v{rk.id, *m->specialty, rk.position, rk.lost};
+    views.push_back(v);
+    if (rk.lost) continue;
+    positions_[rk.id] = v.position;
+    metrics_.add_behavior(rk.behavior);
+    thesis_model_.commit(rk.id, rk.behavior);
+    if (record_robots_) robot_rows_.push_back({w.step, rk.id, v.specialty, v.position, rk.behavior});
+    taxiing = taxiing || rk.behavior == Behavior::Taxiing;
+  }
+  if (taxiing) taxi_steps_ = w.step + 1;
+  return views;
+}
+
+void Run::lose(std::uint16_t id, std::uint32_t k) {
+  const auto spec = fleet_.mark_lost(id);
+  lost_robots_.push_back(id);
+  spdlog::warn("robot {} ({}) reported lost by physics at step {}", id, spec ? std::string(to_string(*spec)) : "?",
+               k);
+  publish_fleet();
+  if (const auto missing = fleet_.missing_specialty()) {
+    fail("robot " + std::to_string(id) + " lost at step " + std::to_string(k) + "; no " +
+         std::string(to_string(*missing)) + " left");
+  }
+}
+
+void Run::record_step(std::uint32_t k) {
+  TraceRow row;
+  row.step = k;
+  row.task_index = monitor_->task_index();
+  row.task_type = monitor_->task().type;
+  row.subtask = monitor_->subtask();
+  row.x = object_pose_.x;
+  row.y = object_pose_.y;
+  row.theta = object_pose_.theta;
+  row.deviation = monitor_->deviation();
+  metrics_.add_deviation(row.deviation, monitor_->deviation_is_rotate());
+  trace_.push_back(row);
+  samples_.push_back({k, object_pose_, row.deviation, monitor_->deviation_is_rotate()});
+  final_step_ = k;
+}
+
+void Run::answer_pending(std::uint32_t k) {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    if (it->second.query.step == k) {
+      answer(it->second);
+      it = pending_.erase(it);
+    } else if (it->second.query.step < k) {
+      drop("gc_request for a past step", "robot " + std::to_string(it->first));
+      it = pending_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace rp::controller
