@@ -1,0 +1,312 @@
+// The run's policy, with an injected clock: phases, registration and late
+// joiners, lost robots, pending requests, the step limit and the timeouts.
+#include "rigorpush/controller/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace rp;
+using namespace rp::controller;
+using geom::Vec2;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+// Inside a TEST body, RunCore names testing::Test::Run.
+using RunCore = rp::controller::Run;
+
+namespace {
+const RunCore::TimePoint t0{};
+
+scenario::Scenario small_scenario(int robots = 3) {
+  scenario::Scenario s;
+  s.name = "unit";
+  s.workspace = {1000, 800};
+  s.object.vertices = {{-50, -33}, {50, -33}, {50, 33}, {-50, 33}};
+  s.start = {300, 300, 0};
+  s.goal = {500, 300, 0};
+  s.robots.count = robots;
+  s.robots.diameter = 10;
+  s.robots.entrance = {40, 40};
+  s.controller.max_steps = 1000;
+  return s;
+}
+
+PlanResult straight_plan() {
+  PlanResult p;
+  p.request_id = 1;
+  p.ok = true;
+  p.planner = "dijkstra";
+  p.poses = {{300, 300, 0}, {500, 300, 0}};
+  p.segments = 1;
+  p.length = 200;
+  return p;
+}
+
+Request registration(std::uint16_t id) {
+  Request r;
+  r.query.robot_id = id;
+  r.query.step = kNoStep;
+  r.query.queries = query::kRegister;
+  return r;
+}
+
+Request task_query(std::uint16_t id, std::uint32_t step) {
+  Request r;
+  r.query.robot_id = id;
+  r.query.step = step;
+  r.query.queries = query::kTask;
+  r.seq = step + 1;
+  return r;
+}
+
+WorldView world(std::uint32_t step, const RunCore& run, std::vector<std::uint16_t> lost = {}) {
+  WorldView w;
+  w.step = step;
+  w.object = {300, 300, 0};
+  double x = 200;
+  for (const auto& [id, m] : run.fleet().members()) {
+    const bool is_lost = std::find(lost.begin(), lost.end(), id) != lost.end();
+    w.robots.push_back({id, {x += 20, 100}, is_lost, Behavior::Waiting});
+  }
+  return w;
+}
+
+template <typename T>
+std::vector<T> sent(RunCore& run) {
+  std::vector<T> out;
+  for (auto& o : run.take_outbox()) {
+    if (auto* x = std::get_if<T>(&o)) out.push_back(*x);
+  }
+  return out;
+}
+
+/// A run through planning and registration: running at t0 + 1 s.
+RunCore running(int robots = 3) {
+  RunCore run(small_scenario(robots), RunParams{}, t0);
+  run.begin(t0);
+  run.on_plan(straight_plan());
+  for (int id = 1; id <= robots; ++id) run.on_request(registration(static_cast<std::uint16_t>(id)));
+  run.tick(t0 + seconds(1));
+  run.take_outbox();
+  return run;
+}
+}  // namespace
+
+TEST(Run, BeginsByAnnouncingItselfAndAskingForThePlanAgainUntilAnswered) {
+  RunCore run(small_scenario(), RunParams{}, t0);
+  run.begin(t0);
+  auto out = run.take_outbox();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(std::get<StatusView>(out[0]).phase, RunPhase::Planning);
+  EXPECT_TRUE(std::holds_alternative<PlanRequestOut>(out[1]));
+  run.tick(t0 + milliseconds(900));
+  EXPECT_TRUE(sent<PlanRequestOut>(run).empty());
+  run.tick(t0 + milliseconds(1100));
+  EXPECT_EQ(sent<PlanRequestOut>(run).size(), 1u) << "a VOLATILE match can miss the first request";
+  run.on_plan(straight_plan());
+  EXPECT_EQ(run.phase(), RunPhase::WaitingRobots);
+  run.tick(t0 + milliseconds(2500));
+  EXPECT_TRUE(sent<PlanRequestOut>(run).empty());
+}
+
+TEST(Run, APlannerThatFailsOrNeverAnswersFailsTheRun) {
+  RunCore refused(small_scenario(), RunParams{}, t0);
+  PlanResult bad = straight_plan();
+  bad.ok = false;
+  bad.error = "goal in collision";
+  refused.on_plan(bad);
+  EXPECT_EQ(refused.phase(), RunPhase::Failed);
+  EXPECT_EQ(refused.failure(), "planner: goal in collision");
+
+  RunCore silent(small_scenario(), RunParams{}, t0);
+  silent.begin(t0);
+  silent.tick(t0 + seconds(61));
+  EXPECT_EQ(silent.failure(), "planner did not answer within 60 s");
+
+  RunCore other(small_scenario(), RunParams{}, t0);
+  PlanResult stray = straight_plan();
+  stray.request_id = 7;
+  other.on_plan(stray);
+  EXPECT_EQ(other.phase(), RunPhase::Planning) << "an answer to another request is not ours";
+}
+
+TEST(Run, StartsOnceEveryRobotRegisteredAndDealsInIdOrder) {
+  RunCore run(small_scenario(), RunParams{}, t0);
+  run.on_plan(straight_plan());
+  for (std::uint16_t id : {9, 3}) run.on_request(registration(id));
+  auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 2u);
+  EXPECT_EQ(replies[0].answer.status, ReplyStatus::NotRegistered) << "registered, not dealt yet";
+  run.tick(t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::WaitingRobots);
+  run.on_request(registration(5));
+  run.tick(t0 + seconds(2));
+  EXPECT_EQ(run.phase(), RunPhase::Running);
+  const auto fleets = sent<FleetView>(run);
+  ASSERT_EQ(fleets.size(), 1u);
+  EXPECT_TRUE(fleets[0].started);
+  EXPECT_EQ(*run.fleet().find(3)->specialty, Specialty::Pusher);
+  EXPECT_EQ(*run.fleet().find(9)->specialty, Specialty::RightAdjuster);
+  run.on_request(registration(3));  // a repeat: idempotent
+  replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].answer.status, ReplyStatus::Ok);
+  EXPECT_TRUE(replies[0].registration);
+}
+
+TEST(Run, TooFewRobotsWithinTheRegisterTimeoutFailsTheRun) {
+  RunCore run(small_scenario(), RunParams{}, t0);
+  run.on_plan(straight_plan());
+  run.on_request(registration(1));
+  run.tick(t0 + seconds(121));
+  EXPECT_EQ(run.failure(), "only 1 of 3 robots registered within 120 s");
+}
+
+TEST(Run, ALateJoinerGetsTheSmallestTeamAndIsRecordedButNotAfterTheEnd) {
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.take_outbox();
+  run.on_request(registration(40));
+  const auto fleets = sent<FleetView>(run);
+  ASSERT_EQ(fleets.size(), 1u) << "the physics server learns of the joiner";
+  EXPECT_EQ(fleets[0].members.size(), 4u);
+  EXPECT_TRUE(run.fleet().find(40)->specialty.has_value());
+  const auto summary = run.summary({});
+  EXPECT_EQ(summary["robots_joined"], 1);
+
+  RunCore over = running();
+  over.interrupt();
+  over.on_request(registration(41));
+  EXPECT_EQ(over.fleet().find(41), nullptr) << "too late to join";
+}
+
+TEST(Run, RequestsWaitForTheirStepsWorldAndPastOnesAreDropped) {
+  RunCore run = running();
+  run.on_request(task_query(1, 0));
+  EXPECT_TRUE(sent<Reply>(run).empty()) << "no world applied yet";
+  run.on_world(world(0, run), t0 + seconds(1));
+  auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].robot_id, 1);
+  EXPECT_EQ(replies[0].step, 0u);
+  EXPECT_EQ(replies[0].answer.task_type, TaskType::Reposition);
+  run.on_request(task_query(2, 0));  // the applied step: answered at once
+  EXPECT_EQ(sent<Reply>(run).size(), 1u);
+  run.on_request(task_query(3, 2));  // waits for step 2
+  run.on_world(world(1, run), t0 + seconds(1));
+  EXPECT_TRUE(sent<Reply>(run).empty());
+  run.on_request(task_query(3, 0));
+  run.on_request(task_query(77, 1));
+  const auto summary = run.summary({});
+  EXPECT_EQ(summary["dropped_samples"]["controller"]["gc_request for a past step"], 1);
+  EXPECT_EQ(summary["dropped_samples"]["controller"]["gc_request from an unregistered robot"], 1);
+  run.on_world(world(2, run), t0 + seconds(1));
+  EXPECT_EQ(sent<Reply>(run).size(), 1u);
+}
+
+TEST(Run, RepeatedWorldsAreIgnoredAndOldOnesDropped) {
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.on_world(world(1, run), t0 + seconds(1));
+  run.on_world(world(1, run), t0 + seconds(1));  // physics re-sent a stalled step
+  run.on_world(world(0, run), t0 + seconds(1));
+  EXPECT_EQ(run.take_trace().size(), 2u);
+  EXPECT_EQ(run.summary({})["dropped_samples"]["controller"]["world sample for an old step"], 1);
+}
+
+TEST(Run, ALostRobotIsRemovedAndTheRunFailsOnlyWhenItsSpecialtyIsGone) {
+  RunCore run = running(4);  // two pushers (ids 1, 4), one adjuster each side
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.take_outbox();
+  run.on_world(world(1, run, {4}), t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::Running) << "a pusher is left";
+  EXPECT_EQ(sent<FleetView>(run).size(), 1u);
+  const auto expected = run.expected_reports();
+  EXPECT_EQ(std::count(expected.begin(), expected.end(), "robot_4"), 0) << "a lost robot sends no report";
+  run.on_world(world(2, run, {4, 2}), t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::Failed);
+  EXPECT_EQ(run.failure(), "robot 2 lost at step 2; no left_adjuster left");
+  EXPECT_EQ(run.summary({})["lost_robots"], (std::vector<int>{4, 2}));
+}
+
+TEST(Run, ASilentPhysicsServerFailsARunningRunOnly) {
+  RunCore waiting(small_scenario(), RunParams{}, t0);
+  waiting.on_plan(straight_plan());
+  waiting.on_world(WorldView{}, t0);
+  waiting.tick(t0 + seconds(30));
+  EXPECT_EQ(waiting.phase(), RunPhase::WaitingRobots) << "the lockstep has not started: nothing to miss";
+
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.tick(t0 + seconds(10));
+  EXPECT_EQ(run.phase(), RunPhase::Running);
+  run.tick(t0 + milliseconds(11001));
+  EXPECT_EQ(run.failure(), "physics server silent for 10 s (no rp/world sample)");
+}
+
+TEST(Run, TheStepLimitEndsTheRunWithItsReason) {
+  auto s = small_scenario();
+  s.controller.max_steps = 3;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0);
+  for (std::uint32_t k = 0; k <= 3; ++k) run.on_world(world(k, run), t0);
+  EXPECT_EQ(run.failure(), "step limit of 3 reached before the goal");
+}
+
+TEST(Run, StatusGoesOutOnPhaseChangesAndEveryStatusInterval) {
+  RunCore run = running();
+  int statuses = 0;
+  for (std::uint32_t k = 0; k <= 120; ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    statuses += static_cast<int>(sent<StatusView>(run).size());
+  }
+  EXPECT_EQ(statuses, 3) << "steps 0, 60 and 120";
+  run.interrupt();
+  const auto last = sent<StatusView>(run);
+  ASSERT_EQ(last.size(), 1u);
+  EXPECT_EQ(last[0].phase, RunPhase::Failed);
+  EXPECT_EQ(last[0].reason, "interrupted (SIGINT/SIGTERM)");
+}
+
+TEST(Run, OnceOverEveryRequestIsToldTheRunIsOver) {
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.interrupt();
+  run.take_outbox();
+  run.on_request(task_query(1, 0));
+  const auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].answer.status, ReplyStatus::RunOver);
+}
+
+TEST(Run, ReportsAreExpectedFromThePlannerThePhysicsAndEveryRobot) {
+  RunCore run = running();
+  EXPECT_FALSE(run.all_reports_in());
+  for (const char* node : {"planner", "physics"}) run.on_report(NodeTraffic{node, kNoRobot, {}, 0, {}});
+  for (std::uint16_t id = 1; id <= 3; ++id) {
+    EXPECT_FALSE(run.all_reports_in());
+    run.on_report(NodeTraffic{"robot", id, {{"rp/gc_request", {10, 400}}}, 1, {5, 0, 0, 0, 0, 0, 7, 0}});
+  }
+  EXPECT_TRUE(run.all_reports_in());
+  const auto s = run.summary({{"rp/robot_*/gc_reply", {10, 300}}});
+  EXPECT_EQ(s["traffic"]["payload_bytes"]["robot_controller"], 1500);
+  EXPECT_EQ(s["traffic"]["reports_received"], 5);
+  EXPECT_EQ(s["dropped_samples"]["other_nodes"], 3);
+  EXPECT_EQ(s["fleet"][0]["steps"], 12);
+  EXPECT_EQ(s["fleet"][0]["behavior_steps"]["pushing"], 7);
+}
+
+TEST(Run, TheTraceHasOneRowPerAppliedStepAndRobotRowsOnlyWhenAsked) {
+  RunCore run = running();
+  run.record_robots(true);
+  run.on_world(world(0, run), t0 + seconds(1));
+  const auto rows = run.take_trace();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].task_type, TaskType::Reposition);
+  EXPECT_EQ(run.take_robot_rows().size(), 3u);
+  run.record_robots(false);
+  run.on_world(world(1, run), t0 + seconds(1));
+  EXPECT_TRUE(run.take_robot_rows().empty());
+}
