@@ -21,8 +21,24 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   return p;
 }
 
+SpeedParams MonitorParams::speed() const {
+  SpeedParams p;
+  p.align_epsilon = align_epsilon;
+  p.orient_epsilon = orient_epsilon;
+  p.rotation_recentre = rotation_recentre;
+  p.push_end_tolerance = push_end_tolerance;
+  p.robot_diameter = robot_diameter;
+  p.slow_distance = slow_distance;
+  p.min_speed_scale = min_speed_scale;
+  p.cruise_speed_scale = cruise_speed_scale;
+  p.correcting_speed_scale = correcting_speed_scale;
+  p.rotate_speed_scale = rotate_speed_scale;
+  p.rotate_slow_angle = rotate_slow_angle;
+  return p;
+}
+
 PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
-    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp) {
+    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp), speed_(mp.speed()) {
   // Room for a final re-centre, so appending it never moves the task a
   // reference in update() points at.
   tasks_.reserve(tasks_.size() + 2);
@@ -63,77 +79,42 @@ PointType PathMonitor::rest_point(Specialty s) const {
 
 double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& robot) const {
   const Task& t = task();
-  auto ramp = [&](double err, double full) { return std::clamp(err / full, params_.min_speed_scale, 1.0); };
-  if (couple_active()) {
-    // A rotation, and a reorientation during a push, are turned by a couple:
-    // the two adjusters push at opposite ends of M (the pushers stand back).
-    // The thesis reorients with the left adjuster alone, which shoves M
-    // sideways as much as it turns it, and a team of them much more.
-    if (s == Specialty::Pusher) return 1.0;
-    if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
-      // Standing by at its rest slot: park there.
-      return off_slot(couple_point(s), *robot) < params_.robot_diameter ? 0.0 : params_.correcting_speed_scale;
-    }
-    // The couple starts only when both sides are manned: a side that
-    // arrives first waits at its point instead of shoving M alone.
-    if (!couple_manned_ && robot && off_slot(couple_point(s), *robot) < kMannedRadius * params_.robot_diameter) {
-      return 0.0;
-    }
-    // Slowing the turn as the target heading nears lets the 0.5° window
-    // catch it (at full speed M turns more than a degree per step).
-    const double base =
-        t.type == TaskType::Rotate
-            ? std::min(params_.rotate_speed_scale, ramp(rotation_remaining_, params_.rotate_slow_angle))
-            : std::min(params_.rotate_speed_scale, ramp(std::abs(heading_error_), 4.0 * params_.orient_epsilon));
-    // Hold C in place: the couple's two pushes are never exactly equal, and
-    // whatever the difference beats the floor's friction moves C. The side
-    // whose push direction C has drifted along eases off (the other side
-    // then pushes C back), in proportion to the drift: from p_i in a
-    // rotation, from the segment's line in a reorientation.
-    const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
-    const Vec2 c = object_.position();
-    const Task& ft = frame_task();
-    const Vec2 ref =
-        t.type == TaskType::Rotate ? Vec2(tasks_[index_].from) : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * lateral_);
-    const double along = (c - ref).dot(push_dir);
-    // Full easing (that side stops) at a drift of two ε: a couple that keeps
-    // C on its point within about a pixel.
-    const double gain = 1.0 / std::max(1e-6, 2.0 * params_.align_epsilon);
-    return base * std::clamp(1.0 - gain * along, 0.0, 2.0);
-  }
-  if (t.type == TaskType::Rotate) {
-    // Temporary push back to p_i: the pushers push, slowing as C nears it.
-    if (s != Specialty::Pusher) return 1.0;
-    return std::min(params_.correcting_speed_scale, ramp(deviation_, 2.0 * params_.rotation_recentre));
-  }
+  if (couple_active()) return couple_speed(s, robot);
+  if (t.type == TaskType::Rotate) return speed_.temporary_push(s, measure_);
   if (t.type != TaskType::Push) return 1.0;
-  switch (subtask_) {
-    case SubTask::DriftedLeft:
-    case SubTask::DriftedRight:
-      if (s != Specialty::Pusher) return ramp(std::abs(lateral_), 4.0 * params_.align_epsilon);
-      {
-        // A back edge that is not square to the push (a diamond, a
-        // polygon's oblique side) pushes M sideways as well as forward: the
-        // pushers ease off as the drift grows and stand still beyond three
-        // ε, so the adjuster's correction wins instead of chasing it.
-        const double ease =
-            std::clamp(1.0 - (std::abs(lateral_) - params_.align_epsilon) / (2.0 * params_.align_epsilon), 0.0, 1.0);
-        if (remaining_ <= params_.push_end_tolerance) return 0.0;
-        return ease * std::min(params_.correcting_speed_scale, ramp(remaining_, params_.slow_distance));
-      }
-    default:
-      break;
+  return speed_.push(s, subtask_, measure_);
+}
+
+double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& robot) const {
+  // A rotation, and a reorientation during a push, are turned by a couple:
+  // the two adjusters push at opposite ends of M (the pushers stand back).
+  // The thesis reorients with the left adjuster alone, which shoves M
+  // sideways as much as it turns it, and a team of them much more.
+  if (s == Specialty::Pusher) return 1.0;
+  if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
+    return speed_.standby(off_slot(couple_point(s), *robot));
   }
-  if (s != Specialty::Pusher) return 1.0;
-  if (remaining_ <= params_.push_end_tolerance) return 0.0;  // at the end: hold while the adjusters finish
-  return std::min(params_.cruise_speed_scale, ramp(remaining_, params_.slow_distance));
+  // The couple starts only when both sides are manned: a side that arrives
+  // first waits at its point instead of shoving M alone.
+  if (!couple_.manned && robot && off_slot(couple_point(s), *robot) < kMannedRadius * params_.robot_diameter) {
+    return 0.0;
+  }
+  // The side whose push direction C has drifted along eases off: from p_i
+  // in a rotation, from the segment's line in a reorientation.
+  const Task& t = task();
+  const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
+  const Vec2 c = object_.position();
+  const Task& ft = frame_task();
+  const Vec2 ref = t.type == TaskType::Rotate ? Vec2(tasks_[index_].from)
+                                              : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * measure_.lateral);
+  return speed_.couple(t.type == TaskType::Rotate, measure_, (c - ref).dot(push_dir));
 }
 
 double PathMonitor::progress() const {
   if (total_length_ <= 0.0) return finished_ ? 1.0 : 0.0;
   double along = done_length_;
   const Task& t = task();
-  if (t.type == TaskType::Push) along += std::clamp(t.length() - remaining_, 0.0, t.length());
+  if (t.type == TaskType::Push) along += std::clamp(t.length() - measure_.remaining, 0.0, t.length());
   return std::clamp(along / total_length_, 0.0, 1.0);
 }
 
@@ -160,8 +141,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
     }
   }
   subtask_ = SubTask::None;
-  couple_manned_ = false;
-  couple_wait_since_ = step;
+  couple_.restart(step);
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
 }
@@ -272,146 +252,163 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
   for (int pass = 0; pass < 4 && !finished_; ++pass) {
     update_stabilizer();
     if (index_ >= tasks_.size()) {
-      const Task& last = done_task_;
-      deviation_ = tasks_.empty() ? 0.0 : (c - last.to).norm();
-      deviation_rotate_ = false;
-      if (velocity.norm() < params_.settle_speed ||
-          step - settle_started_ >= static_cast<std::uint32_t>(params_.settle_max_steps)) {
-        finished_ = true;
-      }
+      settle(step, c, velocity);
       return;
     }
-    const Task& t = tasks_[index_];
-    const Task& ft = frame_task();
-    if (ft.type == TaskType::Push) {
-      lateral_ = geom::cross(ft.axis, c - ft.from);
-      remaining_ = (ft.to - c).dot(ft.axis);
-      heading_error_ = geom::wrap_angle(object.theta - ft.theta);
-      deviation_ = std::abs(lateral_);
-      deviation_rotate_ = false;
-    } else {
-      lateral_ = 0.0;
-      remaining_ = 0.0;
-      heading_error_ = geom::wrap_angle(object.theta - ft.target_theta);
-      rotation_remaining_ = ft.rotation_dir != 0 ? -heading_error_ * ft.rotation_dir : std::abs(heading_error_);
-      deviation_ = (c - ft.from).norm();
-      deviation_rotate_ = ft.type == TaskType::Rotate;
-    }
-
-    bool complete = false;
-    switch (t.type) {
-      case TaskType::Push:
-        // The last push also waits for the adjusters to bring C onto the
-        // line: its end is the goal.
-        complete = remaining_ <= params_.push_end_tolerance &&
-                   (index_ + 1 < tasks_.size() || std::abs(lateral_) <= params_.align_epsilon);
-        break;
-      case TaskType::Rotate:
-        // Past the target counts as done too: the next push's reorientation
-        // takes back a small overshoot, where waiting for the window again
-        // would cost a whole extra turn.
-        complete = rotation_remaining_ <= params_.angle_tolerance;
-        break;
-      case TaskType::Reposition:
-        complete = robots_ready(robots);
-        if (!complete && step - task_started_ >= static_cast<std::uint32_t>(params_.ready_timeout_steps)) {
-          complete = true;
-          timed_out_.clear();
-          for (const RobotView& r : robots) {
-            if (r.lost) continue;
-            const double off = off_slot(rest_point(r.specialty), r);
-            if (off > kReadyRadius * params_.robot_diameter) timed_out_.emplace_back(r.id, off);
-          }
-        }
-        break;
-      default:
-        complete = true;
-        break;
-    }
-    if (complete && index_ + 1 == tasks_.size() && !final_recentre_added_ &&
-        (c - t.to).norm() > params_.final_tolerance) {
-      // The last task left C off the goal: a rotation's couple drifts it, and
-      // a push can overrun its end (a reorientation's couple creeps M along).
-      append_final_recentre(c);
-    }
-    if (complete) {
-      if (t.type == TaskType::Push) done_length_ += t.length();
-      ++index_;
-      begin_task(step, robots);
+    measure(c, object.theta);
+    if (task_complete(step, robots)) {
+      advance(step, robots, c);
       continue;
     }
-
     // Sub-tasks: reorientation outranks realignment (Figure 30).
-    const SubTask previous_subtask = subtask_;
-    if (t.type == TaskType::Push) {
-      const double he = heading_error_, la = lateral_;
-      const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
-      const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
-      const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
-      // A couple still waiting to be manned is not stalled: it has not begun.
-      if (orienting && (!couple_manned_ || std::abs(he) < orient_best_ - kProgressEpsilon)) {
-        orient_best_ = std::abs(he);
-        orient_best_step_ = step;
-      }
-      // A couple that has stopped gaining (friction beats its levers, a side
-      // jammed short of its point) lets go and may not start again for as
-      // long: the push goes on meanwhile and the next couple forms afresh,
-      // where holding would stall the run for ever.
-      const bool stalled = orienting && step - orient_best_step_ >= kOrientStallSteps;
-      if (stalled) orient_blocked_until_ = step + kOrientRestSteps;
-      // Nor does the hysteresis outrank a drift: a couple on non-parallel
-      // edges slides M as it turns, and within the threshold the drift is
-      // the larger error (exp3 at 48: 2.8 px while the heading sat at 0.48°).
-      const bool drifting = std::abs(he) <= oe && std::abs(la) > ae;
-      if (orienting && std::abs(he) > rel * oe && !stalled && !drifting) {
-        // Keep going until the heading is well inside its threshold, the
-        // way the error now says (a turn that overshot comes back).
-        subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
-      } else if (std::abs(he) > oe && step >= orient_blocked_until_) {
-        subtask_ = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
-      } else if (aligning && std::abs(la) > rel * ae) {
-        subtask_ = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;
-      } else if (std::abs(la) > ae) {
-        subtask_ = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;
-      } else {
-        subtask_ = SubTask::None;
-      }
-    } else if (t.type == TaskType::Rotate) {
-      const double off = (c - t.from).norm();
-      const bool pushing_back = subtask_ == SubTask::TemporaryPush;
-      // The temporary push is a push task of its own from where C was to
-      // p_i: it ends at p_i's foot on its line even if C is not exactly
-      // back (a new one starts, along the new direction, if still needed).
-      const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
-      if (short_of_target && (pushing_back ? off > params_.release_fraction * params_.rotation_recentre
-                                           : off > params_.rotation_recentre)) {
-        if (!pushing_back) {
-          subtask_ = SubTask::TemporaryPush;
-          temp_axis_world_ = (t.from - c).normalized();
-          temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
-          stabilizer_.reset_memory();
-          update_stabilizer();
-        }
-      } else if (pushing_back) {
-        subtask_ = SubTask::None;
-        couple_manned_ = false;
-        couple_wait_since_ = step;
-        stabilizer_.reset_memory();
-        update_stabilizer();
-      }
+    const SubTask previous = subtask_;
+    const TaskType type = tasks_[index_].type;
+    if (type == TaskType::Push) {
+      push_subtask(step);
+    } else if (type == TaskType::Rotate) {
+      rotate_subtask(step, object);
     } else {
       subtask_ = SubTask::None;
     }
-    if (subtask_ != previous_subtask) {
-      couple_manned_ = false;
-      couple_wait_since_ = step;
-      orient_best_ = std::abs(heading_error_);
-      orient_best_step_ = step;
+    if (subtask_ != previous) {
+      couple_.restart(step);
+      couple_.orient_best = std::abs(measure_.heading_error);
+      couple_.orient_best_step = step;
     }
-    if (couple_active() && !couple_manned_) {
-      couple_manned_ = couple_manned(robots) || step - couple_wait_since_ >= kMannedTimeoutSteps;
+    if (couple_active() && !couple_.manned) {
+      couple_.manned = couple_manned(robots) || step - couple_.wait_since >= kMannedTimeoutSteps;
     }
     return;
+  }
+}
+
+void PathMonitor::settle(std::uint32_t step, const Vec2& c, const Vec2& velocity) {
+  measure_.deviation = tasks_.empty() ? 0.0 : (c - done_task_.to).norm();
+  measure_.deviation_rotate = false;
+  if (velocity.norm() < params_.settle_speed ||
+      step - settle_started_ >= static_cast<std::uint32_t>(params_.settle_max_steps)) {
+    finished_ = true;
+  }
+}
+
+void PathMonitor::measure(const Vec2& c, double theta) {
+  const Task& ft = frame_task();
+  Measure& m = measure_;
+  if (ft.type == TaskType::Push) {
+    m.lateral = geom::cross(ft.axis, c - ft.from);
+    m.remaining = (ft.to - c).dot(ft.axis);
+    m.heading_error = geom::wrap_angle(theta - ft.theta);
+    m.deviation = std::abs(m.lateral);
+    m.deviation_rotate = false;
+  } else {
+    // rotation_remaining keeps its value through a push frame.
+    m.lateral = 0.0;
+    m.remaining = 0.0;
+    m.heading_error = geom::wrap_angle(theta - ft.target_theta);
+    m.rotation_remaining =
+        ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);
+    m.deviation = (c - ft.from).norm();
+    m.deviation_rotate = ft.type == TaskType::Rotate;
+  }
+}
+
+bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>& robots) {
+  switch (tasks_[index_].type) {
+    case TaskType::Push:
+      // The last push also waits for the adjusters to bring C onto the
+      // line: its end is the goal.
+      return measure_.remaining <= params_.push_end_tolerance &&
+             (index_ + 1 < tasks_.size() || std::abs(measure_.lateral) <= params_.align_epsilon);
+    case TaskType::Rotate:
+      // Past the target counts as done too: the next push's reorientation
+      // takes back a small overshoot, where waiting for the window again
+      // would cost a whole extra turn.
+      return measure_.rotation_remaining <= params_.angle_tolerance;
+    case TaskType::Reposition:
+      if (robots_ready(robots)) return true;
+      if (step - task_started_ < static_cast<std::uint32_t>(params_.ready_timeout_steps)) return false;
+      timed_out_.clear();
+      for (const RobotView& r : robots) {
+        if (r.lost) continue;
+        const double off = off_slot(rest_point(r.specialty), r);
+        if (off > kReadyRadius * params_.robot_diameter) timed_out_.emplace_back(r.id, off);
+      }
+      return true;
+    default:
+      return true;
+  }
+}
+
+void PathMonitor::advance(std::uint32_t step, const std::vector<RobotView>& robots, const Vec2& c) {
+  const Task& t = tasks_[index_];
+  if (index_ + 1 == tasks_.size() && !final_recentre_added_ && (c - t.to).norm() > params_.final_tolerance) {
+    // The last task left C off the goal: a rotation's couple drifts it, and
+    // a push can overrun its end (a reorientation's couple creeps M along).
+    append_final_recentre(c);
+  }
+  if (tasks_[index_].type == TaskType::Push) done_length_ += tasks_[index_].length();
+  ++index_;
+  begin_task(step, robots);
+}
+
+void PathMonitor::push_subtask(std::uint32_t step) {
+  const double he = measure_.heading_error, la = measure_.lateral;
+  const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
+  const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
+  const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
+  // A couple still waiting to be manned is not stalled: it has not begun.
+  if (orienting && (!couple_.manned || std::abs(he) < couple_.orient_best - kProgressEpsilon)) {
+    couple_.orient_best = std::abs(he);
+    couple_.orient_best_step = step;
+  }
+  // A couple that has stopped gaining (friction beats its levers, a side
+  // jammed short of its point) lets go and may not start again for as long:
+  // the push goes on meanwhile and the next couple forms afresh, where
+  // holding would stall the run for ever.
+  const bool stalled = orienting && step - couple_.orient_best_step >= kOrientStallSteps;
+  if (stalled) couple_.orient_blocked_until = step + kOrientRestSteps;
+  // Nor does the hysteresis outrank a drift: a couple on non-parallel edges
+  // slides M as it turns, and within the threshold the drift is the larger
+  // error (exp3 at 48: 2.8 px while the heading sat at 0.48°).
+  const bool drifting = std::abs(he) <= oe && std::abs(la) > ae;
+  const SubTask turn = he < 0 ? SubTask::TurnedCw : SubTask::TurnedCcw;
+  const SubTask drift = la < 0 ? SubTask::DriftedRight : SubTask::DriftedLeft;
+  if (orienting && std::abs(he) > rel * oe && !stalled && !drifting) {
+    // Keep going until the heading is well inside its threshold, the way
+    // the error now says (a turn that overshot comes back).
+    subtask_ = turn;
+  } else if (std::abs(he) > oe && step >= couple_.orient_blocked_until) {
+    subtask_ = turn;
+  } else if ((aligning && std::abs(la) > rel * ae) || std::abs(la) > ae) {
+    subtask_ = drift;
+  } else {
+    subtask_ = SubTask::None;
+  }
+}
+
+void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
+  const Task& t = tasks_[index_];
+  const Vec2 c = object.position();
+  const double off = (c - t.from).norm();
+  const bool pushing_back = subtask_ == SubTask::TemporaryPush;
+  // The temporary push is a push task of its own from where C was to p_i:
+  // it ends at p_i's foot on its line even if C is not exactly back (a new
+  // one starts, along the new direction, if still needed).
+  const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
+  const double threshold = pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
+  if (short_of_target && off > threshold) {
+    if (!pushing_back) {
+      subtask_ = SubTask::TemporaryPush;
+      temp_axis_world_ = (t.from - c).normalized();
+      temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
+      stabilizer_.reset_memory();
+      update_stabilizer();
+    }
+  } else if (pushing_back) {
+    subtask_ = SubTask::None;
+    couple_.restart(step);
+    stabilizer_.reset_memory();
+    update_stabilizer();
   }
 }
 

@@ -133,7 +133,7 @@ TEST(Run, APlannerThatFailsOrNeverAnswersFailsTheRun) {
 TEST(Run, StartsOnceEveryRobotRegisteredAndDealsInIdOrder) {
   RunCore run(small_scenario(), RunParams{}, t0);
   run.on_plan(straight_plan());
-  for (std::uint16_t id : {9, 3}) run.on_request(registration(id));
+  for (std::uint16_t id : {std::uint16_t{9}, std::uint16_t{3}}) run.on_request(registration(id));
   auto replies = sent<Reply>(run);
   ASSERT_EQ(replies.size(), 2u);
   EXPECT_EQ(replies[0].answer.status, ReplyStatus::NotRegistered) << "registered, not dealt yet";

@@ -11,6 +11,7 @@
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/controller/formation.hpp"
+#include "rigorpush/controller/speed_policy.hpp"
 #include "rigorpush/controller/stabilizer.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
@@ -56,6 +57,23 @@ struct MonitorParams {
   int settle_max_steps = 240;
 
   static MonitorParams from_scenario(const scenario::Scenario& s);
+  /// The speed policy's share of these.
+  SpeedParams speed() const;
+};
+
+/// The couple that turns M (a rotation, or a push's reorientation): whether
+/// both sides have begun, and a reorientation's progress.
+struct CoupleState {
+  bool manned = false;          ///< both sides at their points (or the wait ran out)
+  std::uint32_t wait_since = 0; ///< step it began waiting to be manned
+  double orient_best = 0.0;     ///< smallest |heading error| of the current reorientation, rad
+  std::uint32_t orient_best_step = 0;      ///< step it was reached
+  std::uint32_t orient_blocked_until = 0;  ///< no reorientation starts before this step (after a stall)
+  /// A new couple (or none) from `step`: it waits to be manned again.
+  void restart(std::uint32_t step) {
+    manned = false;
+    wait_since = step;
+  }
 };
 
 /// What the monitor saw of one robot this step.
@@ -115,8 +133,11 @@ class PathMonitor {
   geom::Vec2 point_for(PointType t, std::uint16_t id, Specialty s) const;
 
   /// Deviation of C this step and which measure it belongs to.
-  double deviation() const { return deviation_; }
-  bool deviation_is_rotate() const { return deviation_rotate_; }
+  double deviation() const { return measure_.deviation; }
+  bool deviation_is_rotate() const { return measure_.deviation_rotate; }
+  /// What was measured of M this step.
+  const Measure& measure() const { return measure_; }
+  const CoupleState& couple() const { return couple_; }
   /// A couple whose second side cannot get to its point (a wall, a jam)
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.
@@ -135,6 +156,22 @@ class PathMonitor {
   double progress() const;
 
  private:
+  // One update, in named steps.
+  /// Where C and M's heading stand against the task's frame.
+  void measure(const geom::Vec2& c, double theta);
+  /// True when the current task is done (a reposition may time out).
+  bool task_complete(std::uint32_t step, const std::vector<RobotView>& robots);
+  /// To the next task (a final re-centre first, if C was left off the goal).
+  void advance(std::uint32_t step, const std::vector<RobotView>& robots, const geom::Vec2& c);
+  /// Realignment and reorientation of a push (Algorithm 4.5).
+  void push_subtask(std::uint32_t step);
+  /// The temporary push of a rotation (Algorithm 4.6).
+  void rotate_subtask(std::uint32_t step, const geom::Pose& object);
+  /// After the last task: M settles to rest.
+  void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
+  /// The share of a robot in the couple (couple_active()).
+  double couple_speed(Specialty s, const std::optional<RobotView>& robot) const;
+
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
   /// A path whose last task left C off the goal (a rotation's drift, a push
   /// overrun): one more push (with its reposition) brings C back onto it.
@@ -158,6 +195,7 @@ class PathMonitor {
   std::vector<Task> tasks_;
   Stabilizer stabilizer_;
   MonitorParams params_;
+  SpeedPolicy speed_;
   std::size_t index_ = 0;
   SubTask subtask_ = SubTask::None;
   std::uint32_t task_started_ = 0;
@@ -165,27 +203,18 @@ class PathMonitor {
   bool finished_ = false;
   std::uint32_t settle_started_ = 0;
   geom::Pose object_{};
-  double deviation_ = 0.0;
-  bool deviation_rotate_ = false;
-  double lateral_ = 0.0;                                   ///< signed px, + left of the segment
-  double heading_error_ = 0.0;                             ///< rad, + counter-clockwise
-  double rotation_remaining_ = 0.0;                        ///< rad still to turn in the rotation's direction
+  Measure measure_;
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   FreePoint free_;
   std::vector<std::pair<std::uint16_t, double>> timed_out_;
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};
-  bool couple_manned_ = false;           ///< the current couple has begun (both sides at their points)
-  std::uint32_t couple_wait_since_ = 0;  ///< step the current couple began waiting to be manned
-  double remaining_ = 0.0;               ///< px to the segment end
+  CoupleState couple_;
   Task done_task_{};
   double total_length_ = 0.0;
   double done_length_ = 0.0;
   bool final_recentre_added_ = false;
-  double orient_best_ = 0.0;                ///< smallest |heading error| of the current reorientation, rad
-  std::uint32_t orient_best_step_ = 0;      ///< step it was reached
-  std::uint32_t orient_blocked_until_ = 0;  ///< no reorientation starts before this step (after a stall)
 };
 
 }  // namespace rp::controller

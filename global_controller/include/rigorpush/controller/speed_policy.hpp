@@ -1,0 +1,70 @@
+#pragma once
+// The balance-feedback speed policy: the share of MAX_SPEED a robot seeking
+// a balance point uses, from what the path monitor measured of M this step.
+// Pushers cruise, slow towards a segment's end and ease off while a drift
+// is corrected; a couple turns M slowing towards its target heading, each
+// side easing off as C drifts along its push. Units: px, rad, shares of
+// MAX_SPEED.
+
+#include "rigorpush/common/protocol.hpp"
+
+namespace rp::controller {
+
+struct SpeedParams {
+  double align_epsilon = 0.5;       ///< px lateral offset that starts a realignment
+  double orient_epsilon = 0.0087;   ///< rad heading error that starts a reorientation
+  double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
+  double push_end_tolerance = 0.5;  ///< px
+  double robot_diameter = 10.0;     ///< px
+  double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
+  double min_speed_scale = 0.1;     ///< slowest push
+  /// Cruise speed of the pushers: the adjusters ride along beside M and need
+  /// speed to spare to push it sideways.
+  double cruise_speed_scale = 0.6;
+  /// Pushers' share while a realignment or reorientation is under way, so
+  /// the adjusters' correction is not outrun.
+  double correcting_speed_scale = 0.3;
+  /// Rotating adjusters' top speed, and the remaining turn (rad) below which
+  /// they slow down towards min_speed_scale.
+  double rotate_speed_scale = 0.5;
+  double rotate_slow_angle = 0.35;
+};
+
+/// What the path monitor measured of M against its task this step.
+struct Measure {
+  double lateral = 0.0;             ///< signed px, + left of the segment
+  double heading_error = 0.0;       ///< rad, + counter-clockwise
+  double rotation_remaining = 0.0;  ///< rad still to turn in the rotation's direction
+  double remaining = 0.0;           ///< px to the segment end
+  double deviation = 0.0;           ///< px: from the segment's line in a push, from p_i in a rotation
+  bool deviation_rotate = false;    ///< the deviation is the rotate measure
+};
+
+class SpeedPolicy {
+ public:
+  explicit SpeedPolicy(SpeedParams p) : p_(p) {}
+
+  /// An adjuster turning M in a couple (a rotation when `rotation`, else a
+  /// reorientation). `drift_along` is how far C has moved along this side's
+  /// push direction from where it should be, px: that side eases off (fully
+  /// at 2ε) so the other pushes C back; a drift the other way speeds it up
+  /// to twice the base.
+  double couple(bool rotation, const Measure& m, double drift_along) const;
+  /// A couple's member standing by at its rest slot, `off_slot` px from it:
+  /// it parks there.
+  double standby(double off_slot) const;
+  /// The temporary push of Algorithm 4.6: the pushers push C back onto p_i,
+  /// slowing as it nears; the adjusters stand by.
+  double temporary_push(Specialty s, const Measure& m) const;
+  /// A push, with its realignment sub-task.
+  double push(Specialty s, SubTask sub, const Measure& m) const;
+
+  const SpeedParams& params() const { return p_; }
+
+ private:
+  /// err / full, within [min_speed_scale, 1].
+  double ramp(double err, double full) const;
+  SpeedParams p_;
+};
+
+}  // namespace rp::controller

@@ -1,0 +1,48 @@
+#include "rigorpush/controller/speed_policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+double SpeedPolicy::ramp(double err, double full) const { return std::clamp(err / full, p_.min_speed_scale, 1.0); }
+
+double SpeedPolicy::couple(bool rotation, const Measure& m, double drift_along) const {
+  // Slowing the turn as the target heading nears lets the 0.5° window
+  // catch it (at full speed M turns more than a degree per step).
+  const double base = rotation
+                          ? std::min(p_.rotate_speed_scale, ramp(m.rotation_remaining, p_.rotate_slow_angle))
+                          : std::min(p_.rotate_speed_scale, ramp(std::abs(m.heading_error), 4.0 * p_.orient_epsilon));
+  // Hold C in place: the couple's two pushes are never exactly equal, and
+  // whatever the difference beats the floor's friction moves C. Full easing
+  // (that side stops) at a drift of two ε: a couple that keeps C on its
+  // point within about a pixel.
+  const double gain = 1.0 / std::max(1e-6, 2.0 * p_.align_epsilon);
+  return base * std::clamp(1.0 - gain * drift_along, 0.0, 2.0);
+}
+
+double SpeedPolicy::standby(double off_slot) const {
+  return off_slot < p_.robot_diameter ? 0.0 : p_.correcting_speed_scale;
+}
+
+double SpeedPolicy::temporary_push(Specialty s, const Measure& m) const {
+  if (s != Specialty::Pusher) return 1.0;
+  return std::min(p_.correcting_speed_scale, ramp(m.deviation, 2.0 * p_.rotation_recentre));
+}
+
+double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
+  const bool realigning = sub == SubTask::DriftedLeft || sub == SubTask::DriftedRight;
+  if (realigning && s != Specialty::Pusher) return ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);
+  if (s != Specialty::Pusher) return 1.0;
+  if (m.remaining <= p_.push_end_tolerance) return 0.0;  // at the end: hold while the adjusters finish
+  if (!realigning) return std::min(p_.cruise_speed_scale, ramp(m.remaining, p_.slow_distance));
+  // A back edge that is not square to the push (a diamond, a polygon's
+  // oblique side) pushes M sideways as well as forward: the pushers ease off
+  // as the drift grows and stand still beyond three ε, so the adjuster's
+  // correction wins instead of chasing it.
+  const double ease =
+      std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / (2.0 * p_.align_epsilon), 0.0, 1.0);
+  return ease * std::min(p_.correcting_speed_scale, ramp(m.remaining, p_.slow_distance));
+}
+
+}  // namespace rp::controller
