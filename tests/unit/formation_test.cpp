@@ -1,0 +1,108 @@
+// Formation slots: ranks, columns, rest rows.
+#include "rigorpush/controller/formation.hpp"
+#include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/stabilizer.hpp"
+#include "rigorpush/controller/task_list.hpp"
+
+#include "controller_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rp;
+using namespace rp::controller;
+using namespace rp::controller::testing;
+using geom::Polygon;
+using geom::Vec2;
+
+// ---- formation slots ----------------------------------------------------------
+TEST(Formation, RanksFollowIdsAndATeamOfOneGetsThePoint) {
+  EXPECT_EQ(team_slot(7, {9, 7, 3}).rank, 1);
+  EXPECT_EQ(team_slot(7, {9, 7, 3}).size, 3);
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  const Vec2 p = formation_point(st, PointType::PushBalance, team_slot(1, {1}), 10.0);
+  expect_point(p, -50, 0, "alone at p_u");
+}
+
+TEST(Formation, BalanceColumnsSitOnTheEdgeSymmetricAboutThePoint) {
+  // 4 pushers on the 66 px back edge x = -50: columns 11 px apart centred on
+  // p_u (y = 0): y = ±5.5, ±16.5, so their pushes still act through C.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  std::vector<double> ys;
+  for (int r = 0; r < 4; ++r) {
+    const Vec2 p = formation_point(st, PointType::PushBalance, {r, 4}, 10.0);
+    EXPECT_NEAR(p.x(), -50, 1e-9);
+    ys.push_back(p.y());
+  }
+  std::sort(ys.begin(), ys.end());
+  EXPECT_NEAR(ys[0], -16.5, 1e-9);
+  EXPECT_NEAR(ys[1], -5.5, 1e-9);
+  EXPECT_NEAR(ys[2], 5.5, 1e-9);
+  EXPECT_NEAR(ys[3], 16.5, 1e-9);
+}
+
+TEST(Formation, RotationColumnsStayOnTheirSideOfTheFoot) {
+  // Left adjusters turning M counter-clockwise push the top edge left of
+  // x = 0 (the foot): every slot must have x < 0, or its push would turn M
+  // back.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  // The stretch from 6 px left of the foot to 6 px short of the corner
+  // (38 px) holds four columns 11 px apart; the other two members stand by
+  // at their rest slots, 25 px out.
+  for (int r = 0; r < 6; ++r) {
+    const Vec2 p = formation_point(st, PointType::LeftRotCcw, {r, 6}, 10.0);
+    if (r < 4) {
+      EXPECT_FALSE(formation_standby(st, PointType::LeftRotCcw, {r, 6}, 10.0));
+      EXPECT_NEAR(p.y(), 33, 1e-9);
+      EXPECT_LT(p.x(), -5.0) << r;
+      EXPECT_GT(p.x(), -50.0 + 5.0) << r;  // and off the corner
+    } else {
+      EXPECT_TRUE(formation_standby(st, PointType::LeftRotCcw, {r, 6}, 10.0));
+      expect_point(p, formation_point(st, PointType::LeftRest, {r, 6}, 10.0).x(), 58, "standing by");
+    }
+  }
+}
+
+TEST(Formation, RestRowsSkipBlockedPlaces) {
+  // Three pushers rest in a row 25 px behind p_u, 16 px apart; with the
+  // row's middle place blocked the third takes the next free one.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  std::vector<Vec2> row;
+  for (int r = 0; r < 3; ++r) row.push_back(formation_point(st, PointType::PushRest, {r, 3}, 10.0));
+  expect_point(row[0], -75, 0, "middle");
+  EXPECT_NEAR(std::abs(row[1].y()), 16, 1e-9);
+  EXPECT_NEAR(row[1].y(), -row[2].y(), 1e-9);
+  auto not_middle = [](const Vec2&, const Vec2& p) { return p.norm() > 75.5 || std::abs(p.y()) > 1.0; };
+  const Vec2 first = formation_point(st, PointType::PushRest, {0, 3}, 10.0, not_middle);
+  EXPECT_GT((first - Vec2{-75, 0}).norm(), 1.0);
+  // Nothing reachable: the point itself, never a place behind a wall.
+  auto nowhere = [](const Vec2&, const Vec2&) { return false; };
+  expect_point(formation_point(st, PointType::PushRest, {2, 3}, 10.0, nowhere), -75, 0, "fallback");
+}
+
+TEST(Formation, WalledInRestRowsWidenAlongTheEdge) {
+  // A wall 45 px behind the back edge (x = -50) leaves two rows of four
+  // (x = -75, -91; y = ±8, ±24); the ninth and tenth pushers rest in the
+  // columns next to the rows (y = ±40), each place its own.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  auto before_wall = [](const Vec2&, const Vec2& c) { return c.x() > -95; };
+  std::vector<Vec2> slots;
+  for (int r = 0; r < 10; ++r) {
+    slots.push_back(formation_point(st, PointType::PushRest, {r, 10}, 10.0, before_wall));
+    EXPECT_GT(slots.back().x(), -95) << r;
+  }
+  for (int r = 8; r < 10; ++r) {
+    EXPECT_NEAR(slots[r].x(), -75, 1e-9) << r;
+    EXPECT_NEAR(std::abs(slots[r].y()), 40, 1e-9) << r;
+  }
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    for (std::size_t j = i + 1; j < slots.size(); ++j) EXPECT_GE((slots[i] - slots[j]).norm(), 16 - 1e-9);
+  }
+}

@@ -1,0 +1,86 @@
+// Taxiing paths, repositioning lanes, visibility.
+#include "rigorpush/controller/navigation.hpp"
+
+#include "controller_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rp;
+using namespace rp::controller;
+using namespace rp::controller::testing;
+using geom::Polygon;
+using geom::Vec2;
+
+TEST(Navigation, TaxiPathGoesAroundObstacles) {
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  const Polygon wall{{400, 0}, {500, 0}, {500, 600}, {400, 600}};
+  Navigator nav({wall}, p);
+  const Polygon far_object = geom::translate(kRect, {900, 700});
+  const auto path = nav.taxi_path({300, 100}, {600, 100}, far_object);
+  ASSERT_GE(path.size(), 2u);
+  Vec2 prev{300, 100};
+  for (const Vec2& q : path) {
+    EXPECT_GE(geom::distance_segment_convex(prev, q, wall), p.robot_radius - 1e-6);
+    prev = q;
+  }
+  EXPECT_EQ(path.back(), Vec2(600, 100));
+}
+
+TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {
+  const NavigationParams p = workspace();
+  Navigator nav({}, p);
+  const Polygon& m = kPlacedRect;
+  const Vec2 behind{225, 300}, front{375, 300};
+  EXPECT_FALSE(nav.visible(behind, {350, 300}, {1, 0}, m));
+  EXPECT_TRUE(nav.visible({300, 400}, {300, 333}, {0, 1}, m));
+  const auto path = nav.reposition_path(behind, front, m);
+  ASSERT_GE(path.size(), 3u);
+  Vec2 prev = behind;
+  for (const Vec2& q : path) {
+    EXPECT_GE(geom::distance_segment_convex(prev, q, m), p.robot_radius) << q.transpose();
+    prev = q;
+  }
+  EXPECT_EQ(path.back(), front);
+}
+
+TEST(Navigation, RepositionLanesArePitchedAndNeverNearerMThanTheRobot) {
+  // Lanes 14, 26, 38, 50, 62 px from M: a robot touching M (5 px out) goes
+  // round in the first; one at 16 px in the second (stepping in would
+  // squeeze whoever is between it and M); one in a lane stays in it; one
+  // far out goes round in the outermost.
+  Navigator nav({}, workspace());
+  const std::vector<std::pair<double, double>> cases{{5, 14}, {16, 26}, {26, 26}, {27.5, 38}, {200, 62}};
+  for (const auto& [out, lane] : cases) {
+    SCOPED_TRACE(out);
+    const auto path = nav.reposition_path({250 - out, 300}, {375, 300}, kPlacedRect);
+    expect_lane(path, kPlacedRect, lane);
+    EXPECT_NEAR(geom::distance_point_convex(path.front(), kPlacedRect), lane, 1e-6);  // straight to the lane
+  }
+}
+
+TEST(Navigation, ALaneThatRunsIntoAWallBothWaysRoundStepsIn) {
+  // Walls 40 px above and below M: the 38 px lane of a robot 30 px behind M
+  // passes 2 px from them either way, so it goes round 26 px out instead.
+  Navigator nav({{{0, 373}, {1000, 373}, {1000, 400}, {0, 400}}, {{0, 200}, {1000, 200}, {1000, 227}, {0, 227}}},
+                workspace());
+  expect_lane(nav.reposition_path({220, 300}, {375, 300}, kPlacedRect), kPlacedRect, 26);
+}
+
+TEST(Navigation, TheWayIsClearUnlessSomeoneStandsInItsFirstStretch) {
+  const std::vector<Vec2> path{{100, 0}};
+  const double look = 25, clearance = 9.5;
+  auto clear = [&](std::vector<Vec2> others) { return Navigator::way_clear({0, 0}, path, others, look, clearance); };
+  EXPECT_TRUE(clear({}));
+  EXPECT_FALSE(clear({{20, 0}}));  // in the way
+  EXPECT_FALSE(clear({{20, 9}}));  // it would rub past
+  EXPECT_TRUE(clear({{20, 10}}));  // a diameter beside the way
+  EXPECT_TRUE(clear({{-5, 0}}));   // behind
+  EXPECT_TRUE(clear({{40, 0}}));   // beyond the first stretch
+  // The stretch follows the path round its corner.
+  EXPECT_FALSE(Navigator::way_clear({0, 0}, {{10, 0}, {10, 100}}, {{12, 20}}, look, clearance));
+}

@@ -1,0 +1,224 @@
+// The path monitor of Algorithm 4.2 with 4.5 and 4.6.
+#include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/task_list.hpp"
+
+#include "controller_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rp;
+using namespace rp::controller;
+using namespace rp::controller::testing;
+using geom::Polygon;
+using geom::Vec2;
+
+TEST(PathMonitor, RepositionThenPushThenSettle) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, far);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  EXPECT_EQ(m.task().type, TaskType::Push);
+  m.update(2, {60, 0, 0}, {20, 0}, {});
+  EXPECT_EQ(m.task().type, TaskType::Push);
+  EXPECT_NEAR(m.progress(), 0.6, 1e-9);
+  EXPECT_LT(m.speed_scale(Specialty::Pusher), 1.0 + 1e-12);
+  m.update(3, {99.8, 0, 0}, {5, 0}, {});  // within the 0.5 px end tolerance
+  EXPECT_TRUE(m.settling());
+  EXPECT_FALSE(m.finished());
+  m.update(4, {99.9, 0, 0}, {0.01, 0}, {});
+  EXPECT_TRUE(m.finished());
+}
+
+TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {10, 0, 0}, {0, 0}, {});
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.6);  // cruise
+  m.update(3, {85, 0, 0}, {0, 0}, {});
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
+  m.update(4, {90, 0.7, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  // Slowed while the adjusters correct (0.3), and eased by the drift: 0.2 px
+  // past ε of the 2ε (1 px) over which the pushers stop.
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3 * 0.8, 1e-9);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.35);  // 0.7 px of a 2 px ramp
+  m.update(5, {91, 1.6, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.0);  // beyond 3ε they stand still
+}
+
+TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {50, 0.4, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::None);  // 0.4 px is within ε = 0.5 (errata: only *more than* ε starts it)
+  m.update(3, {50, 0.6, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  m.update(4, {50, 0.3, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);  // hysteresis
+  m.update(5, {50, 0.1, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::None);
+  m.update(6, {50, -0.7, 0}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedRight);
+  m.update(7, {50, -0.7, geom::deg_to_rad(-1)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // reorientation outranks realignment
+  EXPECT_NEAR(m.deviation(), 0.7, 1e-9);
+  // A correction that overshoots turns back, it does not keep turning the
+  // same way (it did once: M spun a whole turn at 48 robots).
+  m.update(8, {50, -0.4, geom::deg_to_rad(0.4)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
+  m.update(9, {50, -0.7, geom::deg_to_rad(0.1)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedRight);  // well inside: back to the drift
+}
+
+TEST(PathMonitor, RepositionTimesOut) {
+  auto p = monitor_params();
+  p.ready_timeout_steps = 10;
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), p);
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, far);
+  m.update(5, {0, 0, 0}, {0, 0}, far);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  m.update(10, {0, 0, 0}, {0, 0}, far);
+  EXPECT_EQ(m.task().type, TaskType::Push);
+}
+
+TEST(PathMonitor, TeamsGoRoundMOneByOneOutermostFirst) {
+  // Three pushers 5, 30 and 60 px behind M and a left adjuster: each team
+  // sets off one member every reposition_interval_steps, outermost first
+  // (the inner ones would otherwise be squeezed into M by those passing).
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> robots{{1, Specialty::Pusher, {-55, 0}, false},
+                                      {2, Specialty::Pusher, {-80, 0}, false},
+                                      {3, Specialty::Pusher, {-110, 0}, false},
+                                      {4, Specialty::LeftAdjuster, {0, 40}, false}};
+  m.update(10, {0, 0, 0}, {0, 0}, robots);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  const int every = monitor_params().reposition_interval_steps;
+  EXPECT_EQ(m.steps_since_turn(3, 10), 0);
+  EXPECT_EQ(m.steps_since_turn(2, 10), -every);
+  EXPECT_EQ(m.steps_since_turn(1, 10), -2 * every);
+  EXPECT_EQ(m.steps_since_turn(4, 10), 0);                         // first of its own team
+  EXPECT_EQ(m.steps_since_turn(99, 10), PathMonitor::kLongSince);  // not in this reposition
+  EXPECT_FALSE(m.reposition_released(1, 10 + 2 * every - 1));
+  EXPECT_TRUE(m.reposition_released(1, 10 + 2 * every));
+}
+
+TEST(PathMonitor, ACoupleWaitsForBothSidesButNotForEver) {
+  // A rotation: the left adjuster at its point, the right one far away (a
+  // jam, a wall). The left one waits (speed 0) until the right one arrives,
+  // or until the manning timeout (counted from the rotation's start at
+  // step 2: the reposition there has no robot to wait for), then turns.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));  // reposition done
+  m.update(2, {100, 0, 0}, {0, 0}, {});                       // push done, and the reposition with nobody to wait for
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  const Vec2 left_point = m.stabilizer().point(PointType::LeftRotCcw);
+  const std::vector<RobotView> robots{{2, Specialty::LeftAdjuster, left_point, false},
+                                      {3, Specialty::RightAdjuster, {500, 500}, false}};
+  const RobotView left{2, Specialty::LeftAdjuster, left_point, false};
+  m.update(4, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+  m.update(2 + PathMonitor::kMannedTimeoutSteps - 1, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+  m.update(2 + PathMonitor::kMannedTimeoutSteps, {100, 0, 0}, {0, 0}, robots);
+  EXPECT_GT(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+}
+
+TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
+  // The couple left C 2 px off the goal: a reposition and a push from where
+  // C is to the goal follow, at the goal heading, and the run ends only
+  // once that push is done. Within the final tolerance nothing is added.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  for (const double off : {2.0, 0.5}) {
+    SCOPED_TRACE(off);
+    PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {100, 0, 0}, {0, 0}, {});
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    ASSERT_EQ(m.task_count(), 4u);
+    const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+    m.update(3, {100, off, 0.5}, {5, 0}, far);  // still moving: settling, not finished
+    if (off < monitor_params().final_tolerance) {
+      EXPECT_TRUE(m.settling());
+      EXPECT_EQ(m.task_count(), 4u);
+      continue;
+    }
+    ASSERT_EQ(m.task_count(), 6u);
+    ASSERT_EQ(m.task().type, TaskType::Reposition);
+    EXPECT_EQ(m.frame_task().type, TaskType::Push);
+    EXPECT_NEAR(m.frame_task().axis.y(), -1.0, 1e-12);
+    EXPECT_NEAR(m.frame_task().theta, 0.5, 1e-12);
+    m.update(4, {100, off, 0.5}, {0, 0}, robots_at(m.stabilizer()));
+    ASSERT_EQ(m.task().type, TaskType::Push);
+    EXPECT_NEAR(m.deviation(), 0.0, 1e-9);
+    m.update(5, {100, 0.1, 0.5}, {5, 0}, {});
+    EXPECT_TRUE(m.settling());
+    // Once only: a second rotation's drift is not chased for ever.
+    EXPECT_EQ(m.task_count(), 6u);
+  }
+}
+
+TEST(PathMonitor, AStalledReorientationLetsGoForAWhile) {
+  // Turned 0.4° (inside the 0.5° threshold, outside the 0.15° release) or
+  // 2°, and not gaining: the couple holds for kOrientStallSteps, then lets
+  // go, and no reorientation starts for kOrientRestSteps (the push goes on),
+  // after which a heading still beyond the threshold starts one afresh.
+  for (const double deg : {0.4, 2.0}) {
+    SCOPED_TRACE(deg);
+    PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {50, 0, geom::deg_to_rad(0.6)}, {0, 0}, {});
+    ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+    m.update(3, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    // Nobody mans the couple here: it begins at the manning timeout, and
+    // only from then on can it stall.
+    const std::uint32_t stall = 2 + PathMonitor::kMannedTimeoutSteps + PathMonitor::kOrientStallSteps;
+    for (std::uint32_t k = 4; k < stall; ++k) m.update(k, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::TurnedCcw);
+    m.update(stall, {50, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::None);
+    m.update(stall + PathMonitor::kOrientRestSteps - 1, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::None);
+    m.update(stall + PathMonitor::kOrientRestSteps, {60, 0, geom::deg_to_rad(deg)}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), deg < 0.5 ? SubTask::None : SubTask::TurnedCcw);
+  }
+}
+
+TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {50, 0, geom::deg_to_rad(-0.6)}, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCw);
+  m.update(3, {50, 0.4, geom::deg_to_rad(-0.45)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // inside the threshold, no drift: the hysteresis holds
+  m.update(4, {50, 0.7, geom::deg_to_rad(-0.45)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
+  m.update(5, {50, 0.7, geom::deg_to_rad(-0.6)}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // beyond the threshold the heading comes first again
+}
+
+TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
+  // A reorientation's couple crept M 3 px past the goal: the push counts as
+  // done, and a push back from there (with its reposition) follows.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  m.update(2, {103, 0.2, 0}, {5, 0}, far);
+  ASSERT_EQ(m.task_count(), 4u);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_NEAR(m.frame_task().axis.x(), -1.0, 0.01);
+  EXPECT_FALSE(m.settling());
+}

@@ -1,0 +1,70 @@
+// The balance-feedback speed policy, share by share.
+#include "rigorpush/controller/speed_policy.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace rp;
+using namespace rp::controller;
+
+namespace {
+SpeedPolicy policy() { return SpeedPolicy(SpeedParams{}); }  // ε 0.5 px, 0.5°·, slow zone 30 px
+
+Measure push_at(double remaining, double lateral = 0.0) {
+  Measure m;
+  m.remaining = remaining;
+  m.lateral = lateral;
+  m.deviation = std::abs(lateral);
+  return m;
+}
+}  // namespace
+
+TEST(SpeedPolicy, PushersCruiseThenSlowIntoTheSegmentEndAndHoldThere) {
+  const SpeedPolicy p = policy();
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(200)), 0.6);
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, push_at(15)), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(1)), 0.1) << "never below the slowest push";
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(0.5)), 0.0) << "at the end they hold";
+  EXPECT_DOUBLE_EQ(p.push(Specialty::LeftAdjuster, SubTask::None, push_at(200)), 1.0);
+}
+
+TEST(SpeedPolicy, ARealignmentSlowsThePushersAndEasesThemOffAsTheDriftGrows) {
+  const SpeedPolicy p = policy();
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(200, 0.5)), 0.3);
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(200, 1.0)), 0.15, 1e-12);
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::DriftedRight, push_at(200, -1.5)), 0.0) << "beyond 3ε";
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(0.2, 0.6)), 0.0);
+  // The correcting adjusters ramp with the drift over 4ε.
+  EXPECT_DOUBLE_EQ(p.push(Specialty::RightAdjuster, SubTask::DriftedRight, push_at(200, -0.7)), 0.35);
+  EXPECT_DOUBLE_EQ(p.push(Specialty::RightAdjuster, SubTask::DriftedRight, push_at(200, -9)), 1.0);
+}
+
+TEST(SpeedPolicy, TheTemporaryPushSlowsAsCNearsItsPoint) {
+  const SpeedPolicy p = policy();
+  Measure m;
+  m.deviation = 20.0;
+  EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::Pusher, m), 0.3);
+  m.deviation = 4.0;
+  EXPECT_NEAR(p.temporary_push(Specialty::Pusher, m), 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::LeftAdjuster, m), 1.0);
+}
+
+TEST(SpeedPolicy, ACoupleSlowsTowardsItsHeadingAndEachSideEasesWithTheDriftAlongIt) {
+  const SpeedPolicy p = policy();
+  Measure m;
+  m.rotation_remaining = 1.0;
+  EXPECT_DOUBLE_EQ(p.couple(true, m, 0.0), 0.5) << "a rotation's top speed";
+  m.rotation_remaining = 0.07;
+  EXPECT_NEAR(p.couple(true, m, 0.0), 0.2, 1e-12) << "0.07 of the 0.35 rad slow angle";
+  m.rotation_remaining = 1.0;
+  EXPECT_DOUBLE_EQ(p.couple(true, m, 0.5), 0.25) << "half eased at a drift of ε";
+  EXPECT_DOUBLE_EQ(p.couple(true, m, 1.0), 0.0) << "stopped at 2ε";
+  EXPECT_DOUBLE_EQ(p.couple(true, m, -5.0), 1.0) << "the other side: at most twice the base";
+  m.heading_error = -SpeedParams{}.orient_epsilon;
+  EXPECT_NEAR(p.couple(false, m, 0.0), 0.25, 1e-12) << "a reorientation ramps over 4 × its threshold";
+}
+
+TEST(SpeedPolicy, AStandingByCoupleMemberParksAtItsSlot) {
+  const SpeedPolicy p = policy();
+  EXPECT_DOUBLE_EQ(p.standby(3.0), 0.0);
+  EXPECT_DOUBLE_EQ(p.standby(30.0), 0.3);
+}

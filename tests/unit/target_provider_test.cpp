@@ -1,0 +1,150 @@
+// The controller's side of the robot conversation (Algorithm 4.4): what one
+// request is answered, query by query.
+#include "rigorpush/controller/target_provider.hpp"
+#include "rigorpush/controller/task_list.hpp"
+
+#include "controller_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace rp;
+using namespace rp::controller;
+using namespace rp::controller::testing;
+
+namespace {
+const geom::Pose kPose{300, 300, 0};
+
+// Three robots dealt (1 pusher, 2 left, 3 right), M at (300, 300) about to
+// be pushed east, the reposition before the push under way since step 0.
+struct World {
+  scenario::Scenario scenario = fleet_scenario();
+  Fleet fleet{scenario};
+  PathMonitor monitor{build_tasks({{300, 300, 0}, {500, 300, 0}}), kRect, params(), monitor_params()};
+  Navigator nav{{}, workspace()};
+  TargetProvider provider{fleet, monitor, nav, 10.0, 15};
+  Polygon placed = geom::transform(kRect, kPose);
+  RobotPositions positions{{1, {200, 300}}, {2, {300, 400}}, {3, {300, 150}}};
+
+  World() {
+    for (std::uint16_t id : {std::uint16_t{1}, std::uint16_t{2}, std::uint16_t{3}}) fleet.register_robot(id);
+    fleet.start(1);
+    std::vector<RobotView> views;
+    for (const auto& [id, p] : positions) views.push_back({id, *fleet.find(id)->specialty, p, false});
+    monitor.update(0, kPose, {0, 0}, views);
+  }
+  Answer ask(std::uint16_t id, std::uint8_t queries, std::uint32_t step = 0, std::vector<PointType> targets = {},
+             PointType visibility = PointType::PushRest) const {
+    Query q;
+    q.robot_id = id;
+    q.step = step;
+    q.queries = queries;
+    q.position = positions.count(id) ? positions.at(id) : Vec2{0, 0};
+    q.targets = std::move(targets);
+    q.visibility_target = visibility;
+    return provider.answer(q, placed, kPose, positions);
+  }
+};
+}  // namespace
+
+TEST(TargetProvider, AnUnknownOrUndealtRobotIsToldSo) {
+  World w;
+  EXPECT_EQ(w.ask(99, query::kTask).status, ReplyStatus::UnknownRobot);
+  w.fleet.register_robot(7);  // after the start: dealt at once
+  EXPECT_EQ(w.ask(7, query::kTask).status, ReplyStatus::Ok);
+  scenario::Scenario s = fleet_scenario();
+  Fleet waiting(s);
+  waiting.register_robot(1);
+  TargetProvider p(waiting, w.monitor, w.nav, 10.0);
+  Query q;
+  q.robot_id = 1;
+  const Answer a = p.answer(q, w.placed, kPose, {});
+  EXPECT_EQ(a.status, ReplyStatus::NotRegistered);
+  EXPECT_FALSE(a.specialty.has_value());
+}
+
+TEST(TargetProvider, TheTaskIsTheMonitorsAndTheSpeedShareTheAskingRobots) {
+  World w;
+  const Answer a = w.ask(1, query::kTask);
+  EXPECT_EQ(a.status, ReplyStatus::Ok);
+  EXPECT_EQ(a.task_type, TaskType::Reposition);
+  EXPECT_EQ(a.task_index, 0);
+  EXPECT_EQ(a.subtask, SubTask::None);
+  EXPECT_DOUBLE_EQ(a.speed_scale, 1.0);
+  EXPECT_NEAR(a.axis_angle, 0.0, 1e-12) << "the next push's frame: east";
+}
+
+TEST(TargetProvider, EachRobotGetsItsOwnSlotOfAPoint) {
+  World w;
+  const Answer a = w.ask(2, query::kTargets, 0, {PointType::LeftRest, PointType::LeftBalance});
+  ASSERT_EQ(a.points.size(), 2u);
+  EXPECT_EQ(a.points[0].first, PointType::LeftRest);
+  EXPECT_EQ(a.points[0].second, w.monitor.point_for(PointType::LeftRest, 2, Specialty::LeftAdjuster));
+  EXPECT_NEAR(a.points[1].second.y(), 333.0, 1e-6) << "l_a on M's top edge";
+}
+
+TEST(TargetProvider, APointBehindMIsNotVisible) {
+  World w;
+  // Pusher 1 at (200, 300), west of M: p_u on the west edge is in view...
+  EXPECT_TRUE(w.ask(1, query::kVisibility, 0, {}, PointType::PushBalance).visible);
+  // ...the right adjuster south of M cannot see the top edge's l_a.
+  EXPECT_FALSE(w.ask(3, query::kVisibility, 0, {}, PointType::LeftBalance).visible);
+}
+
+TEST(TargetProvider, TheRepositioningPathIsEmptyUntilTheRobotsTurnComes) {
+  World w;
+  w.positions[4] = {100, 300};  // a second pusher (the late joiner's team), further out: it leaves first
+  w.fleet.register_robot(4);
+  std::vector<RobotView> views;
+  for (const auto& [id, p] : w.positions) views.push_back({id, *w.fleet.find(id)->specialty, p, false});
+  PathMonitor m(build_tasks({{300, 300, 0}, {500, 300, 0}}), kRect, params(), monitor_params());
+  m.update(0, kPose, {0, 0}, views);
+  TargetProvider p(w.fleet, m, w.nav, 10.0);
+  auto path_of = [&](std::uint16_t id, std::uint32_t step) {
+    Query q{id, step, query::kRepositionPath, w.positions.at(id), {}, PointType::PushRest};
+    return p.answer(q, w.placed, kPose, w.positions).path;
+  };
+  ASSERT_EQ(*w.fleet.find(4)->specialty, Specialty::Pusher);
+  EXPECT_FALSE(path_of(4, 0).empty()) << "outermost first";
+  EXPECT_TRUE(path_of(1, 5).empty()) << "not its turn before 12 steps";
+  EXPECT_FALSE(path_of(1, 12).empty());
+  EXPECT_EQ(path_of(1, 12).back(), m.point_for(PointType::PushRest, 1, Specialty::Pusher));
+  EXPECT_FALSE(path_of(2, 0).empty()) << "each team has its own queue";
+}
+
+TEST(TargetProvider, ARobotInTheWayHoldsTheRepositionBackButNotForEver) {
+  World w;
+  Query q{3, 0, query::kRepositionPath, w.positions.at(3), {}, PointType::RightBalance};
+  q.visibility_target = PointType::PushBalance;
+  const auto path = w.provider.answer(q, w.placed, kPose, w.positions).path;
+  ASSERT_FALSE(path.empty());
+  RobotPositions blocked = w.positions;
+  blocked[9] = w.positions.at(3) + (path.front() - w.positions.at(3)).normalized() * 12.0;
+  EXPECT_TRUE(w.provider.answer(q, w.placed, kPose, blocked).path.empty());
+  q.step = static_cast<std::uint32_t>(TargetProvider::kWayWaitSteps);
+  EXPECT_FALSE(w.provider.answer(q, w.placed, kPose, blocked).path.empty()) << "two may stand in each other's way";
+}
+
+TEST(TargetProvider, TheTeamTaxisOutOneByOneNearestMFirstToItsRestSlots) {
+  World w;
+  std::vector<std::pair<double, std::uint16_t>> by_distance;
+  for (const auto& [id, m] : w.fleet.members()) by_distance.emplace_back((m.spawn - Vec2{300, 300}).norm(), id);
+  std::sort(by_distance.begin(), by_distance.end());
+  for (std::size_t order = 0; order < by_distance.size(); ++order) {
+    const std::uint16_t id = by_distance[order].second;
+    const auto step = static_cast<std::uint32_t>(15 * order);
+    if (order > 0) EXPECT_TRUE(w.ask(id, query::kTaxiPath, step - 1).path.empty()) << id;
+    const auto path = w.ask(id, query::kTaxiPath, step).path;
+    ASSERT_FALSE(path.empty()) << id;
+    const Specialty s = *w.fleet.find(id)->specialty;
+    EXPECT_EQ(path.back(), w.monitor.point_for(w.monitor.rest_point(s), id, s));
+  }
+}
+
+TEST(TargetProvider, TheCollisionCheckIsAnyOtherRobotWithinADiameter) {
+  World w;
+  EXPECT_FALSE(w.ask(1, query::kCollision).collision);
+  w.positions[8] = w.positions.at(1) + Vec2{10.4, 0};
+  EXPECT_TRUE(w.ask(1, query::kCollision).collision);
+  w.positions[8] = w.positions.at(1) + Vec2{10.6, 0};
+  EXPECT_FALSE(w.ask(1, query::kCollision).collision);
+}
