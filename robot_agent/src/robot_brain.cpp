@@ -4,7 +4,7 @@
 
 namespace rp::robot {
 
-RobotParams robot_params_from_scenario(const scenario::Scenario& s) {
+RobotParams RobotParams::from_scenario(const scenario::Scenario& s) {
   RobotParams p;
   p.diameter = s.robots.diameter;
   p.mass = s.robots.mass;

@@ -130,7 +130,7 @@ struct RobotNode::Impl {
       auto r = ask(kNoStep, n, geom::Vec2{0, 0});
       if (!r) return false;
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Ok) && r->specialty() < 3) {
-        brain.emplace(static_cast<Specialty>(r->specialty()), robot_params_from_scenario(scenario));
+        brain.emplace(static_cast<Specialty>(r->specialty()), RobotParams::from_scenario(scenario));
         spdlog::info("registered as {} (spawn {:.1f}, {:.1f})", to_string(brain->specialty()), r->spawn().x(),
                      r->spawn().y());
         return true;

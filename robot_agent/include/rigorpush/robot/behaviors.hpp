@@ -9,6 +9,7 @@
 
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/scenario.hpp"
 #include "rigorpush/robot/drive.hpp"
 
 #include <cstdint>
@@ -31,6 +32,10 @@ struct RobotParams {
   /// Integral gain of the drive, N per (m/s) per s: lets a robot hold its
   /// desired speed while it pushes a load, up to MAX_FORCE.
   double drive_ki = 240.0;
+
+  /// robots.{diameter, mass, max_speed, max_force, boost_factor} and
+  /// physics.px_per_metre of the scenario.
+  static RobotParams from_scenario(const scenario::Scenario& s);
 };
 
 struct SelfState {

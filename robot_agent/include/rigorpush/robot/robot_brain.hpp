@@ -23,9 +23,6 @@
 
 namespace rp::robot {
 
-/// The robot parameters of a scenario (robots.*, physics.px_per_metre).
-RobotParams robot_params_from_scenario(const scenario::Scenario& s);
-
 struct Decision {
   geom::Vec2 force{0, 0};  ///< N
   std::uint8_t flags = 0;  ///< rp::command_flags
