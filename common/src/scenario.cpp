@@ -216,23 +216,8 @@ void validate_geometry(const Scenario& s, const Reader& r) {
   }
 }
 
-}  // namespace
-
-Scenario parse_scenario(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ScenarioError(file, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
-  }
-  const Reader r(file);
-  if (!root || !root.IsMap()) r.fail("(top level)", "must be a mapping of the scenario keys");
-  r.check_keys(
-      root, "",
-      {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller"});
-
-  Scenario s;
-  s.file = file;
+// name: letters, digits, _ and -.
+void parse_name(const YAML::Node& root, const Reader& r, Scenario& s) {
   s.name = r.string(r.require(root, "", "name"), "name");
   if (s.name.empty()) r.fail("name", "must not be empty");
   for (char ch : s.name) {
@@ -240,7 +225,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       r.fail("name", "may only contain letters, digits, '_' and '-'");
     }
   }
+}
 
+// workspace: {width, height}.
+void parse_workspace(const YAML::Node& root, const Reader& r, Scenario& s) {
   const YAML::Node ws = r.require(root, "", "workspace");
   r.expect_map(ws, "workspace");
   r.check_keys(ws, "workspace", {"width", "height"});
@@ -253,13 +241,16 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   for (std::size_t i = 0; i < obs.size(); ++i) {
     s.obstacles.push_back(r.convex_polygon(obs[i], "obstacles[" + std::to_string(i) + "]"));
   }
+}
 
+// object: its convex vertices and optional physical properties.
+void parse_object(const YAML::Node& root, const Reader& r, Scenario& s) {
+  auto pos = [&](const YAML::Node& n, const std::string& f) { return r.positive(n, f); };
+  auto nonneg = [&](const YAML::Node& n, const std::string& f) { return r.non_negative(n, f); };
   const YAML::Node obj = r.require(root, "", "object");
   r.expect_map(obj, "object");
   r.check_keys(obj, "object", {"vertices", "mass", "floor_friction", "contact_friction", "restitution"});
   s.object.vertices = r.convex_polygon(r.require(obj, "object", "vertices"), "object.vertices");
-  auto pos = [&](const YAML::Node& n, const std::string& f) { return r.positive(n, f); };
-  auto nonneg = [&](const YAML::Node& n, const std::string& f) { return r.non_negative(n, f); };
   r.optional(obj, "object", "mass", s.object.mass, pos);
   r.optional(obj, "object", "floor_friction", s.object.floor_friction, nonneg);
   r.optional(obj, "object", "contact_friction", s.object.contact_friction, nonneg);
@@ -268,10 +259,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (v > 1.0) r.fail(f, "must be between 0 and 1, got " + fmt_num(v));
     return v;
   });
+}
 
-  s.start = r.pose(r.require(root, "", "start"), "start");
-  s.goal = r.pose(r.require(root, "", "goal"), "goal");
-
+// robots: count, diameter, entrance and optional properties.
+void parse_robots(const YAML::Node& root, const Reader& r, Scenario& s) {
+  auto pos = [&](const YAML::Node& n, const std::string& f) { return r.positive(n, f); };
+  auto nonneg = [&](const YAML::Node& n, const std::string& f) { return r.non_negative(n, f); };
   const YAML::Node rob = r.require(root, "", "robots");
   r.expect_map(rob, "robots");
   r.check_keys(rob, "robots",
@@ -291,7 +284,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   });
   r.optional(rob, "robots", "spin_rate", s.robots.spin_rate, nonneg);
   r.optional(rob, "robots", "linear_damping", s.robots.linear_damping, nonneg);
+}
 
+// planner: grid spacing, angle step and the optional rest.
+void parse_planner(const YAML::Node& root, const Reader& r, Scenario& s) {
+  auto nonneg = [&](const YAML::Node& n, const std::string& f) { return r.non_negative(n, f); };
   const YAML::Node pl = r.require(root, "", "planner");
   r.expect_map(pl, "planner");
   r.check_keys(pl, "planner", {"grid_spacing", "angle_step", "rotation_cost", "buffer", "algorithm"});
@@ -318,7 +315,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     }
     return name;
   });
+}
 
+// physics (optional).
+void parse_physics(const YAML::Node& root, const Reader& r, Scenario& s) {
+  auto pos = [&](const YAML::Node& n, const std::string& f) { return r.positive(n, f); };
   if (const YAML::Node ph = root["physics"]) {
     r.expect_map(ph, "physics");
     r.check_keys(ph, "physics", {"px_per_metre", "gravity", "velocity_iterations", "position_iterations"});
@@ -328,7 +329,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     r.optional(ph, "physics", "velocity_iterations", s.physics.velocity_iterations, iters);
     r.optional(ph, "physics", "position_iterations", s.physics.position_iterations, iters);
   }
+}
 
+// controller (optional).
+void parse_controller(const YAML::Node& root, const Reader& r, Scenario& s) {
+  auto pos = [&](const YAML::Node& n, const std::string& f) { return r.positive(n, f); };
   if (const YAML::Node co = root["controller"]) {
     r.expect_map(co, "controller");
     r.check_keys(co, "controller",
@@ -351,7 +356,34 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     r.optional(co, "controller", "ready_timeout_steps", s.controller.ready_timeout_steps, steps);
     r.optional(co, "controller", "max_steps", s.controller.max_steps, steps);
   }
+}
 
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(file, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+  const Reader r(file);
+  if (!root || !root.IsMap()) r.fail("(top level)", "must be a mapping of the scenario keys");
+  r.check_keys(
+      root, "",
+      {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller"});
+
+  Scenario s;
+  s.file = file;
+  parse_name(root, r, s);
+  parse_workspace(root, r, s);
+  parse_object(root, r, s);
+  s.start = r.pose(r.require(root, "", "start"), "start");
+  s.goal = r.pose(r.require(root, "", "goal"), "goal");
+  parse_robots(root, r, s);
+  parse_planner(root, r, s);
+  parse_physics(root, r, s);
+  parse_controller(root, r, s);
   validate_geometry(s, r);
   return s;
 }

@@ -69,11 +69,59 @@ Vec2 Stabilizer::rest_for(const Vec2& balance) const {
   return balance * ((r + params_.rest_distance) / r);
 }
 
+double Stabilizer::shrink_gamma(const Rays& dirs, const Edges& edges) const {
+  // Rotation points: L3 and L4 turned by +γ give the counter-clockwise pair
+  // (l_r behind C on the left, r_r ahead of it on the right), -γ the
+  // clockwise pair. γ shrinks until each stays on its balance point's edge,
+  // so the turn stays balanced (Figure 21b).
+  double g = params_.gamma;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    bool same = true;
+    for (double sign : {1.0, -1.0}) {
+      for (int side = 2; side <= 3; ++side) {
+        const auto hit =
+            geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
+        same = same && hit && hit->edge == edges[static_cast<std::size_t>(side)];
+      }
+    }
+    if (same) break;
+    g *= 0.5;
+  }
+  return g;
+}
+
+std::pair<Vec2, std::size_t> Stabilizer::rotation_point(int side, double sign, const Rays& dirs, const Edges& edges,
+                                                        double g) const {
+  // Each rotation point lies on its side's balance edge, on the side of the
+  // foot of the perpendicular from C that turns M the wanted way: a push
+  // along the edge's inward normal at foot + s·t (t along the edge in vertex
+  // order) has torque s·f about C, so s > 0 turns M counter-clockwise. How
+  // far from the foot: where the thesis's ray at ±γ meets the edge, but at
+  // least 60% of the way to the edge's end (a ray at 20° from a thin bar's
+  // long side lands so near C that two robots cannot beat the floor's
+  // friction torque) and never closer than a robot diameter to the corner.
+  // For a rectangle with γ = 20° this is the thesis's l_r, l_l, r_r, r_l.
+  const std::size_t e = edges[static_cast<std::size_t>(side)];
+  const Vec2& a = shape_[e];
+  const Vec2& b = shape_[(e + 1) % shape_.size()];
+  const double len = (b - a).norm();
+  const Vec2 t = (b - a) / len;
+  const double foot = -a.dot(t);  // distance of the foot from a along the edge
+  const double reach_end = sign > 0 ? len - foot : foot;
+  const double margin = std::min(params_.robot_diameter, 0.25 * len);
+  double s_abs = 0.6 * reach_end;
+  const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
+  if (hit && hit->edge == e) s_abs = std::max(s_abs, std::abs((hit->point - a).dot(t) - foot));
+  s_abs = std::min(s_abs, reach_end - margin);
+  const double along = std::clamp(foot + sign * s_abs, margin, len - margin);
+  return {Vec2(a + t * along), e};
+}
+
 void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
   const Vec2 axis = axis_in.normalized();
   const Vec2 left{-axis.y(), axis.x()};
-  const std::array<Vec2, 4> dirs{axis, -axis, left, -left};  // L1..L4
-  std::array<std::size_t, 4> edges{};
+  const Rays dirs{axis, -axis, left, -left};  // L1..L4
+  Edges edges{};
   for (int i = 0; i < 4; ++i) edges[static_cast<std::size_t>(i)] = choose_edge(i, dirs[static_cast<std::size_t>(i)]);
 
   auto set = [&](PointType t, const Vec2& p, std::size_t e) {
@@ -100,49 +148,8 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
   set(PointType::LeftOrientL, end_ahead ? v_end : v_start, e3);
   set(PointType::LeftOrientR, end_ahead ? v_start : v_end, e3);
 
-  // Rotation points: L3 and L4 turned by +γ give the counter-clockwise pair
-  // (l_r behind C on the left, r_r ahead of it on the right), -γ the
-  // clockwise pair. γ shrinks until each stays on its balance point's edge,
-  // so the turn stays balanced (Figure 21b).
-  double g = params_.gamma;
-  for (int attempt = 0; attempt < 4; ++attempt) {
-    bool same = true;
-    for (double sign : {1.0, -1.0}) {
-      for (int side = 2; side <= 3; ++side) {
-        const auto hit =
-            geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
-        same = same && hit && hit->edge == edges[static_cast<std::size_t>(side)];
-      }
-    }
-    if (same) break;
-    g *= 0.5;
-  }
-  gamma_used_ = g;
-  // Each rotation point lies on its side's balance edge, on the side of the
-  // foot of the perpendicular from C that turns M the wanted way: a push
-  // along the edge's inward normal at foot + s·t (t along the edge in vertex
-  // order) has torque s·f about C, so s > 0 turns M counter-clockwise. How
-  // far from the foot: where the thesis's ray at ±γ meets the edge, but at
-  // least 60% of the way to the edge's end (a ray at 20° from a thin bar's
-  // long side lands so near C that two robots cannot beat the floor's
-  // friction torque) and never closer than a robot diameter to the corner.
-  // For a rectangle with γ = 20° this is the thesis's l_r, l_l, r_r, r_l.
-  auto rot_point = [&](int side, double sign) {
-    const std::size_t e = edges[static_cast<std::size_t>(side)];
-    const Vec2& a = shape_[e];
-    const Vec2& b = shape_[(e + 1) % shape_.size()];
-    const double len = (b - a).norm();
-    const Vec2 t = (b - a) / len;
-    const double foot = -a.dot(t);  // distance of the foot from a along the edge
-    const double reach_end = sign > 0 ? len - foot : foot;
-    const double margin = std::min(params_.robot_diameter, 0.25 * len);
-    double s_abs = 0.6 * reach_end;
-    const auto hit = geom::ray_exit(Vec2{0, 0}, geom::rotate(dirs[static_cast<std::size_t>(side)], sign * g), shape_);
-    if (hit && hit->edge == e) s_abs = std::max(s_abs, std::abs((hit->point - a).dot(t) - foot));
-    s_abs = std::min(s_abs, reach_end - margin);
-    const double along = std::clamp(foot + sign * s_abs, margin, len - margin);
-    return std::make_pair(Vec2(a + t * along), e);
-  };
+  gamma_used_ = shrink_gamma(dirs, edges);
+  auto rot_point = [&](int side, double sign) { return rotation_point(side, sign, dirs, edges, gamma_used_); };
   const auto [lr, elr] = rot_point(2, +1.0);
   const auto [ll, ell] = rot_point(2, -1.0);
   const auto [rr, err] = rot_point(3, +1.0);

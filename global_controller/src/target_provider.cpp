@@ -55,65 +55,71 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   a.axis_angle = monitor_.stabilizer().axis_angle();
   const Specialty spec = *m->specialty;
   a.speed_scale = monitor_.speed_scale(spec, RobotView{q.robot_id, spec, q.position, false});
-  // Every point is this robot's own slot of it (formation.hpp).
-  auto point = [&](PointType p) { return monitor_.point_for(p, q.robot_id, spec); };
   if (q.queries & query::kTargets) {
-    for (PointType p : q.targets) a.points.emplace_back(p, point(p));
+    for (PointType p : q.targets) a.points.emplace_back(p, point_for(q, spec, p));
   }
   if (q.queries & query::kVisibility) {
-    a.visible = nav_.visible(q.position, point(q.visibility_target), outward_normal(q.visibility_target), object);
+    a.visible = nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target),
+                             object);
   }
-  if (q.queries & query::kRepositionPath) {
-    // An empty repositioning path means: wait your turn (the team goes round
-    // M one by one).
-    const std::int64_t since = q.step == kNoStep
-                                   ? PathMonitor::kLongSince
-                                   : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
-    if (since >= 0) {
-      std::vector<Vec2> path = nav_.reposition_path(q.position, point(q.visibility_target), object);
-      // Its turn come, it still waits while someone stands in its way: going
-      // through would squeeze one of the two into M. Not for ever (two may
-      // stand in each other's way).
-      bool go = since >= kWayWaitSteps;
-      if (!go) {
-        std::vector<Vec2> others;
-        for (const auto& [id, p] : robots) {
-          if (id != q.robot_id) others.push_back(p);
-        }
-        go = Navigator::way_clear(q.position, path, others, 2.5 * robot_diameter_, 0.95 * robot_diameter_);
-      }
-      if (go) a.path = std::move(path);
-    }
-  }
-  if (q.queries & query::kTaxiPath) {
-    // The thesis taxis every robot to q0, the lane point behind M, and
-    // repositions it from there; a whole team arriving at one point jams it
-    // and shoves M. Each robot taxis to its own rest slot instead, around
-    // the obstacles and M.
-    // The team leaves the entrance one robot at a time, the robot nearest
-    // M first, so nobody's way there runs through robots still waiting.
-    const Vec2 start = monitor_.start_position();
-    auto earlier = [&](const Member& o) {
-      const double mine = (m->spawn - start).norm(), theirs = (o.spawn - start).norm();
-      return theirs < mine || (theirs == mine && o.id < m->id);
-    };
-    std::size_t order = 0;
-    for (const auto& [id, member] : fleet_.members()) order += earlier(member) ? 1 : 0;
-    if (q.step != kNoStep && q.step < order * static_cast<std::size_t>(taxi_interval_steps_)) {
-      a.path.clear();  // an empty taxiing path means: not yet
-    } else {
-      a.path = nav_.taxi_path(q.position, point(monitor_.rest_point(spec)), object);
-    }
-  }
-  if (q.queries & query::kCollision) {
-    for (const auto& [id, p] : robots) {
-      if (id != q.robot_id && (p - q.position).norm() < 1.05 * robot_diameter_) {
-        a.collision = true;
-        break;
-      }
-    }
-  }
+  if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, robots);
+  if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object);
+  if (q.queries & query::kCollision) a.collision = crowded(q, robots);
   return a;
+}
+
+Vec2 TargetProvider::point_for(const Query& q, Specialty s, PointType t) const {
+  // Every point is this robot's own slot of it (formation.hpp).
+  return monitor_.point_for(t, q.robot_id, s);
+}
+
+std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, const geom::Polygon& object,
+                                                  const RobotPositions& robots) const {
+  // An empty repositioning path means: wait your turn (the team goes round
+  // M one by one).
+  const std::int64_t since = q.step == kNoStep
+                                 ? PathMonitor::kLongSince
+                                 : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
+  if (since < 0) return {};
+  std::vector<Vec2> path = nav_.reposition_path(q.position, point_for(q, s, q.visibility_target), object);
+  // Its turn come, it still waits while someone stands in its way: going
+  // through would squeeze one of the two into M. Not for ever (two may
+  // stand in each other's way).
+  if (since >= kWayWaitSteps) return path;
+  std::vector<Vec2> others;
+  for (const auto& [id, p] : robots) {
+    if (id != q.robot_id) others.push_back(p);
+  }
+  if (Navigator::way_clear(q.position, path, others, 2.5 * robot_diameter_, 0.95 * robot_diameter_)) return path;
+  return {};
+}
+
+std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, const geom::Polygon& object) const {
+  // The thesis taxis every robot to q0, the lane point behind M, and
+  // repositions it from there; a whole team arriving at one point jams it
+  // and shoves M. Each robot taxis to its own rest slot instead, around
+  // the obstacles and M.
+  // The team leaves the entrance one robot at a time, the robot nearest
+  // M first, so nobody's way there runs through robots still waiting.
+  const Vec2 start = monitor_.start_position();
+  auto earlier = [&](const Member& o) {
+    const double mine = (m.spawn - start).norm(), theirs = (o.spawn - start).norm();
+    return theirs < mine || (theirs == mine && o.id < m.id);
+  };
+  std::size_t order = 0;
+  for (const auto& [id, member] : fleet_.members()) order += earlier(member) ? 1 : 0;
+  if (q.step != kNoStep && q.step < order * static_cast<std::size_t>(taxi_interval_steps_)) {
+    return {};  // an empty taxiing path means: not yet
+  }
+  const Specialty s = *m.specialty;
+  return nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object);
+}
+
+bool TargetProvider::crowded(const Query& q, const RobotPositions& robots) const {
+  for (const auto& [id, p] : robots) {
+    if (id != q.robot_id && (p - q.position).norm() < 1.05 * robot_diameter_) return true;
+  }
+  return false;
 }
 
 }  // namespace rp::controller

@@ -119,6 +119,7 @@ class SlotArray {
   SlotArray(const SlotArray&) = delete;
   SlotArray& operator=(const SlotArray&) = delete;
   Slot& operator[](std::size_t i) { return slots_[i]; }
+  const Slot& operator[](std::size_t i) const { return slots_[i]; }
 
  private:
   std::size_t bytes_;
@@ -266,6 +267,201 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
   return out;
 }
 
+/// The best complete path so far: a direct motion (state -1) or through the
+/// grid to a goal join.
+struct Best {
+  double cost = std::numeric_limits<double>::infinity();
+  std::uint32_t turns = 0;
+  std::int64_t state = -1;
+  std::size_t goal = 0;
+};
+
+/// One Dijkstra or A* search of the layered grid from the start joins to
+/// the goal joins; states are (layer, cell, direction of the last push).
+class Search {
+ public:
+  Search(const LayeredGrid& grid, const std::vector<Join>& starts, const std::vector<Join>& goals, double rc,
+         GridSearch kind, Best best, Termination& budget, PlanResult& r)
+      : grid_(grid),
+        g_(grid.layout()),
+        ncell_(g_.cells()),
+        nlayer_(grid.layers()),
+        starts_(starts),
+        goals_(goals),
+        rc_(rc),
+        kind_(kind),
+        best_(best),
+        budget_(budget),
+        r_(r),
+        // One slot per state, zeroed lazily by the kernel: a search that
+        // touches few states (A*) touches few pages.
+        slots_(ncell_ * static_cast<std::size_t>(nlayer_) * kDirs) {}
+
+  /// False when the budget ran out (r_ says so).
+  template <typename Frontier>
+  bool run(Frontier& frontier);
+  const Best& best() const { return best_; }
+  /// The poses from the start join through the grid to the best goal join.
+  std::vector<Pose> path() const;
+
+ private:
+  std::uint32_t state_of(int layer, std::size_t cell, int dir) const {
+    return static_cast<std::uint32_t>((static_cast<std::size_t>(layer) * ncell_ + cell) * kDirs +
+                                      static_cast<std::size_t>(dir));
+  }
+  double heuristic(int layer, std::size_t cell) const;
+  /// from: the predecessor state, or with kFromStart the start join's index.
+  template <typename Frontier>
+  void relax(std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, int layer, std::size_t cell,
+             Frontier& frontier);
+  /// A settled state: the goal joins it reaches, then its neighbours.
+  template <typename Frontier>
+  void expand(std::uint32_t s, Frontier& frontier);
+
+  const LayeredGrid& grid_;
+  const GridLayout& g_;
+  std::size_t ncell_;
+  int nlayer_;
+  const std::vector<Join>& starts_;
+  const std::vector<Join>& goals_;
+  double rc_;
+  GridSearch kind_;
+  Best best_;
+  Termination& budget_;
+  PlanResult& r_;
+  SlotArray slots_;
+};
+
+double Search::heuristic(int layer, std::size_t cell) const {
+  // A*'s heuristic: to reach the goal through one of its joins costs at least
+  // the grid distance to that vertex, the layer changes to its layer, and the
+  // join itself; the minimum over joins is consistent.
+  if (kind_ == GridSearch::kDijkstra) return 0.0;
+  const int i = g_.column(cell), j = g_.row(cell);
+  double h = std::numeric_limits<double>::infinity();
+  for (const Join& jn : goals_) {
+    const int gi = g_.column(jn.cell), gj = g_.row(jn.cell);
+    int dl = std::abs(layer - jn.layer);
+    dl = nlayer_ == 2 ? dl : std::min(dl, nlayer_ - dl);
+    h = std::min(h, std::abs(i - gi) + std::abs(j - gj) + rc_ * dl + jn.cost);
+  }
+  return std::isfinite(h) ? h : 0.0;
+}
+
+template <typename Frontier>
+void Search::relax(std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, int layer, std::size_t cell,
+                   Frontier& frontier) {
+  Slot& slot = slots_[s];
+  if ((slot.link & kVisited) && !better(cost, turns, slot.cost, slot.turns)) return;
+  slot.cost = cost;
+  slot.turns = turns;
+  slot.link = kVisited | from;
+  frontier.push(s, cost + heuristic(layer, cell), cost, turns);
+}
+
+template <typename Frontier>
+bool Search::run(Frontier& frontier) {
+  for (std::size_t k = 0; k < starts_.size(); ++k) {
+    const Join& jn = starts_[k];
+    relax(state_of(jn.layer, jn.cell, jn.last_dir), jn.cost, jn.pushes, kFromStart | static_cast<std::uint32_t>(k),
+          jn.layer, jn.cell, frontier);
+  }
+  std::uint32_t s = 0;
+  double key = 0.0;
+  while (frontier.pop(s, key)) {
+    Slot& slot = slots_[s];
+    if (slot.link & kSettled) continue;  // an older entry of a state already expanded
+    const std::size_t vertex = s / kDirs;
+    const int layer = static_cast<int>(vertex / ncell_);
+    const std::size_t cell = vertex % ncell_;
+    if (std::isfinite(best_.cost)) {
+      // key bounds every path still in the frontier from below.
+      if (key > best_.cost + 1e-9 * std::max(1.0, best_.cost)) break;
+      const double f_here = slot.cost + heuristic(layer, cell);
+      if (!better(f_here, slot.turns, best_.cost, best_.turns)) continue;  // cannot beat the best
+    }
+    if (budget_.tick()) {
+      r_.code = PlanError::kBudgetExhausted;
+      r_.error = "planning budget exhausted after " + std::to_string(r_.expanded) + " states";
+      return false;
+    }
+    slot.link |= kSettled;
+    ++r_.expanded;
+    expand(s, frontier);
+  }
+  return true;
+}
+
+template <typename Frontier>
+void Search::expand(std::uint32_t s, Frontier& frontier) {
+  const Slot& slot = slots_[s];
+  const int dir = static_cast<int>(s % kDirs);
+  const std::size_t vertex = s / kDirs;
+  const int layer = static_cast<int>(vertex / ncell_);
+  const std::size_t cell = vertex % ncell_;
+  const double g_here = slot.cost;
+  const std::uint32_t turns_here = slot.turns;
+  for (std::size_t k = 0; k < goals_.size(); ++k) {
+    const Join& jn = goals_[k];
+    if (jn.layer != layer || jn.cell != cell) continue;
+    const std::uint32_t extra_turns = jn.pushes - (jn.pushes > 0 && jn.first_dir == dir ? 1u : 0u);
+    if (better(g_here + jn.cost, turns_here + extra_turns, best_.cost, best_.turns)) {
+      best_ = Best{g_here + jn.cost, turns_here + extra_turns, s, k};
+    }
+  }
+  const std::uint8_t f = grid_.flags(layer, cell);
+  const int i = g_.column(cell), j = g_.row(cell);
+  const bool edge[4] = {(f & kEdgeEast) != 0, (f & kEdgeNorth) != 0,
+                        i > 0 && (grid_.flags(layer, g_.index(i - 1, j)) & kEdgeEast),
+                        j > 0 && (grid_.flags(layer, g_.index(i, j - 1)) & kEdgeNorth)};
+  for (int k = 0; k < 4; ++k) {
+    if (!edge[k]) continue;
+    const std::size_t next = g_.index(i + kDx[k], j + kDy[k]);
+    relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s, layer, next, frontier);
+  }
+  if (nlayer_ > 1) {
+    if (f & kRotateNext) {
+      const int up = (layer + 1) % nlayer_;
+      relax(state_of(up, cell, kNoDir), g_here + rc_, turns_here, s, up, cell, frontier);
+    }
+    const int down = (layer + nlayer_ - 1) % nlayer_;
+    if (nlayer_ > 2 && (grid_.flags(down, cell) & kRotateNext)) {
+      relax(state_of(down, cell, kNoDir), g_here + rc_, turns_here, s, down, cell, frontier);
+    }
+  }
+}
+
+std::vector<Pose> Search::path() const {
+  std::vector<Pose> rev;
+  std::uint32_t s = static_cast<std::uint32_t>(best_.state);
+  while (true) {
+    const std::size_t vertex = s / kDirs;
+    rev.push_back(grid_.vertex_pose(static_cast<int>(vertex / ncell_), vertex % ncell_));
+    if (slots_[s].link & kFromStart) break;
+    s = slots_[s].link & kParentMask;
+  }
+  const Join& sj = starts_[slots_[s].link & kParentMask];
+  std::vector<Pose> poses(sj.poses.begin(), sj.poses.end());
+  poses.insert(poses.end(), rev.rbegin() + 1, rev.rend());
+  const Join& gj = goals_[best_.goal];
+  poses.insert(poses.end(), gj.poses.begin(), gj.poses.end());
+  return poses;
+}
+
+/// Only a short direct motion competes with the grid (start and goal within
+/// one cell's diagonal); longer routes are the grid's, rectilinear as the
+/// thesis's.
+std::optional<Join> direct_motion(const ValidityChecker& checker, const Pose& start, const Pose& goal,
+                                  const PlanParams& params) {
+  const bool near = (goal.position() - start.position()).norm() <= std::sqrt(2.0) * params.grid_spacing + 1e-9;
+  auto poses = near ? decompose_motion(checker, start, goal) : std::nullopt;
+  if (!poses) return std::nullopt;
+  Join jn;
+  jn.poses = std::move(*poses);
+  describe(jn, params);
+  return jn;
+}
+
 }  // namespace
 
 void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
@@ -292,165 +488,32 @@ void LayeredGridPlanner::solve(const Pose& start, const Pose& goal, Termination&
   r.build_ms = clock.ms();
   r.vertices = grid.free_vertices();
 
-  const GridLayout& g = grid.layout();
-  const std::size_t ncell = g.cells();
-  const int nlayer = grid.layers();
-  const std::size_t nstate = ncell * static_cast<std::size_t>(nlayer) * kDirs;
-  auto state_of = [&](int layer, std::size_t cell, int dir) {
-    return static_cast<std::uint32_t>((static_cast<std::size_t>(layer) * ncell + cell) * kDirs +
-                                      static_cast<std::size_t>(dir));
-  };
-
   const std::vector<Join> starts = joins(*checker_, grid, start, true, params_);
   const std::vector<Join> goals = joins(*checker_, grid, goal, false, params_);
+  const std::optional<Join> direct = direct_motion(*checker_, start, goal, params_);
+  Best best;
+  if (direct) best = Best{direct->cost, direct->pushes, -1, 0};
 
-  // The best complete path so far: a direct motion, or through the grid.
-  double best_cost = std::numeric_limits<double>::infinity();
-  std::uint32_t best_turns = 0;
-  std::int64_t best_state = -1;  // -1: direct motion (if any)
-  std::size_t best_goal = 0;
-  std::vector<Pose> direct;
-  // Only a short direct motion competes (start and goal within one cell's
-  // diagonal); longer routes are the grid's, rectilinear as the thesis's.
-  const bool near = (goal.position() - start.position()).norm() <= std::sqrt(2.0) * params_.grid_spacing + 1e-9;
-  if (auto poses = near ? decompose_motion(*checker_, start, goal) : std::nullopt) {
-    Join jn;
-    jn.poses = std::move(*poses);
-    describe(jn, params_);
-    direct = jn.poses;
-    best_cost = jn.cost;
-    best_turns = jn.pushes;
-  }
-
-  // A*'s heuristic: to reach the goal through one of its joins costs at least
-  // the grid distance to that vertex, the layer changes to its layer, and the
-  // join itself; the minimum over joins is consistent.
-  auto heuristic = [&](int layer, std::size_t cell) {
-    if (search_ == GridSearch::kDijkstra) return 0.0;
-    const int i = g.column(cell), j = g.row(cell);
-    double h = std::numeric_limits<double>::infinity();
-    for (const Join& jn : goals) {
-      const int gi = g.column(jn.cell), gj = g.row(jn.cell);
-      int dl = std::abs(layer - jn.layer);
-      dl = nlayer == 2 ? dl : std::min(dl, nlayer - dl);
-      h = std::min(h, std::abs(i - gi) + std::abs(j - gj) + rc * dl + jn.cost);
-    }
-    return std::isfinite(h) ? h : 0.0;
-  };
-
-  // One slot per state, zeroed lazily by the kernel: a search that touches
-  // few states (A*) touches few pages.
-  SlotArray slots(nstate);
-  // from: the predecessor state, or with kFromStart the start join's index.
-  auto relax = [&](std::uint32_t s, double cost, std::uint32_t turns, std::uint32_t from, int layer, std::size_t cell,
-                   auto& frontier) {
-    Slot& slot = slots[s];
-    if ((slot.link & kVisited) && !better(cost, turns, slot.cost, slot.turns)) return;
-    slot.cost = cost;
-    slot.turns = turns;
-    slot.link = kVisited | from;
-    frontier.push(s, cost + heuristic(layer, cell), cost, turns);
-  };
-
-  auto search = [&](auto& frontier) -> bool {
-    for (std::size_t k = 0; k < starts.size(); ++k) {
-      const Join& jn = starts[k];
-      relax(state_of(jn.layer, jn.cell, jn.last_dir), jn.cost, jn.pushes, kFromStart | static_cast<std::uint32_t>(k),
-            jn.layer, jn.cell, frontier);
-    }
-    std::uint32_t s = 0;
-    double key = 0.0;
-    while (frontier.pop(s, key)) {
-      Slot& slot = slots[s];
-      if (slot.link & kSettled) continue;  // an older entry of a state already expanded
-      const int dir = static_cast<int>(s % kDirs);
-      const std::size_t vertex = s / kDirs;
-      const int layer = static_cast<int>(vertex / ncell);
-      const std::size_t cell = vertex % ncell;
-      if (std::isfinite(best_cost)) {
-        // key bounds every path still in the frontier from below.
-        if (key > best_cost + 1e-9 * std::max(1.0, best_cost)) break;
-        const double f_here = slot.cost + heuristic(layer, cell);
-        if (!better(f_here, slot.turns, best_cost, best_turns)) continue;  // cannot beat the best
-      }
-      if (budget.tick()) {
-        r.code = PlanError::kBudgetExhausted;
-        r.error = "planning budget exhausted after " + std::to_string(r.expanded) + " states";
-        return false;
-      }
-      slot.link |= kSettled;
-      ++r.expanded;
-      const double g_here = slot.cost;
-      const std::uint32_t turns_here = slot.turns;
-      for (std::size_t k = 0; k < goals.size(); ++k) {
-        const Join& jn = goals[k];
-        if (jn.layer != layer || jn.cell != cell) continue;
-        const std::uint32_t extra_turns = jn.pushes - (jn.pushes > 0 && jn.first_dir == dir ? 1u : 0u);
-        if (better(g_here + jn.cost, turns_here + extra_turns, best_cost, best_turns)) {
-          best_cost = g_here + jn.cost;
-          best_turns = turns_here + extra_turns;
-          best_state = s;
-          best_goal = k;
-        }
-      }
-      const std::uint8_t f = grid.flags(layer, cell);
-      const int i = g.column(cell), j = g.row(cell);
-      const bool edge[4] = {(f & kEdgeEast) != 0, (f & kEdgeNorth) != 0,
-                            i > 0 && (grid.flags(layer, g.index(i - 1, j)) & kEdgeEast),
-                            j > 0 && (grid.flags(layer, g.index(i, j - 1)) & kEdgeNorth)};
-      for (int k = 0; k < 4; ++k) {
-        if (!edge[k]) continue;
-        const std::size_t next = g.index(i + kDx[k], j + kDy[k]);
-        relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s, layer, next, frontier);
-      }
-      if (nlayer > 1) {
-        if (f & kRotateNext) {
-          const int up = (layer + 1) % nlayer;
-          relax(state_of(up, cell, kNoDir), g_here + rc, turns_here, s, up, cell, frontier);
-        }
-        const int down = (layer + nlayer - 1) % nlayer;
-        if (nlayer > 2 && (grid.flags(down, cell) & kRotateNext)) {
-          relax(state_of(down, cell, kNoDir), g_here + rc, turns_here, s, down, cell, frontier);
-        }
-      }
-    }
-    return true;
-  };
+  Search search(grid, starts, goals, rc, search_, best, budget, r);
   bool finished = false;
   if (search_ == GridSearch::kAStar) {
     HeapFrontier frontier;
-    finished = search(frontier);
+    finished = search.run(frontier);
   } else {
     BucketFrontier frontier(std::min(1.0, rc), std::max(1.0, rc));
-    finished = search(frontier);
+    finished = search.run(frontier);
   }
   if (!finished) return;
 
-  if (!std::isfinite(best_cost)) {
+  if (!std::isfinite(search.best().cost)) {
     r.code = PlanError::kUnreachable;
     r.error = "goal unreachable: no collision-free path for M' in the layered grid (spacing " +
-              std::to_string(g.spacing) + " px, " + std::to_string(nlayer) + " layers)";
+              std::to_string(grid.layout().spacing) + " px, " + std::to_string(grid.layers()) + " layers)";
     if (starts.empty()) r.error += "; the start joins no grid vertex";
     if (goals.empty()) r.error += "; the goal joins no grid vertex";
     return;
   }
-  if (best_state < 0) {
-    r.poses = direct;
-  } else {
-    std::vector<Pose> rev;
-    std::uint32_t s = static_cast<std::uint32_t>(best_state);
-    while (true) {
-      const std::size_t vertex = s / kDirs;
-      rev.push_back(grid.vertex_pose(static_cast<int>(vertex / ncell), vertex % ncell));
-      if (slots[s].link & kFromStart) break;
-      s = slots[s].link & kParentMask;
-    }
-    const Join& sj = starts[slots[s].link & kParentMask];
-    r.poses.assign(sj.poses.begin(), sj.poses.end());
-    r.poses.insert(r.poses.end(), rev.rbegin() + 1, rev.rend());
-    const Join& gj = goals[best_goal];
-    r.poses.insert(r.poses.end(), gj.poses.begin(), gj.poses.end());
-  }
+  r.poses = search.best().state < 0 ? direct->poses : search.path();
   r.ok = true;
   finalize_path(r, params_);
 }

@@ -132,7 +132,9 @@ TEST(TargetProvider, TheTeamTaxisOutOneByOneNearestMFirstToItsRestSlots) {
   for (std::size_t order = 0; order < by_distance.size(); ++order) {
     const std::uint16_t id = by_distance[order].second;
     const auto step = static_cast<std::uint32_t>(15 * order);
-    if (order > 0) EXPECT_TRUE(w.ask(id, query::kTaxiPath, step - 1).path.empty()) << id;
+    if (order > 0) {
+      EXPECT_TRUE(w.ask(id, query::kTaxiPath, step - 1).path.empty()) << id;
+    }
     const auto path = w.ask(id, query::kTaxiPath, step).path;
     ASSERT_FALSE(path.empty()) << id;
     const Specialty s = *w.fleet.find(id)->specialty;

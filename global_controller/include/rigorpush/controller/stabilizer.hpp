@@ -13,6 +13,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 
 namespace rp::controller {
 
@@ -56,7 +57,15 @@ class Stabilizer {
   const geom::Polygon& shape() const { return shape_; }
 
  private:
+  using Rays = std::array<geom::Vec2, 4>;   ///< L1..L4 in M's body frame
+  using Edges = std::array<std::size_t, 4>; ///< the edge each ray meets
   std::size_t choose_edge(int ray, const geom::Vec2& dir);
+  /// γ halved until every rotation ray stays on its balance point's edge.
+  double shrink_gamma(const Rays& dirs, const Edges& edges) const;
+  /// The rotation point of `side` (2: left, 3: right) turning M
+  /// counter-clockwise when `sign` > 0, and its edge.
+  std::pair<geom::Vec2, std::size_t> rotation_point(int side, double sign, const Rays& dirs, const Edges& edges,
+                                                    double g) const;
   geom::Vec2 balance_on_edge(std::size_t edge) const;
   geom::Vec2 rest_for(const geom::Vec2& balance) const;
   geom::Vec2 inset_vertex(std::size_t edge, bool end) const;

@@ -62,6 +62,15 @@ class TargetProvider {
 
  private:
   geom::Vec2 outward_normal(PointType t) const;
+  /// The asking robot's own slot of point `t`, px.
+  geom::Vec2 point_for(const Query& q, Specialty s, PointType t) const;
+  /// Its lane round M to its target, empty while its turn has not come.
+  std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object,
+                                          const RobotPositions& robots) const;
+  /// Its way from the entrance to its rest slot, empty until it is released.
+  std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object) const;
+  /// The collision check of Behaviour 4.10: another robot within 1.05 diameters.
+  bool crowded(const Query& q, const RobotPositions& robots) const;
 
   const Fleet& fleet_;
   const PathMonitor& monitor_;
