@@ -42,6 +42,32 @@ struct WatchedTopic final : Watched {
   std::string cls_;
 };
 
+void print_status(const rp::msg::RunStatus& status, std::size_t robots) {
+  std::printf("step %u, task %u/%u (%s), progress %.0f%%, %zu robots%s%s\n", status.step(), status.task_index(),
+              status.task_count(), std::string(rp::to_string(static_cast<rp::TaskType>(status.task_type()))).c_str(),
+              100.0 * status.progress(), robots, status.reason().size() ? ", " : "", status.reason().c_str());
+}
+
+// Samples and bytes per second of each topic since the last print.
+void print_rates(const std::map<std::string, rp::TopicTraffic>& snap,
+                 std::map<std::string, rp::TopicTraffic>& last, double since) {
+  std::printf("%-22s %12s %12s %10s\n", "topic", "samples/s", "bytes/s", "bytes/sample");
+  for (const auto& [topic, t] : snap) {
+    const auto& before = last[topic];
+    const double n = static_cast<double>(t.samples - before.samples), b = static_cast<double>(t.bytes - before.bytes);
+    std::printf("%-22s %12.1f %12.1f %10.1f\n", topic.c_str(), n / since, b / since, n > 0 ? b / n : 0.0);
+  }
+  last = snap;
+}
+
+void print_totals(const rp::TrafficCounter& counter) {
+  std::printf("\ntotals since start\n%-22s %12s %14s\n", "topic", "samples", "bytes");
+  for (const auto& [topic, t] : counter.snapshot()) {
+    std::printf("%-22s %12llu %14llu\n", topic.c_str(), static_cast<unsigned long long>(t.samples),
+                static_cast<unsigned long long>(t.bytes));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,30 +132,13 @@ int main(int argc, char** argv) {
       const double since = std::chrono::duration<double>(now - last_print).count();
       const bool done = seconds > 0.0 && std::chrono::duration<double>(now - start).count() >= seconds;
       if (since < 1.0 && !done) continue;
-      const auto snap = counter.snapshot();
       std::printf("\n");
-      if (have_status) {
-        std::printf(
-            "step %u, task %u/%u (%s), progress %.0f%%, %zu robots%s%s\n", status.step(), status.task_index(),
-            status.task_count(), std::string(rp::to_string(static_cast<rp::TaskType>(status.task_type()))).c_str(),
-            100.0 * status.progress(), robots.size(), status.reason().size() ? ", " : "", status.reason().c_str());
-      }
-      std::printf("%-22s %12s %12s %10s\n", "topic", "samples/s", "bytes/s", "bytes/sample");
-      for (const auto& [topic, t] : snap) {
-        const auto& before = last[topic];
-        const double n = static_cast<double>(t.samples - before.samples),
-                     b = static_cast<double>(t.bytes - before.bytes);
-        std::printf("%-22s %12.1f %12.1f %10.1f\n", topic.c_str(), n / since, b / since, n > 0 ? b / n : 0.0);
-      }
-      last = snap;
+      if (have_status) print_status(status, robots.size());
+      print_rates(counter.snapshot(), last, since);
       last_print = now;
       if (done) break;
     }
-    std::printf("\ntotals since start\n%-22s %12s %14s\n", "topic", "samples", "bytes");
-    for (const auto& [topic, t] : counter.snapshot()) {
-      std::printf("%-22s %12llu %14llu\n", topic.c_str(), static_cast<unsigned long long>(t.samples),
-                  static_cast<unsigned long long>(t.bytes));
-    }
+    print_totals(counter);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rp_traffic: %s\n", e.what());

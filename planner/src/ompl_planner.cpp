@@ -95,16 +95,9 @@ std::string OmplPlanner::name() const {
   return "ompl";
 }
 
-void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
-  const Stopwatch clock;
-
-  // OMPL logs to stderr on its own; our result carries what went wrong. The
-  // seed generator is global: re-seeding it before any of this plan's RNGs
-  // exist makes their seeds a function of ours (OMPL complains when seeds
-  // were drawn before, and re-seeds anyway).
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  ompl::RNG::setSeed(params_.seed == 0 ? 1u : params_.seed);
-
+namespace {
+ob::SpaceInformationPtr space_information(double width_, double height_, const PlanParams& params_,
+                                          const std::shared_ptr<const ValidityChecker>& checker_) {
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, 0.0);
@@ -118,23 +111,18 @@ void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget
   si->setStateValidityChecker([checker](const ob::State* s) { return checker->pose_valid(to_pose(s)); });
   si->setMotionValidator(std::make_shared<PureMotionValidator>(si, *checker_));
   si->setup();
+  return si;
+}
 
-  ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
-  set_state(s.get(), start);
-  set_state(g.get(), goal);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(s, g, 1e-6);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-
-  ob::PlannerPtr planner;
-  std::function<bool()> stop = [&budget] { return budget.tick(); };
+/// The planner of `algorithm_`, and its stop condition in `stop`.
+ob::PlannerPtr make_planner(OmplAlgorithm algorithm_, const ob::SpaceInformationPtr& si, Termination& budget,
+                            std::function<bool()>& stop) {
+  stop = [&budget] { return budget.tick(); };
   switch (algorithm_) {
     case OmplAlgorithm::kRrtConnect:
-      planner = std::make_shared<og::RRTConnect>(si);
-      break;
+      return std::make_shared<og::RRTConnect>(si);
     case OmplAlgorithm::kRrtStar:
-      planner = std::make_shared<og::RRTstar>(si);
-      break;
+      return std::make_shared<og::RRTstar>(si);
     case OmplAlgorithm::kPrmStar: {
       auto prm = std::make_shared<og::PRMstar>(si);
       // PRM* evaluates its condition from two threads: count milestones,
@@ -142,10 +130,33 @@ void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget
       const std::uint64_t cap = budget.max_iterations();
       og::PRMstar* raw = prm.get();
       stop = [raw, cap, &budget] { return raw->milestoneCount() >= cap || budget.deadline_passed(); };
-      planner = prm;
-      break;
+      return prm;
     }
   }
+  return nullptr;
+}
+}  // namespace
+
+void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget, PlanResult& r) {
+  const Stopwatch clock;
+
+  // OMPL logs to stderr on its own; our result carries what went wrong. The
+  // seed generator is global: re-seeding it before any of this plan's RNGs
+  // exist makes their seeds a function of ours (OMPL complains when seeds
+  // were drawn before, and re-seeds anyway).
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(params_.seed == 0 ? 1u : params_.seed);
+
+  const ob::SpaceInformationPtr si = space_information(width_, height_, params_, checker_);
+  ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace()), g(si->getStateSpace());
+  set_state(s.get(), start);
+  set_state(g.get(), goal);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s, g, 1e-6);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  std::function<bool()> stop;
+  const ob::PlannerPtr planner = make_planner(algorithm_, si, budget, stop);
   planner->setProblemDefinition(pdef);
   planner->setup();
   r.build_ms = clock.ms();
@@ -171,10 +182,13 @@ void OmplPlanner::solve(const Pose& start, const Pose& goal, Termination& budget
   simplifier.reduceVertices(path);
   simplifier.collapseCloseVertices(path);
   simplifier.reduceVertices(path);
-
   std::vector<Pose> states;
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     states.push_back(to_pose(path.getState(static_cast<unsigned int>(i))));
+  to_pure_motions(std::move(states), start, goal, r);
+}
+
+void OmplPlanner::to_pure_motions(std::vector<Pose> states, const Pose& start, const Pose& goal, PlanResult& r) const {
   states.front() = start;  // exact ends, not OMPL's copies within tolerance
   if (moves(states.back(), goal) || turns(states.back(), goal)) {
     states.push_back(goal);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rp::planner {
 
@@ -40,6 +41,11 @@ class OmplPlanner final : public Planner {
   void solve(const geom::Pose& start, const geom::Pose& goal, Termination& budget, PlanResult& r) override;
 
  private:
+  /// OMPL's simplified states as our path: exact ends, each motion
+  /// decomposed into checked pure translations and rotations.
+  void to_pure_motions(std::vector<geom::Pose> states, const geom::Pose& start, const geom::Pose& goal,
+                       PlanResult& r) const;
+
   OmplAlgorithm algorithm_;
   double width_, height_;
   PlanParams params_;
