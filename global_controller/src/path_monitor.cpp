@@ -65,17 +65,7 @@ const Task& PathMonitor::frame_task() const {
   return task();
 }
 
-PointType PathMonitor::rest_point(Specialty s) const {
-  switch (s) {
-    case Specialty::Pusher:
-      return PointType::PushRest;
-    case Specialty::LeftAdjuster:
-      return PointType::LeftRest;
-    case Specialty::RightAdjuster:
-      return PointType::RightRest;
-  }
-  return PointType::PushRest;
-}
+PointType PathMonitor::rest_point(Specialty s) const { return rest_point_of(s); }
 
 double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& robot) const {
   const Task& t = task();
@@ -207,8 +197,7 @@ bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
 PointType PathMonitor::couple_point(Specialty s) const {
   // M turned clockwise needs a counter-clockwise correction and vice versa.
   const bool ccw = task().type == TaskType::Push ? subtask_ == SubTask::TurnedCw : frame_task().rotation_dir > 0;
-  if (s == Specialty::LeftAdjuster) return ccw ? PointType::LeftRotCcw : PointType::LeftRotCw;
-  return ccw ? PointType::RightRotCcw : PointType::RightRotCw;
+  return couple_point_of(s, ccw);
 }
 
 TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {

@@ -9,22 +9,16 @@ namespace rp::robot {
 namespace {
 constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired speed a pushing robot is stalled
 
-PointType rest_of(Specialty s) {
-  switch (s) {
-    case Specialty::Pusher:
-      return PointType::PushRest;
-    case Specialty::LeftAdjuster:
-      return PointType::LeftRest;
-    case Specialty::RightAdjuster:
-      return PointType::RightRest;
-  }
-  return PointType::PushRest;
-}
 }  // namespace
 
 Outcome work_at_point(const Situation& s, const Want& want, Behavior b) {
   if (want.behavior != b || parked(s, want)) return {};
   return Proposal{b, point_motion(s, want)};
+}
+
+Want couple_want(Specialty s, bool ccw, Behavior b) {
+  if (s == Specialty::Pusher) return {PointType::PushRest, b, false};
+  return {couple_point_of(s, ccw), b, true};
 }
 
 Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
@@ -34,7 +28,7 @@ Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
   if (auto w = rotating_want(s, task, sub, rotation_dir)) return *w;
   // Repositioning, standing by during a push or the temporary push,
   // settling: each robot to its rest point.
-  return {rest_of(s), Behavior::Repositioning, false};
+  return {rest_point_of(s), Behavior::Repositioning, false};
 }
 
 bool parked(const Situation& s, const Want& want) {

@@ -95,6 +95,26 @@ constexpr std::string_view to_string(PointType p) {
   return i < names.size() ? names[i] : "?";
 }
 
+/// The rest point a robot of specialty `s` waits at (p_r, l_ar, r_ar).
+constexpr PointType rest_point_of(Specialty s) {
+  switch (s) {
+    case Specialty::Pusher:
+      return PointType::PushRest;
+    case Specialty::LeftAdjuster:
+      return PointType::LeftRest;
+    case Specialty::RightAdjuster:
+      return PointType::RightRest;
+  }
+  return PointType::PushRest;
+}
+
+/// The rotation point an adjuster of `s` pushes at in a couple that turns M
+/// counter-clockwise (`ccw`) or clockwise (l_r / l_l, r_r / r_l).
+constexpr PointType couple_point_of(Specialty s, bool ccw) {
+  if (s == Specialty::LeftAdjuster) return ccw ? PointType::LeftRotCcw : PointType::LeftRotCw;
+  return ccw ? PointType::RightRotCcw : PointType::RightRotCw;
+}
+
 /// Query bits of a gc_request.
 namespace query {
 inline constexpr std::uint8_t kRegister = 1;

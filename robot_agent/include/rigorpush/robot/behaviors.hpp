@@ -174,6 +174,9 @@ Outcome waiting(const Situation& s, const Want& want);
 /// repositioning.
 Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir);
 
+/// A couple's want for behaviour `b` turning M counter-clockwise (`ccw`) or
+/// clockwise: the adjusters at their rotation points, the pushers at p_r.
+Want couple_want(Specialty s, bool ccw, Behavior b);
 /// The motion to the visible stabilizer point of `want` (with the couple's
 /// boost when pressed against M).
 Motion point_motion(const Situation& s, const Want& want);
