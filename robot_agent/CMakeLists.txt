@@ -10,7 +10,8 @@ add_library(rp_robot_core STATIC
   src/behaviors/pushing.cpp
   src/behaviors/rotating.cpp
   src/behaviors/waiting.cpp
-  src/robot_brain.cpp)
+  src/robot_brain.cpp
+  src/lockstep_follower.cpp)
 target_include_directories(rp_robot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_robot_core PUBLIC rp_common PRIVATE rp_options)
 

@@ -32,6 +32,7 @@ rp_unit_test(robot_brain_test unit/robot_brain_test.cpp rp_robot_core)
 rp_unit_test(behaviors_test unit/behaviors_test.cpp rp_robot_core)
 rp_unit_test(arbiter_test unit/arbiter_test.cpp rp_robot_core)
 rp_unit_test(seek_drive_test unit/seek_drive_test.cpp rp_robot_core)
+rp_unit_test(lockstep_follower_test unit/lockstep_follower_test.cpp rp_robot_core)
 
 # Integration tests: real processes on private DDS domains, one at a time so
 # their lockstep runs do not compete for the two cores.

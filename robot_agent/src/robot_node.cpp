@@ -6,6 +6,7 @@
 #include "rigorpush/common/dds/topics.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/robot/lockstep_follower.hpp"
 #include "rigorpush/robot/robot_brain.hpp"
 
 #include <spdlog/spdlog.h>
@@ -71,9 +72,8 @@ struct RobotNode::Impl {
   dds::Waiter waiter;
   DropCounter drops;
   std::optional<RobotBrain> brain;
-  std::uint32_t seq = 0;
+  LockstepFollower lockstep;
   bool run_over = false;
-  std::optional<std::uint32_t> last_step;
   std::optional<msg::RobotCommand> last_command;
   std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
 
@@ -87,7 +87,8 @@ struct RobotNode::Impl {
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
         request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
         command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
-        reporter(participant) {
+        reporter(participant),
+        lockstep(o.reply_timeout_s) {
     waiter.attach(state_reader);
     waiter.attach(reply_reader);
     waiter.attach(status_reader);
@@ -104,21 +105,16 @@ struct RobotNode::Impl {
 
   // Sends a request and waits for its reply (resending if unanswered).
   std::optional<msg::GcReply> ask(std::uint32_t step, const Needs& n, const geom::Vec2& pos) {
-    const std::uint32_t my_seq = ++seq;
-    const msg::GcRequest q = to_request(id, step, my_seq, n, pos);
+    const msg::GcRequest q = to_request(id, step, lockstep.send(Clock::now()), n, pos);
     request_writer.write(q);
-    auto sent = Clock::now();
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(100))) return std::nullopt;
       msg::GcReply r;
       while (reply_reader.take(r)) {
-        if (r.seq() == my_seq) return r;  // older replies were for earlier rounds
+        if (lockstep.answers(r.seq())) return r;
       }
       poll_status();
-      if (std::chrono::duration<double>(Clock::now() - sent).count() > opts.reply_timeout_s) {
-        request_writer.write(q);
-        sent = Clock::now();
-      }
+      if (lockstep.resend_due(Clock::now())) request_writer.write(q);
     }
     return std::nullopt;
   }
@@ -143,16 +139,17 @@ struct RobotNode::Impl {
   }
 
   void on_state(const msg::RobotState& s) {
-    if (last_step && s.step() == *last_step) {
-      // Physics re-sent a stalled step: our command may have been lost.
-      if (last_command) command_writer.write(*last_command);
-      return;
+    switch (lockstep.on_state(s.step())) {
+      case LockstepFollower::State::Repeat:
+        // Physics re-sent a stalled step: our command may have been lost.
+        if (last_command) command_writer.write(*last_command);
+        return;
+      case LockstepFollower::State::Old:
+        drop("state for an old step", "step " + std::to_string(s.step()));
+        return;
+      case LockstepFollower::State::New:
+        break;
     }
-    if (last_step && s.step() < *last_step) {
-      drop("state for an old step", "step " + std::to_string(s.step()));
-      return;
-    }
-    last_step = s.step();
     const SelfState self{s.step(), dds::from_msg(s.position()), dds::from_msg(s.velocity())};
     ControllerInfo info;
     Needs needs = brain->initial_needs();
@@ -194,7 +191,7 @@ struct RobotNode::Impl {
       }
     }
     reporter.publish(dds::make_node_report("robot", id, participant.traffic(), drops.total(), behavior_steps));
-    spdlog::info("stopped after step {}", last_step.value_or(0));
+    spdlog::info("stopped after step {}", lockstep.step().value_or(0));
     return 0;
   }
 };
