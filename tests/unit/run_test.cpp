@@ -310,3 +310,44 @@ TEST(Run, TheTraceHasOneRowPerAppliedStepAndRobotRowsOnlyWhenAsked) {
   run.on_world(world(1, run), t0 + seconds(1));
   EXPECT_TRUE(run.take_robot_rows().empty());
 }
+
+TEST(Run, APathAlreadyAtItsGoalCompletesOnceMRestsAndTimesAreRecorded) {
+  RunCore run(small_scenario(), RunParams{}, t0);
+  PlanResult here = straight_plan();
+  here.poses = {{500, 300, 0}};
+  run.on_plan(here);
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + milliseconds(1500));
+  WorldView w = world(0, run);
+  w.object = {500, 300, 0};
+  w.object_velocity = {1, 0};  // still moving: not at rest
+  run.on_world(w, t0 + seconds(2));
+  EXPECT_EQ(run.phase(), RunPhase::Running);
+  w.step = 1;
+  w.object_velocity = {0, 0};
+  run.on_world(w, t0 + seconds(2));
+  EXPECT_EQ(run.phase(), RunPhase::Completed);
+  run.end(t0 + milliseconds(3500));
+  const auto s = run.summary({});
+  EXPECT_EQ(s["completed"], true);
+  EXPECT_TRUE(s["failure"].is_null());
+  EXPECT_DOUBLE_EQ(s["discovery_seconds"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(s["wall_seconds"].get<double>(), 2.0);
+  EXPECT_EQ(s["time_steps"], 2);
+  EXPECT_DOUBLE_EQ(s["final_error"]["position"].get<double>(), 0.0);
+}
+
+TEST(Run, TaxiStepsEndWithTheLastTaxiingRobotAndContactsAreCounted) {
+  RunCore run = running();
+  for (std::uint32_t k = 0; k < 5; ++k) {
+    WorldView w = world(k, run);
+    if (k <= 2) w.robots[1].behavior = Behavior::Taxiing;
+    run.on_world(w, t0 + seconds(1));
+  }
+  run.on_contacts({{ContactKind::RobotRobot, Behavior::Repositioning, Behavior::Waiting},
+                   {ContactKind::RobotObject, Behavior::Pushing, Behavior::Waiting}});
+  const auto s = run.summary({});
+  EXPECT_EQ(s["taxi_steps"], 3);
+  EXPECT_EQ(s["collisions_reposition"]["robot_robot"], 1);
+  EXPECT_EQ(s["collisions_reposition"]["robot_object"], 0);
+}
