@@ -42,7 +42,7 @@ struct Measure {
 
 class SpeedPolicy {
  public:
-  explicit SpeedPolicy(SpeedParams p) : p_(p) {}
+  explicit SpeedPolicy(const SpeedParams& p) : p_(p) {}
 
   /// An adjuster turning M in a couple (a rotation when `rotation`, else a
   /// reorientation). `drift_along` is how far C has moved along this side's
