@@ -210,3 +210,73 @@ TEST(RobotBrain, ACoupleRobotPressedAgainstMBoostsAndOnlyThen) {
   EXPECT_NEAR(pushing.force.norm(), 10.0, 1e-6);
   EXPECT_FALSE(pushing.flags & command_flags::kBoost);
 }
+
+TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
+  // Taxiing in a crowd: it spins, and the report stays taxiing (Figure 30
+  // ranks taxiing above avoiding).
+  RobotBrain taxi(Specialty::Pusher, params());
+  ControllerInfo i = working_info(TaskType::Reposition);
+  i.collision = true;
+  i.taxi_path = std::vector<Vec2>{{100, 0}, {100, 100}};
+  auto out = taxi.decide({0, {0, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Taxiing);
+  EXPECT_TRUE(std::get<Decision>(out).flags & command_flags::kSpin);
+
+  // Held at the entrance (not released yet) it neither spins nor avoids.
+  RobotBrain held(Specialty::Pusher, params());
+  i.taxi_path = std::vector<Vec2>{};
+  out = held.decide({0, {0, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Waiting);
+  EXPECT_FALSE(std::get<Decision>(out).flags & command_flags::kSpin);
+
+  // Going round M in a crowd: avoiding wins the report, the lane the force.
+  RobotBrain round = working_brain(Specialty::Pusher);
+  ControllerInfo r = working_info(TaskType::Push);
+  r.collision = true;
+  r.points[PointType::PushBalance] = {-50, 0};
+  r.visibility_of = PointType::PushBalance;
+  r.visible = false;
+  r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
+  out = round.decide({5, {80, 0}, {0, 0}}, r);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Avoiding);
+  EXPECT_EQ(*std::get<Decision>(out).target, Vec2(80, 50));
+
+  // Pushing at M's balance point in a crowd: it keeps pushing, no spin.
+  RobotBrain pusher = working_brain(Specialty::Pusher);
+  ControllerInfo p = working_info(TaskType::Push);
+  p.collision = true;
+  p.points[PointType::PushBalance] = {-50, 0};
+  p.visibility_of = PointType::PushBalance;
+  p.visible = true;
+  out = pusher.decide({5, {-56, 0}, {0, 0}}, p);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Pushing);
+  EXPECT_FALSE(std::get<Decision>(out).flags & command_flags::kSpin);
+}
+
+TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
+  // Stuck against a load on its way to the first waypoint, the integral
+  // builds up to MAX_FORCE; the next waypoint, straight on, is a new target:
+  // moving at the desired speed already, the robot then needs next to no
+  // force, where a carried-over integral would still push with 10 N.
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push);
+  i.points[PointType::PushBalance] = {-50, 0};
+  i.visibility_of = PointType::PushBalance;
+  i.visible = false;
+  i.reposition_path = std::vector<Vec2>{{80, 50}, {80, 100}};
+  double built = 0.0;
+  for (std::uint32_t k = 5; k < 60; ++k) {
+    auto out = b.decide({k, {80, 0}, {0, 0}}, i);
+    ASSERT_TRUE(std::holds_alternative<Decision>(out));
+    built = std::get<Decision>(out).force.norm();
+  }
+  EXPECT_NEAR(built, 10.0, 1e-6) << "stuck: up to MAX_FORCE";
+  auto out = b.decide({60, {80, 48}, {0, 50}}, i);  // the first waypoint reached, at full speed
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(*std::get<Decision>(out).target, Vec2(80, 100));
+  EXPECT_LT(std::get<Decision>(out).force.norm(), 0.1) << "no integral carried over from the last waypoint";
+}
