@@ -49,8 +49,8 @@ void print_status(const rp::msg::RunStatus& status, std::size_t robots) {
 }
 
 // Samples and bytes per second of each topic since the last print.
-void print_rates(const std::map<std::string, rp::TopicTraffic>& snap,
-                 std::map<std::string, rp::TopicTraffic>& last, double since) {
+void print_rates(const std::map<std::string, rp::TopicTraffic>& snap, std::map<std::string, rp::TopicTraffic>& last,
+                 double since) {
   std::printf("%-22s %12s %12s %10s\n", "topic", "samples/s", "bytes/s", "bytes/sample");
   for (const auto& [topic, t] : snap) {
     const auto& before = last[topic];

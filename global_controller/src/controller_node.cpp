@@ -44,8 +44,9 @@ Request from_msg(const msg::GcRequest& r) {
 }
 
 PlanResult from_msg(const msg::PlanReply& r) {
-  PlanResult p{r.request_id(), r.ok(),     r.error().to_string(), r.planner().to_string(), {}, r.segments(),
-               r.rotations(),  r.length(), r.cost(),              r.planning_ms()};
+  PlanResult p{
+      r.request_id(), r.ok(),   r.error().to_string(), r.planner().to_string(), {}, r.segments(), r.rotations(),
+      r.length(),     r.cost(), r.planning_ms()};
   for (const auto& pose : r.poses()) p.poses.push_back(dds::from_msg(pose));
   return p;
 }

@@ -294,8 +294,7 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     m.lateral = 0.0;
     m.remaining = 0.0;
     m.heading_error = geom::wrap_angle(theta - ft.target_theta);
-    m.rotation_remaining =
-        ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);
+    m.rotation_remaining = ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);
     m.deviation = (c - ft.from).norm();
     m.deviation_rotate = ft.type == TaskType::Rotate;
   }
@@ -384,7 +383,8 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // it ends at p_i's foot on its line even if C is not exactly back (a new
   // one starts, along the new direction, if still needed).
   const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
-  const double threshold = pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
+  const double threshold =
+      pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
   if (short_of_target && off > threshold) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;

@@ -51,8 +51,8 @@ json plan_json(const std::optional<PlanResult>& plan) {
     return {{"planner", nullptr}, {"segments", nullptr}, {"rotations", nullptr},
             {"length", nullptr},  {"cost", nullptr},     {"planning_ms", nullptr}};
   }
-  json j = {{"planner", plan->planner},   {"segments", plan->segments}, {"rotations", plan->rotations},
-            {"length", plan->length},     {"cost", plan->cost},         {"planning_ms", plan->planning_ms}};
+  json j = {{"planner", plan->planner}, {"segments", plan->segments}, {"rotations", plan->rotations},
+            {"length", plan->length},   {"cost", plan->cost},         {"planning_ms", plan->planning_ms}};
   if (!plan->ok) j["error"] = plan->error;
   return j;
 }
@@ -107,8 +107,7 @@ json summary_json(const RunRecord& r) {
   s["steps_per_second"] = r.wall_s > 0.0 && r.applied_step ? steps / r.wall_s : 0.0;
   s["discovery_seconds"] = r.discovery_s;
   s["object_diameter"] = r.scenario.object_diameter();
-  s["deviation"] = {{"push", r.metrics.push_deviation().to_json()},
-                    {"rotate", r.metrics.rotate_deviation().to_json()}};
+  s["deviation"] = {{"push", r.metrics.push_deviation().to_json()}, {"rotate", r.metrics.rotate_deviation().to_json()}};
   s["final_error"] = final_error_json(r);
   s["collisions_reposition"] = {{"robot_robot", r.metrics.reposition_robot_robot()},
                                 {"robot_object", r.metrics.reposition_robot_object()}};

@@ -70,9 +70,8 @@ void Run::on_plan(const PlanResult& r) {
   plan_poses_ = r.poses;
   monitor_.emplace(build_tasks(r.poses), scenario_.object.vertices, StabilizerParams::from_scenario(scenario_),
                    MonitorParams::from_scenario(scenario_));
-  monitor_->set_free_space([this](const Vec2& from, const Vec2& p) {
-    return navigator_.point_free(p) && navigator_.line_free(from, p);
-  });
+  monitor_->set_free_space(
+      [this](const Vec2& from, const Vec2& p) { return navigator_.point_free(p) && navigator_.line_free(from, p); });
   provider_.emplace(fleet_, *monitor_, navigator_, scenario_.robots.diameter);
   spdlog::info("plan: {} segments, {} rotations, length {:.1f}, {} tasks", r.segments, r.rotations, r.length,
                monitor_->task_count());
@@ -200,9 +199,10 @@ bool Run::all_reports_in() const {
 
 nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traffic) const {
   const std::vector<std::string> expected = expected_reports();
-  return summary_json(RunRecord{scenario_, params_.seed, phase_, failure_, applied_step_, final_step_, taxi_steps_,
-                                wall_s_, discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_,
-                                fleet_, joined_step_, reports_, expected, own_traffic, drops_});
+  return summary_json(RunRecord{scenario_,     params_.seed, phase_,   failure_,     applied_step_,
+                                final_step_,   taxi_steps_,  wall_s_,  discovery_s_, metrics_,
+                                thesis_model_, object_pose_, plan_,    lost_robots_, fleet_,
+                                joined_step_,  reports_,     expected, own_traffic,  drops_});
 }
 
 void Run::on_world(const WorldView& w, TimePoint now) {
@@ -264,8 +264,7 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
 void Run::lose(std::uint16_t id, std::uint32_t k) {
   const auto spec = fleet_.mark_lost(id);
   lost_robots_.push_back(id);
-  spdlog::warn("robot {} ({}) reported lost by physics at step {}", id, spec ? std::string(to_string(*spec)) : "?",
-               k);
+  spdlog::warn("robot {} ({}) reported lost by physics at step {}", id, spec ? std::string(to_string(*spec)) : "?", k);
   publish_fleet();
   if (const auto missing = fleet_.missing_specialty()) {
     fail("robot " + std::to_string(id) + " lost at step " + std::to_string(k) + "; no " +

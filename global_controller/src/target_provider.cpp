@@ -59,8 +59,8 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     for (PointType p : q.targets) a.points.emplace_back(p, point_for(q, spec, p));
   }
   if (q.queries & query::kVisibility) {
-    a.visible = nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target),
-                             object);
+    a.visible =
+        nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, robots);
   if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object);

@@ -32,8 +32,9 @@ struct Record {
   std::map<std::string, TopicTraffic> own;
   DropCounter drops;
   RunRecord record(std::optional<std::uint32_t> applied) const {
-    return RunRecord{scenario, 4,    RunPhase::Failed, failure, applied, 9,     3,       2.0,    0.5,   metrics,
-                     model,    {},   plan,             lost,    fleet,   joined, reports, expected, own, drops};
+    return RunRecord{scenario, 4,      RunPhase::Failed, failure,  applied, 9,    3,
+                     2.0,      0.5,    metrics,          model,    {},      plan, lost,
+                     fleet,    joined, reports,          expected, own,     drops};
   }
 };
 }  // namespace
@@ -43,10 +44,27 @@ TEST(Results, SummaryCarriesEveryContractFieldAndNullsWhatDidNotHappen) {
   r.scenario.name = "unit";
   r.scenario.goal = {3, 4, 0};
   const auto none = summary_json(r.record(std::nullopt));
-  for (const char* k : {"scenario", "robots", "seed", "completed", "failure", "time_steps", "taxi_steps",
-                        "wall_seconds", "steps_per_second", "discovery_seconds", "object_diameter", "deviation",
-                        "final_error", "collisions_reposition", "behavior_pct", "traffic", "plan", "lost_robots",
-                        "fleet", "robots_joined", "dropped_samples"}) {
+  for (const char* k : {"scenario",
+                        "robots",
+                        "seed",
+                        "completed",
+                        "failure",
+                        "time_steps",
+                        "taxi_steps",
+                        "wall_seconds",
+                        "steps_per_second",
+                        "discovery_seconds",
+                        "object_diameter",
+                        "deviation",
+                        "final_error",
+                        "collisions_reposition",
+                        "behavior_pct",
+                        "traffic",
+                        "plan",
+                        "lost_robots",
+                        "fleet",
+                        "robots_joined",
+                        "dropped_samples"}) {
     EXPECT_TRUE(none.contains(k)) << k;
   }
   EXPECT_EQ(none["time_steps"], 0);

@@ -1,6 +1,6 @@
 // The thesis's Table 14 byte model.
-#include "rigorpush/controller/target_provider.hpp"
 #include "rigorpush/controller/traffic_model.hpp"
+#include "rigorpush/controller/target_provider.hpp"
 
 #include "controller_fixtures.hpp"
 

@@ -64,9 +64,9 @@ struct MonitorParams {
 /// The couple that turns M (a rotation, or a push's reorientation): whether
 /// both sides have begun, and a reorientation's progress.
 struct CoupleState {
-  bool manned = false;          ///< both sides at their points (or the wait ran out)
-  std::uint32_t wait_since = 0; ///< step it began waiting to be manned
-  double orient_best = 0.0;     ///< smallest |heading error| of the current reorientation, rad
+  bool manned = false;                     ///< both sides at their points (or the wait ran out)
+  std::uint32_t wait_since = 0;            ///< step it began waiting to be manned
+  double orient_best = 0.0;                ///< smallest |heading error| of the current reorientation, rad
   std::uint32_t orient_best_step = 0;      ///< step it was reached
   std::uint32_t orient_blocked_until = 0;  ///< no reorientation starts before this step (after a stall)
   /// A new couple (or none) from `step`: it waits to be manned again.

@@ -34,11 +34,11 @@ namespace rp::controller {
 
 struct RunParams {
   std::uint32_t seed = 1;
-  double plan_timeout_s = 60.0;      ///< the planner must answer within this, s
-  double plan_resend_s = 1.0;        ///< the plan request goes again after this, s (a VOLATILE match can miss it)
-  double register_timeout_s = 120.0; ///< every robot must register within this of the launch, s
-  double physics_timeout_s = 10.0;   ///< a running experiment without a world for this long fails, s
-  int status_every_steps = 60;       ///< rp/run_status goes out every this many steps besides phase changes
+  double plan_timeout_s = 60.0;       ///< the planner must answer within this, s
+  double plan_resend_s = 1.0;         ///< the plan request goes again after this, s (a VOLATILE match can miss it)
+  double register_timeout_s = 120.0;  ///< every robot must register within this of the launch, s
+  double physics_timeout_s = 10.0;    ///< a running experiment without a world for this long fails, s
+  int status_every_steps = 60;        ///< rp/run_status goes out every this many steps besides phase changes
 };
 
 /// A robot's gc_request, converted.

@@ -57,8 +57,8 @@ class Stabilizer {
   const geom::Polygon& shape() const { return shape_; }
 
  private:
-  using Rays = std::array<geom::Vec2, 4>;   ///< L1..L4 in M's body frame
-  using Edges = std::array<std::size_t, 4>; ///< the edge each ray meets
+  using Rays = std::array<geom::Vec2, 4>;    ///< L1..L4 in M's body frame
+  using Edges = std::array<std::size_t, 4>;  ///< the edge each ray meets
   std::size_t choose_edge(int ray, const geom::Vec2& dir);
   /// γ halved until every rotation ray stays on its balance point's edge.
   double shrink_gamma(const Rays& dirs, const Edges& edges) const;

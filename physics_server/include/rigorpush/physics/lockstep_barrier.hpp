@@ -33,12 +33,12 @@ class LockstepBarrier {
 
   /// What a command sample for `step` from member `id` is.
   enum class Verdict {
-    Answer,     ///< the member's answer to the current step: apply it
-    Repeat,     ///< a repeat of an answer already taken (after a re-send): ignore, no fault
-    Unknown,    ///< not a member
-    Lost,       ///< from a member declared lost
-    Past,       ///< for a step already done, and not a repeat
-    Future,     ///< for a step not published yet
+    Answer,   ///< the member's answer to the current step: apply it
+    Repeat,   ///< a repeat of an answer already taken (after a re-send): ignore, no fault
+    Unknown,  ///< not a member
+    Lost,     ///< from a member declared lost
+    Past,     ///< for a step already done, and not a repeat
+    Future,   ///< for a step not published yet
   };
 
   /// What the server does now.

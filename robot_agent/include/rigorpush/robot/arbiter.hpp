@@ -15,10 +15,9 @@
 namespace rp::robot {
 
 /// Figure 30's priority order, highest first.
-inline constexpr std::array<Behavior, 8> kPriority{Behavior::Taxiing,       Behavior::Avoiding,
-                                                   Behavior::Repositioning, Behavior::Reorientation,
-                                                   Behavior::Realignment,   Behavior::Pushing,
-                                                   Behavior::Rotating,      Behavior::Waiting};
+inline constexpr std::array<Behavior, 8> kPriority{
+    Behavior::Taxiing,     Behavior::Avoiding, Behavior::Repositioning, Behavior::Reorientation,
+    Behavior::Realignment, Behavior::Pushing,  Behavior::Rotating,      Behavior::Waiting};
 
 /// Place of `b` in kPriority (0: highest).
 constexpr int priority_of(Behavior b) {
