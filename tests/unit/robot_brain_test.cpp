@@ -25,6 +25,13 @@ ControllerInfo working_info(TaskType task, SubTask sub = SubTask::None) {
   return i;
 }
 
+// The controller told the robot where point `t` is and whether it sees it.
+void see(ControllerInfo& i, PointType t, Vec2 at, bool visible) {
+  i.points[t] = at;
+  i.visibility_of = t;
+  i.visible = visible;
+}
+
 // Walks a fresh brain through a taxi path that ends where it stands, so it
 // is working (an empty path would mean "not released yet").
 RobotBrain working_brain(Specialty s) {
@@ -113,9 +120,7 @@ TEST(RobotBrain, AsksAgainWhenTheTaskNeedsAnotherPoint) {
 TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
   RobotBrain b = working_brain(Specialty::Pusher);
   ControllerInfo i = working_info(TaskType::Push);
-  i.points[PointType::PushBalance] = {-50, 0};
-  i.visibility_of = PointType::PushBalance;
-  i.visible = false;
+  see(i, PointType::PushBalance, {-50, 0}, false);
   auto out = b.decide({5, {80, 0}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Needs>(out));
   EXPECT_TRUE(std::get<Needs>(out).queries & query::kRepositionPath);
@@ -131,9 +136,7 @@ TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
 TEST(RobotBrain, ParkedAtItsRestPointIsWaitingAndACrowdMakesItAvoidBySpinning) {
   RobotBrain b = working_brain(Specialty::RightAdjuster);
   ControllerInfo i = working_info(TaskType::Push);
-  i.points[PointType::RightRest] = {0, -58};
-  i.visibility_of = PointType::RightRest;
-  i.visible = true;
+  see(i, PointType::RightRest, {0, -58}, true);
   i.collision = false;
   auto out = b.decide({9, {1, -57}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
@@ -151,9 +154,7 @@ TEST(RobotBrain, DriveHoldsSpeedAgainstALoad) {
   // step by step up to MAX_FORCE instead of settling at the proportional part.
   RobotBrain b = working_brain(Specialty::Pusher);
   ControllerInfo i = working_info(TaskType::Push);
-  i.points[PointType::PushBalance] = {100, 0};
-  i.visibility_of = PointType::PushBalance;
-  i.visible = true;
+  see(i, PointType::PushBalance, {100, 0}, true);
   i.speed_scale = 0.1;  // 5 px/s: a slow, precise push
   double last = 0.0;
   for (std::uint32_t k = 10; k < 200; ++k) {
@@ -175,9 +176,7 @@ TEST(RobotBrain, ACoupleRobotPressedAgainstMBoostsAndOnlyThen) {
     RobotBrain b = working_brain(s);
     ControllerInfo i = working_info(task, sub);
     i.rotation_dir = 1;
-    i.points[p] = {100, 0};
-    i.visibility_of = p;
-    i.visible = true;
+    see(i, p, {100, 0}, true);
     i.speed_scale = 0.2;
     Decision d;
     for (std::uint32_t k = 10; k < 300; ++k) {
@@ -235,9 +234,7 @@ TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
   RobotBrain round = working_brain(Specialty::Pusher);
   ControllerInfo r = working_info(TaskType::Push);
   r.collision = true;
-  r.points[PointType::PushBalance] = {-50, 0};
-  r.visibility_of = PointType::PushBalance;
-  r.visible = false;
+  see(r, PointType::PushBalance, {-50, 0}, false);
   r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
   out = round.decide({5, {80, 0}, {0, 0}}, r);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
@@ -248,9 +245,7 @@ TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
   RobotBrain pusher = working_brain(Specialty::Pusher);
   ControllerInfo p = working_info(TaskType::Push);
   p.collision = true;
-  p.points[PointType::PushBalance] = {-50, 0};
-  p.visibility_of = PointType::PushBalance;
-  p.visible = true;
+  see(p, PointType::PushBalance, {-50, 0}, true);
   out = pusher.decide({5, {-56, 0}, {0, 0}}, p);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Pushing);
@@ -264,9 +259,7 @@ TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
   // force, where a carried-over integral would still push with 10 N.
   RobotBrain b = working_brain(Specialty::Pusher);
   ControllerInfo i = working_info(TaskType::Push);
-  i.points[PointType::PushBalance] = {-50, 0};
-  i.visibility_of = PointType::PushBalance;
-  i.visible = false;
+  see(i, PointType::PushBalance, {-50, 0}, false);
   i.reposition_path = std::vector<Vec2>{{80, 50}, {80, 100}};
   double built = 0.0;
   for (std::uint32_t k = 5; k < 60; ++k) {
