@@ -192,7 +192,7 @@ struct ControllerNode::Impl {
     waiter.attach(contact_reader);
     waiter.attach(request_reader);
     waiter.attach(report_reader);
-    run.record_robots(o.robot_trace);
+    run.record_robots(results.robot_trace());
   }
 
   dds::Writer<msg::GcReply>& reply_writer(std::uint16_t id) {

@@ -37,7 +37,7 @@ json traffic_json(const RunRecord& r) {
       {"total", total},
   };
   j["payload_bytes_per_topic"] = per_topic;
-  j["thesis_model"] = r.thesis_model.to_json(r.fleet.size(), r.applied_step ? r.final_step + 1 : 0);
+  j["thesis_model"] = r.thesis_model.to_json(r.fleet.size(), r.time_steps());
   j["rtps_bytes"] = nullptr;
   std::size_t received = 0;
   for (const auto& k : r.expected_reports) received += r.reports.count(k);
@@ -65,7 +65,7 @@ json fleet_json(const RunRecord& r) {
               {"spawn", {m.spawn.x(), m.spawn.y()}},
               {"lost", m.lost},
               {"joined_step", r.joined_step.count(id) ? json(r.joined_step.at(id)) : json(0)}};
-    const auto rep = r.reports.find("robot_" + std::to_string(id));
+    const auto rep = r.reports.find(robot_report_key(id));
     if (rep != r.reports.end()) {
       json steps = json::object();
       std::uint64_t total = 0;
@@ -94,7 +94,7 @@ json final_error_json(const RunRecord& r) {
 
 json summary_json(const RunRecord& r) {
   const bool completed = r.phase == RunPhase::Completed;
-  const std::uint32_t steps = r.applied_step ? r.final_step + 1 : 0;
+  const std::uint32_t steps = r.time_steps();
   json s;
   s["scenario"] = r.scenario.name;
   s["robots"] = r.scenario.robots.count;

@@ -106,13 +106,9 @@ void Run::register_robot(const Request& r) {
 }
 
 void Run::answer(const Request& r) {
-  // Built in one expression: GCC 12 falsely warns that a default-made
-  // Answer's optional specialty is read uninitialized when reassigned.
-  Answer a = provider_ ? provider_->answer(r.query, object_poly_, object_pose_, positions_) : Answer{};
-  if (!provider_) {
-    a.status = ReplyStatus::NotRegistered;
-    if (const Member* m = fleet_.find(r.query.robot_id)) a.specialty = m->specialty;
-  }
+  // Only a request for an applied world is answered, and a world is applied
+  // only once the plan made the monitor and the provider.
+  Answer a = provider_->answer(r.query, object_poly_, object_pose_, positions_);
   if (over()) a.status = ReplyStatus::RunOver;
   if (a.status == ReplyStatus::Ok) thesis_model_.add(r.query.robot_id, thesis_model_bytes(r.query, a));
   outbox_.emplace_back(Reply{r.query.robot_id, r.query.step, r.seq, std::move(a), false});
@@ -185,7 +181,7 @@ void Run::on_report(const NodeTraffic& r) { reports_[r.key()] = r; }
 std::vector<std::string> Run::expected_reports() const {
   std::vector<std::string> keys{"planner", "physics"};
   for (const auto& [id, m] : fleet_.members()) {
-    if (!m.lost) keys.push_back("robot_" + std::to_string(id));
+    if (!m.lost) keys.push_back(robot_report_key(id));
   }
   return keys;
 }
@@ -199,10 +195,9 @@ bool Run::all_reports_in() const {
 
 nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traffic) const {
   const std::vector<std::string> expected = expected_reports();
-  return summary_json(RunRecord{scenario_,     params_.seed, phase_,   failure_,     applied_step_,
-                                final_step_,   taxi_steps_,  wall_s_,  discovery_s_, metrics_,
-                                thesis_model_, object_pose_, plan_,    lost_robots_, fleet_,
-                                joined_step_,  reports_,     expected, own_traffic,  drops_});
+  return summary_json(RunRecord{scenario_, params_.seed, phase_, failure_, applied_step_, taxi_steps_, wall_s_,
+                                discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_, fleet_,
+                                joined_step_, reports_, expected, own_traffic, drops_});
 }
 
 void Run::on_world(const WorldView& w, TimePoint now) {
@@ -285,7 +280,6 @@ void Run::record_step(std::uint32_t k) {
   metrics_.add_deviation(row.deviation, monitor_->deviation_is_rotate());
   trace_.push_back(row);
   samples_.push_back({k, object_pose_, row.deviation, monitor_->deviation_is_rotate()});
-  final_step_ = k;
 }
 
 void Run::answer_pending(std::uint32_t k) {

@@ -32,9 +32,8 @@ struct Record {
   std::map<std::string, TopicTraffic> own;
   DropCounter drops;
   RunRecord record(std::optional<std::uint32_t> applied) const {
-    return RunRecord{scenario, 4,      RunPhase::Failed, failure,  applied, 9,    3,
-                     2.0,      0.5,    metrics,          model,    {},      plan, lost,
-                     fleet,    joined, reports,          expected, own,     drops};
+    return RunRecord{scenario, 4,     RunPhase::Failed, failure, applied,  3,   2.0,  0.5, metrics, model, {}, plan,
+                     lost,     fleet, joined,           reports, expected, own, drops};
   }
 };
 }  // namespace

@@ -38,6 +38,9 @@ struct PlanResult {
   double planning_ms = 0.0;
 };
 
+/// The key of robot `id`'s report ("robot_7").
+inline std::string robot_report_key(std::uint16_t id) { return "robot_" + std::to_string(id); }
+
 /// One node's end-of-run report: traffic per topic class, drops, and a
 /// robot's steps per behaviour.
 struct NodeTraffic {
@@ -47,7 +50,7 @@ struct NodeTraffic {
   std::uint64_t dropped = 0;
   std::vector<std::uint32_t> behavior_steps;  ///< indexed by Behavior
   /// "physics", "planner", "robot_7".
-  std::string key() const { return node == "robot" ? "robot_" + std::to_string(robot_id) : node; }
+  std::string key() const { return node == "robot" ? robot_report_key(robot_id) : node; }
 };
 
 /// Everything summary.json is made of, as the Run holds it at the end.
@@ -56,8 +59,7 @@ struct RunRecord {
   std::uint32_t seed;
   RunPhase phase;
   const std::string& failure;
-  std::optional<std::uint32_t> applied_step;  ///< last world applied
-  std::uint32_t final_step;
+  std::optional<std::uint32_t> applied_step;  ///< last world applied: the run's last step
   std::uint32_t taxi_steps;
   double wall_s;
   double discovery_s;
@@ -72,6 +74,9 @@ struct RunRecord {
   const std::vector<std::string>& expected_reports;
   const std::map<std::string, TopicTraffic>& own_traffic;  ///< the controller's own writes
   const DropCounter& drops;
+
+  /// Time-steps run (0 before the first world).
+  std::uint32_t time_steps() const { return applied_step ? *applied_step + 1 : 0; }
 };
 
 /// summary.json's document.
@@ -101,7 +106,6 @@ class ResultsWriter {
   /// Writes summary.json, plot_path.svg, plot_deviation.svg and report.md.
   void write(const nlohmann::json& summary, const scenario::Scenario& s, const std::vector<geom::Pose>& plan,
              const std::vector<TraceSample>& samples) const;
-  const std::string& dir() const { return dir_; }
 
  private:
   std::string dir_;

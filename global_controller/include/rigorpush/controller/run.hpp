@@ -180,9 +180,8 @@ class Run {
   TimePoint plan_sent_{};
   double discovery_s_ = 0.0;
   double wall_s_ = 0.0;
-  std::optional<std::uint32_t> applied_step_;
+  std::optional<std::uint32_t> applied_step_;  ///< last world applied (the run's last step)
   std::uint32_t taxi_steps_ = 0;
-  std::uint32_t final_step_ = 0;
   geom::Pose object_pose_{};
   geom::Polygon object_poly_;
   RobotPositions positions_;
