@@ -21,24 +21,8 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   return p;
 }
 
-SpeedParams MonitorParams::speed() const {
-  SpeedParams p;
-  p.align_epsilon = align_epsilon;
-  p.orient_epsilon = orient_epsilon;
-  p.rotation_recentre = rotation_recentre;
-  p.push_end_tolerance = push_end_tolerance;
-  p.robot_diameter = robot_diameter;
-  p.slow_distance = slow_distance;
-  p.min_speed_scale = min_speed_scale;
-  p.cruise_speed_scale = cruise_speed_scale;
-  p.correcting_speed_scale = correcting_speed_scale;
-  p.rotate_speed_scale = rotate_speed_scale;
-  p.rotate_slow_angle = rotate_slow_angle;
-  return p;
-}
-
 PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
-    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp), speed_(mp.speed()) {
+    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp), speed_(mp) {
   // Room for a final re-centre, so appending it never moves the task a
   // reference in update() points at.
   tasks_.reserve(tasks_.size() + 2);

@@ -7,7 +7,7 @@ using namespace rp;
 using namespace rp::controller;
 
 namespace {
-SpeedPolicy policy() { return SpeedPolicy(SpeedParams{}); }  // ε 0.5 px, 0.5°·, slow zone 30 px
+SpeedPolicy policy() { return SpeedPolicy(MonitorParams{}); }  // ε 0.5 px, 0.5°·, slow zone 30 px
 
 Measure push_at(double remaining, double lateral = 0.0) {
   Measure m;
@@ -59,7 +59,7 @@ TEST(SpeedPolicy, ACoupleSlowsTowardsItsHeadingAndEachSideEasesWithTheDriftAlong
   EXPECT_DOUBLE_EQ(p.couple(true, m, 0.5), 0.25) << "half eased at a drift of ε";
   EXPECT_DOUBLE_EQ(p.couple(true, m, 1.0), 0.0) << "stopped at 2ε";
   EXPECT_DOUBLE_EQ(p.couple(true, m, -5.0), 1.0) << "the other side: at most twice the base";
-  m.heading_error = -SpeedParams{}.orient_epsilon;
+  m.heading_error = -MonitorParams{}.orient_epsilon;
   EXPECT_NEAR(p.couple(false, m, 0.0), 0.25, 1e-12) << "a reorientation ramps over 4 × its threshold";
 }
 

@@ -11,6 +11,7 @@
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/controller/formation.hpp"
+#include "rigorpush/controller/monitor_params.hpp"
 #include "rigorpush/controller/speed_policy.hpp"
 #include "rigorpush/controller/stabilizer.hpp"
 #include "rigorpush/controller/task_list.hpp"
@@ -23,43 +24,6 @@
 #include <vector>
 
 namespace rp::controller {
-
-struct MonitorParams {
-  double align_epsilon = 0.5;       ///< px lateral offset that starts a realignment
-  double orient_epsilon = 0.0087;   ///< rad heading error that starts a reorientation
-  double release_fraction = 0.3;    ///< a sub-task ends when its error falls below this share of its threshold
-  double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
-  double push_end_tolerance = 0.5;  ///< px
-  /// px from the goal the path's last task may leave C at; beyond it one
-  /// re-centring push follows (from_scenario: the last push's own end
-  /// window, hypot(push_end_tolerance, align_epsilon)).
-  double final_tolerance = 0.71;
-  double angle_tolerance = 0.0087;  ///< rad
-  double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
-  double min_speed_scale = 0.1;     ///< slowest push, as a share of MAX_SPEED
-  /// Cruise speed of the pushers as a share of MAX_SPEED: the adjusters ride
-  /// along beside M and need speed to spare to push it sideways.
-  double cruise_speed_scale = 0.6;
-  /// Pushers' share while a realignment or reorientation is under way, so
-  /// the adjusters' correction is not outrun.
-  double correcting_speed_scale = 0.3;
-  /// Rotating adjusters' top speed as a share of MAX_SPEED, and the
-  /// remaining turn (rad) below which they slow down towards min_speed_scale.
-  double rotate_speed_scale = 0.5;
-  double rotate_slow_angle = 0.35;
-  int ready_timeout_steps = 1200;
-  /// Steps between two members of a team setting off in a reposition (one
-  /// diameter apart at MAX_SPEED): a whole team going round M at once jams
-  /// the lane and squeezes its inner members into M.
-  int reposition_interval_steps = 12;
-  double robot_diameter = 10.0;
-  double settle_speed = 0.2;  ///< px/s: M counts as at rest below this
-  int settle_max_steps = 240;
-
-  static MonitorParams from_scenario(const scenario::Scenario& s);
-  /// The speed policy's share of these.
-  SpeedParams speed() const;
-};
 
 /// The couple that turns M (a rotation, or a push's reorientation): whether
 /// both sides have begun, and a reorientation's progress.
@@ -135,9 +99,6 @@ class PathMonitor {
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return measure_.deviation; }
   bool deviation_is_rotate() const { return measure_.deviation_rotate; }
-  /// What was measured of M this step.
-  const Measure& measure() const { return measure_; }
-  const CoupleState& couple() const { return couple_; }
   /// A couple whose second side cannot get to its point (a wall, a jam)
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.

@@ -7,28 +7,9 @@
 // MAX_SPEED.
 
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/controller/monitor_params.hpp"
 
 namespace rp::controller {
-
-struct SpeedParams {
-  double align_epsilon = 0.5;       ///< px lateral offset that starts a realignment
-  double orient_epsilon = 0.0087;   ///< rad heading error that starts a reorientation
-  double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
-  double push_end_tolerance = 0.5;  ///< px
-  double robot_diameter = 10.0;     ///< px
-  double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
-  double min_speed_scale = 0.1;     ///< slowest push
-  /// Cruise speed of the pushers: the adjusters ride along beside M and need
-  /// speed to spare to push it sideways.
-  double cruise_speed_scale = 0.6;
-  /// Pushers' share while a realignment or reorientation is under way, so
-  /// the adjusters' correction is not outrun.
-  double correcting_speed_scale = 0.3;
-  /// Rotating adjusters' top speed, and the remaining turn (rad) below which
-  /// they slow down towards min_speed_scale.
-  double rotate_speed_scale = 0.5;
-  double rotate_slow_angle = 0.35;
-};
 
 /// What the path monitor measured of M against its task this step.
 struct Measure {
@@ -42,7 +23,7 @@ struct Measure {
 
 class SpeedPolicy {
  public:
-  explicit SpeedPolicy(const SpeedParams& p) : p_(p) {}
+  explicit SpeedPolicy(const MonitorParams& p) : p_(p) {}
 
   /// An adjuster turning M in a couple (a rotation when `rotation`, else a
   /// reorientation). `drift_along` is how far C has moved along this side's
@@ -59,12 +40,10 @@ class SpeedPolicy {
   /// A push, with its realignment sub-task.
   double push(Specialty s, SubTask sub, const Measure& m) const;
 
-  const SpeedParams& params() const { return p_; }
-
  private:
   /// err / full, within [min_speed_scale, 1].
   double ramp(double err, double full) const;
-  SpeedParams p_;
+  MonitorParams p_;
 };
 
 }  // namespace rp::controller
