@@ -227,7 +227,7 @@ void parse_name(const YAML::Node& root, const Reader& r, Scenario& s) {
   }
 }
 
-// workspace: {width, height}.
+// workspace: {width, height}; obstacles: a list of convex polygons.
 void parse_workspace(const YAML::Node& root, const Reader& r, Scenario& s) {
   const YAML::Node ws = r.require(root, "", "workspace");
   r.expect_map(ws, "workspace");

@@ -61,7 +61,7 @@ struct PhysicsNode::Impl {
     waiter.attach(command_reader);
   }
 
-  void drop(const std::string& reason, const std::string& detail) { dds::drop_sample(drops, reason, detail); }
+  void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
 
   // Adds bodies for fleet members the world does not have yet.
   void add_new_members() {

@@ -94,7 +94,7 @@ struct RobotNode::Impl {
     waiter.attach(status_reader);
   }
 
-  void drop(const std::string& reason, const std::string& detail) { dds::drop_sample(drops, reason, detail); }
+  void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
 
   void poll_status() {
     msg::RunStatus st;

@@ -45,36 +45,28 @@ RobotBrain working_brain(Specialty s) {
 }  // namespace
 
 TEST(RobotBrain, WantedPointsFollowTheThesisBehaviours) {
-  using W = RobotBrain;
-  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).point, PointType::PushBalance);
-  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::PushRest);
-  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::PushBalance);
+  EXPECT_EQ(wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).point, PointType::PushBalance);
+  EXPECT_EQ(wanted_point(Specialty::Pusher, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::PushRest);
+  EXPECT_EQ(wanted_point(Specialty::Pusher, TaskType::Push, SubTask::DriftedLeft, 0).point, PointType::PushBalance);
   // Behaviour 4.13: drifted right -> right adjusters push at r_a, left ones rest.
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point,
+  EXPECT_EQ(wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point,
             PointType::RightBalance);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point,
-            PointType::LeftRest);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point,
+  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedRight, 0).point, PointType::LeftRest);
+  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft, 0).point,
             PointType::LeftBalance);
   // Behaviour 4.12, as a couple: turned clockwise -> both adjusters push at
   // the counter-clockwise rotation points (docs/controller.md).
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point,
-            PointType::LeftRotCcw);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point,
-            PointType::RightRotCcw);
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
-            PointType::LeftRotCw);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point,
-            PointType::RightRotCw);
+  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::LeftRotCcw);
+  EXPECT_EQ(wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCw, 0).point, PointType::RightRotCcw);
+  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::LeftRotCw);
+  EXPECT_EQ(wanted_point(Specialty::RightAdjuster, TaskType::Push, SubTask::TurnedCcw, 0).point, PointType::RightRotCw);
   // Behaviour 4.15.
-  EXPECT_EQ(W::wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1).point, PointType::LeftRotCcw);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point,
-            PointType::RightRotCw);
-  EXPECT_EQ(W::wanted_point(Specialty::Pusher, TaskType::Rotate, SubTask::None, +1).point, PointType::PushRest);
-  EXPECT_EQ(W::wanted_point(Specialty::RightAdjuster, TaskType::Reposition, SubTask::None, 0).point,
-            PointType::RightRest);
-  EXPECT_TRUE(W::wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).balance);
-  EXPECT_FALSE(W::wanted_point(Specialty::Pusher, TaskType::Reposition, SubTask::None, 0).balance);
+  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1).point, PointType::LeftRotCcw);
+  EXPECT_EQ(wanted_point(Specialty::RightAdjuster, TaskType::Rotate, SubTask::None, -1).point, PointType::RightRotCw);
+  EXPECT_EQ(wanted_point(Specialty::Pusher, TaskType::Rotate, SubTask::None, +1).point, PointType::PushRest);
+  EXPECT_EQ(wanted_point(Specialty::RightAdjuster, TaskType::Reposition, SubTask::None, 0).point, PointType::RightRest);
+  EXPECT_TRUE(wanted_point(Specialty::Pusher, TaskType::Push, SubTask::None, 0).balance);
+  EXPECT_FALSE(wanted_point(Specialty::Pusher, TaskType::Reposition, SubTask::None, 0).balance);
 }
 
 TEST(RobotBrain, FirstAsksForTheTaxiPathThenTaxis) {

@@ -12,7 +12,6 @@
 
 #include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
-#include "rigorpush/common/scenario.hpp"
 #include "rigorpush/robot/arbiter.hpp"
 #include "rigorpush/robot/behaviors.hpp"
 #include "rigorpush/robot/drive.hpp"
@@ -41,11 +40,6 @@ class RobotBrain {
 
   Specialty specialty() const { return specialty_; }
   bool taxiing() const { return taxiing_.phase() != Taxiing::Phase::Done; }
-
-  /// The point a robot of `s` seeks for a task and sub-task (behaviors.hpp).
-  static Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
-    return robot::wanted_point(s, task, sub, rotation_dir);
-  }
 
  private:
   /// Behaviour `b`'s outcome this step; `want` is filled on the first

@@ -54,7 +54,4 @@ struct CommonFlags {
   }
 };
 
-/// The bad-input policy for a node (traffic.hpp).
-using rp::drop_sample;
-
 }  // namespace rp::dds
