@@ -18,17 +18,32 @@ RobotParams RobotParams::from_scenario(const scenario::Scenario& s) {
 RobotBrain::RobotBrain(Specialty specialty, RobotParams params)
     : specialty_(specialty), params_(params), drive_(params_) {}
 
-Needs RobotBrain::initial_needs() const {
+namespace {
+// Where point `p` is and whether the robot sees it.
+Needs point_needs(PointType p) {
   Needs n;
-  n.queries = query::kTask | query::kCollision;
-  if (taxiing_.phase() == Taxiing::Phase::NeedPath) {
-    n.queries |= query::kTaxiPath;
-    return n;
+  n.queries = query::kTargets | query::kVisibility;
+  n.targets = {p};
+  n.visibility_target = p;
+  return n;
+}
+}  // namespace
+
+Needs RobotBrain::initial_needs() const {
+  constexpr std::uint8_t kEveryStep = query::kTask | query::kCollision;
+  Needs n;
+  switch (taxiing_.phase()) {
+    case Taxiing::Phase::NeedPath:
+      n.queries = kEveryStep | query::kTaxiPath;
+      return n;
+    case Taxiing::Phase::Taxiing:
+      n.queries = kEveryStep;
+      return n;
+    case Taxiing::Phase::Done:
+      break;
   }
-  if (taxiing_.phase() == Taxiing::Phase::Taxiing) return n;
-  n.queries |= query::kTargets | query::kVisibility;
-  n.targets = {last_want_};
-  n.visibility_target = last_want_;
+  n = point_needs(last_want_);
+  n.queries |= kEveryStep;
   return n;
 }
 
@@ -37,13 +52,7 @@ Outcome RobotBrain::propose(Behavior b, const Situation& s, std::optional<Want>&
   if (!want) {
     // Every behaviour at M needs its point and whether the robot sees it.
     want = wanted_point(specialty_, s.info.task, s.info.subtask, s.info.rotation_dir);
-    if (!s.info.points.count(want->point) || s.info.visibility_of != want->point) {
-      Needs n;
-      n.queries = query::kTargets | query::kVisibility;
-      n.targets = {want->point};
-      n.visibility_target = want->point;
-      return n;
-    }
+    if (!s.info.points.count(want->point) || s.info.visibility_of != want->point) return point_needs(want->point);
   }
   switch (b) {
     case Behavior::Repositioning:
