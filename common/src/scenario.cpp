@@ -29,6 +29,15 @@ double Scenario::rest_distance() const {
   return controller.rest_distance >= 0.0 ? controller.rest_distance : 2.5 * robots.diameter;
 }
 
+double Scenario::push_obliquity() const {
+  if (planner.push_obliquity >= 0.0) return planner.push_obliquity;
+  // The friction cone of the robot-object contact: a push this far off the
+  // edge's normal does not slide the pusher along the edge.
+  return std::atan(object.contact_friction);
+}
+
+PushRule Scenario::push_rule() const { return PushRule{object.vertices, robots.diameter, push_obliquity()}; }
+
 geom::Polygon Scenario::buffered_object() const {
   const double b = buffer();
   if (b <= 0.0) return object.vertices;
@@ -291,7 +300,7 @@ void parse_planner(const YAML::Node& root, const Reader& r, Scenario& s) {
   auto nonneg = [&](const YAML::Node& n, const std::string& f) { return r.non_negative(n, f); };
   const YAML::Node pl = r.require(root, "", "planner");
   r.expect_map(pl, "planner");
-  r.check_keys(pl, "planner", {"grid_spacing", "angle_step", "rotation_cost", "buffer", "algorithm"});
+  r.check_keys(pl, "planner", {"grid_spacing", "angle_step", "rotation_cost", "buffer", "algorithm", "push_obliquity"});
   s.planner.grid_spacing = r.positive(r.require(pl, "planner", "grid_spacing"), "planner.grid_spacing");
   const double step_deg = r.positive(r.require(pl, "planner", "angle_step"), "planner.angle_step");
   const double layers = 360.0 / step_deg;
@@ -308,6 +317,11 @@ void parse_planner(const YAML::Node& root, const Reader& r, Scenario& s) {
     return v;
   });
   r.optional(pl, "planner", "buffer", s.planner.buffer, nonneg);
+  r.optional(pl, "planner", "push_obliquity", s.planner.push_obliquity, [&](const YAML::Node& n, const std::string& f) {
+    const double v = r.non_negative(n, f);
+    if (v > 180.0) r.fail(f, "must be within [0, 180] degrees, got " + fmt_num(v));
+    return geom::deg_to_rad(v);
+  });
   r.optional(pl, "planner", "algorithm", s.planner.algorithm, [&](const YAML::Node& n, const std::string& f) {
     std::string name = r.string(n, f);
     if (std::find(kPlannerNames.begin(), kPlannerNames.end(), name) == kPlannerNames.end()) {

@@ -53,6 +53,15 @@ LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double he
     checker.classify_layer(layout_, heading(k), rotate_by, layer);
     for (std::size_t c = 0; c < layout_.cells(); ++c) free_vertices_ += (layer[c] & kCellFree) ? 1 : 0;
   }
+  static constexpr double kDirX[4] = {1, 0, -1, 0}, kDirY[4] = {0, 1, 0, -1};  // east, north, west, south
+  push_mask_.assign(static_cast<std::size_t>(layers_), 0);
+  for (int k = 0; k < layers_; ++k) {
+    for (int dir = 0; dir < 4; ++dir) {
+      if (checker.push_allowed(heading(k), geom::Vec2{kDirX[dir], kDirY[dir]})) {
+        push_mask_[static_cast<std::size_t>(k)] |= static_cast<std::uint8_t>(1u << dir);
+      }
+    }
+  }
 }
 
 double LayeredGrid::heading(int layer) const { return layers_ == 1 ? heading0_ : geom::wrap_angle(layer * step_); }
@@ -254,7 +263,7 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
       const std::size_t cell = g.index(i, j);
       if (!(grid.flags(layer, cell) & kCellFree)) continue;
       const Pose v = grid.vertex_pose(layer, cell);
-      auto poses = from_pose ? decompose_motion(checker, p, v) : decompose_motion(checker, v, p);
+      auto poses = from_pose ? pushable_motion(checker, p, v) : pushable_motion(checker, v, p);
       if (!poses) continue;
       Join jn;
       jn.layer = layer;
@@ -414,8 +423,9 @@ void Search::expand(std::uint32_t s, Frontier& frontier) {
   const bool edge[4] = {(f & kEdgeEast) != 0, (f & kEdgeNorth) != 0,
                         i > 0 && (grid_.flags(layer, g_.index(i - 1, j)) & kEdgeEast),
                         j > 0 && (grid_.flags(layer, g_.index(i, j - 1)) & kEdgeNorth)};
+  const std::uint8_t pushable = grid_.push_mask(layer);
   for (int k = 0; k < 4; ++k) {
-    if (!edge[k]) continue;
+    if (!edge[k] || !(pushable & (1u << k))) continue;
     const std::size_t next = g_.index(i + kDx[k], j + kDy[k]);
     relax(state_of(layer, next, k), g_here + 1.0, turns_here + (dir != k ? 1u : 0u), s, layer, next, frontier);
   }
@@ -454,7 +464,7 @@ std::vector<Pose> Search::path() const {
 std::optional<Join> direct_motion(const ValidityChecker& checker, const Pose& start, const Pose& goal,
                                   const PlanParams& params) {
   const bool near = (goal.position() - start.position()).norm() <= std::sqrt(2.0) * params.grid_spacing + 1e-9;
-  auto poses = near ? decompose_motion(checker, start, goal) : std::nullopt;
+  auto poses = near ? pushable_motion(checker, start, goal) : std::nullopt;
   if (!poses) return std::nullopt;
   Join jn;
   jn.poses = std::move(*poses);

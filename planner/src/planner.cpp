@@ -103,6 +103,7 @@ PlanParams plan_params(const scenario::Scenario& s) {
 std::unique_ptr<Planner> make_planner(const std::string& name, const scenario::Scenario& s, const PlanParams& params,
                                       const geom::Polygon& shape) {
   auto checker = std::make_shared<PolygonValidityChecker>(shape, s.workspace.width, s.workspace.height, s.obstacles);
+  checker->set_push_rule(s.push_rule());
   const double w = s.workspace.width, h = s.workspace.height;
   if (name == "dijkstra" || name.empty()) {
     return std::make_unique<LayeredGridPlanner>(checker, w, h, params, GridSearch::kDijkstra);

@@ -265,4 +265,55 @@ std::optional<std::vector<Pose>> decompose_motion(const ValidityChecker& checker
   return std::nullopt;
 }
 
+bool PolygonValidityChecker::push_allowed(double theta, const Vec2& dir) const {
+  return !push_rule_ || push_rule_->allows(theta, dir);
+}
+
+namespace {
+
+bool pieces_pushable(const ValidityChecker& checker, const std::vector<Pose>& poses) {
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    const Pose &p = poses[i - 1], &q = poses[i];
+    if (moves(p, q) && !checker.push_allowed(p.theta, q.position() - p.position())) return false;
+  }
+  return true;
+}
+
+// Checks the chain a -> waypoints... and returns its poses without repeats.
+std::optional<std::vector<Pose>> checked_chain(const ValidityChecker& checker, const std::vector<Pose>& chain) {
+  std::vector<Pose> out{chain.front()};
+  for (std::size_t i = 1; i < chain.size(); ++i) {
+    const Pose &p = out.back(), &q = chain[i];
+    const bool m = moves(p, q), t = turns(p, q);
+    if (!m && !t) continue;
+    if (m && (!checker.translation_valid(p, q) || !checker.push_allowed(p.theta, q.position() - p.position()))) {
+      return std::nullopt;
+    }
+    if (t && !checker.rotation_valid(p, q)) return std::nullopt;
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Pose>> pushable_motion(const ValidityChecker& checker, const Pose& a, const Pose& b) {
+  auto straight = decompose_motion(checker, a, b);
+  if (straight && pieces_pushable(checker, *straight)) return straight;
+  // Axis-parallel pieces; the turn at the start or at the end.
+  for (const bool turn_first : {false, true}) {
+    const double th = turn_first ? b.theta : a.theta;
+    for (const bool x_first : {true, false}) {
+      const Pose corner = x_first ? Pose{b.x, a.y, th} : Pose{a.x, b.y, th};
+      std::vector<Pose> chain{a};
+      if (turn_first) chain.push_back(Pose{a.x, a.y, th});
+      chain.push_back(corner);
+      chain.push_back(Pose{b.x, b.y, th});
+      if (!turn_first) chain.push_back(b);
+      if (auto poses = checked_chain(checker, chain)) return poses;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace rp::planner

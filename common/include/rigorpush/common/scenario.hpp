@@ -6,6 +6,7 @@
 // (degrees in the file), masses in kg, forces in N, speeds in px/s.
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/push_rule.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -13,6 +14,8 @@
 #include <vector>
 
 namespace rp::scenario {
+
+using rp::PushRule;
 
 /// A rejected scenario. what() is one line: "FILE: FIELD: PROBLEM".
 class ScenarioError : public std::runtime_error {
@@ -61,6 +64,10 @@ struct PlannerSpec {
   static constexpr double kMaxRotationCost = 1000.0;
   double buffer = -1.0;  ///< px added on every side of M to make M'; <0: 3 robot diameters
   std::string algorithm = "dijkstra";
+  /// rad (degrees in the file): the grid planners push M only along
+  /// directions within this angle of an edge's normal (push_rule.hpp);
+  /// <0: the default, Scenario::push_obliquity(); 180° turns the rule off.
+  double push_obliquity = -1.0;
 };
 
 struct PhysicsSpec {
@@ -103,6 +110,10 @@ struct Scenario {
   double rest_distance() const;
   /// M' = M ⊕ square(buffer): the shape the planner moves (thesis §3.4).
   geom::Polygon buffered_object() const;
+  /// The largest push obliquity the planner allows, rad (resolves the default).
+  double push_obliquity() const;
+  /// The planner's push rule for M (push_rule.hpp).
+  PushRule push_rule() const;
 };
 
 /// Loads and validates a scenario file. Throws ScenarioError naming the file,

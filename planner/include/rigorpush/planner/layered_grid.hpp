@@ -44,6 +44,9 @@ class LayeredGrid {
     return flags_[static_cast<std::size_t>(layer) * layout_.cells() + cell];
   }
   std::uint64_t free_vertices() const { return free_vertices_; }
+  /// Bit k set: M may be pushed in grid direction k (east, north, west,
+  /// south) in this layer (ValidityChecker::push_allowed).
+  std::uint8_t push_mask(int layer) const { return push_mask_[static_cast<std::size_t>(layer)]; }
 
  private:
   GridLayout layout_;
@@ -51,6 +54,7 @@ class LayeredGrid {
   double step_ = 0.0;
   double heading0_ = 0.0;
   std::vector<std::uint8_t> flags_;
+  std::vector<std::uint8_t> push_mask_;
   std::uint64_t free_vertices_ = 0;
 };
 

@@ -7,6 +7,7 @@
 // Units: px and radians.
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/push_rule.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -63,6 +64,16 @@ class ValidityChecker {
   /// predicates above per vertex and edge; a checker that knows the geometry
   /// can do it far faster, but must give the same answer.
   virtual void classify_layer(const GridLayout& grid, double theta, double rotate_by, std::uint8_t* flags) const;
+
+  /// M at heading theta (rad) may be pushed along world direction dir (the
+  /// controller's push rule, push_rule.hpp). The default allows every push;
+  /// the grid planners ask it per layer and direction, the sampling planners
+  /// do not (their pushes run in any direction).
+  virtual bool push_allowed(double theta, const geom::Vec2& dir) const {
+    (void)theta;
+    (void)dir;
+    return true;
+  }
 };
 
 /// Convex polygons (relative to the rotation centre, at the origin) that
@@ -85,6 +96,9 @@ class PolygonValidityChecker final : public ValidityChecker {
   bool translation_valid(const geom::Pose& a, const geom::Pose& b) const override;
   bool rotation_valid(const geom::Pose& a, const geom::Pose& b) const override;
   void classify_layer(const GridLayout& grid, double theta, double rotate_by, std::uint8_t* flags) const override;
+  bool push_allowed(double theta, const geom::Vec2& dir) const override;
+  /// Restricts pushes to what rule allows (default: every push).
+  void set_push_rule(PushRule rule) { push_rule_ = std::move(rule); }
 
   const geom::Polygon& shape() const { return shape_; }
 
@@ -94,6 +108,7 @@ class PolygonValidityChecker final : public ValidityChecker {
   double width_, height_;
   std::vector<geom::Polygon> obstacles_;
   std::vector<geom::Aabb> obstacle_boxes_;
+  std::optional<PushRule> push_rule_;
 };
 
 /// The poses of one checked decomposition of the motion a -> b into pure
@@ -103,5 +118,11 @@ class PolygonValidityChecker final : public ValidityChecker {
 /// neither is free.
 std::optional<std::vector<geom::Pose>> decompose_motion(const ValidityChecker& checker, const geom::Pose& a,
                                                         const geom::Pose& b);
+
+/// Like decompose_motion, but every translation must also be push_allowed:
+/// when the straight move is not, it tries the axis-parallel pieces (x then
+/// y, y then x, the turn first or last). nullopt if no order is free.
+std::optional<std::vector<geom::Pose>> pushable_motion(const ValidityChecker& checker, const geom::Pose& a,
+                                                       const geom::Pose& b);
 
 }  // namespace rp::planner
