@@ -2,6 +2,7 @@
 add_library(rp_common STATIC
   src/geometry.cpp
   src/push_rule.cpp
+  src/reachability.cpp
   src/scenario.cpp
   src/svg.cpp
   src/traffic.cpp)

@@ -1,6 +1,7 @@
 #include "rigorpush/common/scenario.hpp"
 
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/reachability.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -222,6 +223,10 @@ void validate_geometry(const Scenario& s, const Reader& r) {
   const geom::Polygon m_start = geom::transform(s.object.vertices, s.start);
   if (geom::point_in_convex(e, m_start) || geom::distance_point_boundary(e, m_start) < rr) {
     r.fail("robots.entrance", "a robot at the entrance would overlap M at its start pose");
+  }
+  if (!robots_reach_object(ReachQuery{w, h, s.obstacles, m_start, e, s.robots.diameter})) {
+    r.fail("robots.entrance", "no way for a " + fmt_num(s.robots.diameter) +
+                                  "-px robot from the entrance to M at its start pose (walled in by the obstacles)");
   }
 }
 
