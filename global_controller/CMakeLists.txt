@@ -11,7 +11,9 @@ add_library(rp_controller_core STATIC
   src/metrics.cpp
   src/report.cpp
   src/results.cpp
-  src/run.cpp)
+  src/stall.cpp
+  src/run.cpp
+  src/run_recovery.cpp)
 target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_controller_core PUBLIC rp_common nlohmann_json::nlohmann_json PRIVATE rp_options)
 

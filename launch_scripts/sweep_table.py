@@ -11,6 +11,8 @@ import json
 import os
 import sys
 
+import bounds
+
 # Thesis chapter 5: behaviour % (pushing, rotating, realignment,
 # reorientation, repositioning, avoiding, waiting) and repositioning collisions
 # (robot-robot, robot-M) per experiment and team size.
@@ -94,13 +96,7 @@ def main():
             rows.append(f"| {os.path.basename(d)} | no summary ({e.__class__.__name__}) |" + " |" * 12)
             ok = False
             continue
-        diam = s["object_diameter"]
-        pct = lambda v: None if v is None else 100.0 * v / diam
-        push, rot = pct(s["deviation"]["push"]["max"]), pct(s["deviation"]["rotate"]["max"])
-        fe = s["final_error"]
-        fpos, fang = fe["position"], fe["angle_deg"]
-        good = bool(s["completed"]) and (push is None or push <= 2.0) and (rot is None or rot <= 5.0) \
-            and fpos is not None and 100.0 * fpos / diam <= 1.0 and fang is not None and fang <= 1.0
+        good, push, rot, fpos, fpct, fang = bounds.figures(s)
         ok = ok and good
         steps = s["time_steps"] or 1
         n = s["robots"]
@@ -114,7 +110,7 @@ def main():
         rows.append(
             f"| {s['scenario']} | {n} | {'yes' if s['completed'] else 'NO: ' + str(s['failure'])}"
             f"{'' if good or not s['completed'] else ' (bound broken)'} | {s['time_steps']} "
-            f"| {fmt(push)} | {fmt(rot)} | {fmt(fpos)} ({fmt(pct(fpos))}%) / {fmt(fang)}° "
+            f"| {fmt(push)} | {fmt(rot)} | {fmt(fpos)} ({fmt(fpct)}%) / {fmt(fang)}° "
             f"| {s['collisions_reposition']['robot_robot']}/{s['collisions_reposition']['robot_object']} "
             f"| {beh} | {fmt(model)} | {fmt(real, 1)} "
             f"| {THESIS_DEV.get((s['scenario'], n), '–')} | {th_col} | {th_beh} "

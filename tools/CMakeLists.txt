@@ -6,3 +6,11 @@ target_link_libraries(rp_traffic PRIVATE rp_dds rp_options)
 
 add_executable(rp_plan_request plan_request.cpp)
 target_link_libraries(rp_plan_request PRIVATE rp_dds rp_options)
+
+# Scenario generator core: pure (scenario loader + planner), unit-tested.
+add_library(rp_scenario_gen_core STATIC src/scenario_gen.cpp)
+target_include_directories(rp_scenario_gen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rp_scenario_gen_core PUBLIC rp_planner_core PRIVATE rp_options)
+
+add_executable(rp_scenario_gen scenario_gen.cpp)
+target_link_libraries(rp_scenario_gen PRIVATE rp_scenario_gen_core CLI11::CLI11 rp_options)

@@ -10,13 +10,16 @@ using geom::Vec2;
 namespace {
 
 // Angle between the push direction (body frame) and edge e's inward normal,
-// or π when the foot of the perpendicular from C misses the edge's middle.
-double edge_obliquity(const geom::Polygon& m, std::size_t e, const Vec2& push_body, double margin) {
+// or π when the foot of the perpendicular from C misses the edge's middle:
+// a robot radius in from each end, or the middle half of an edge shorter
+// than two diameters (the stabilizer clamps its balance point the same way).
+double edge_obliquity(const geom::Polygon& m, std::size_t e, const Vec2& push_body, double radius) {
   const Vec2& a = m[e];
   const Vec2& b = m[(e + 1) % m.size()];
   const Vec2 ab = b - a;
   const double len = ab.norm();
-  if (len <= 2.0 * margin) return geom::kPi;
+  if (len < 1e-9) return geom::kPi;
+  const double margin = std::min(radius, 0.25 * len);
   const double foot = -a.dot(ab) / len;  // px from a along the edge
   if (foot < margin || foot > len - margin) return geom::kPi;
   const Vec2 inward = Vec2{-ab.y(), ab.x()} / len;  // CCW polygon: left of a->b points in
@@ -30,16 +33,18 @@ double PushRule::obliquity(double theta, const Vec2& dir) const {
   const Vec2 push_body = geom::rotate(dir.normalized(), -theta);
   const auto hit = geom::ray_exit(Vec2{0, 0}, -push_body, shape);
   if (!hit) return geom::kPi;
-  const double margin = 0.5 * robot_diameter;
-  double worst = edge_obliquity(shape, hit->edge, push_body, margin);
-  // A hit within a robot radius of a corner may put the pusher on either
-  // edge (the stabilizer's Figure 19 rule): both must be square.
+  const double radius = 0.5 * robot_diameter;
+  double worst = edge_obliquity(shape, hit->edge, push_body, radius);
+  // A hit within a robot radius of a corner (a quarter of a short edge) may
+  // put the pusher on either edge (the stabilizer's Figure 19 rule): both
+  // must be square.
   const std::size_t n = shape.size();
+  const double margin = std::min(radius, 0.25 * (shape[(hit->edge + 1) % n] - shape[hit->edge]).norm());
   if ((hit->point - shape[(hit->edge + 1) % n]).norm() <= margin) {
-    worst = std::max(worst, edge_obliquity(shape, (hit->edge + 1) % n, push_body, margin));
+    worst = std::max(worst, edge_obliquity(shape, (hit->edge + 1) % n, push_body, radius));
   }
   if ((hit->point - shape[hit->edge]).norm() <= margin) {
-    worst = std::max(worst, edge_obliquity(shape, (hit->edge + n - 1) % n, push_body, margin));
+    worst = std::max(worst, edge_obliquity(shape, (hit->edge + n - 1) % n, push_body, radius));
   }
   return worst;
 }

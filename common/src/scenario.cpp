@@ -357,7 +357,7 @@ void parse_controller(const YAML::Node& root, const Reader& r, Scenario& s) {
     r.expect_map(co, "controller");
     r.check_keys(co, "controller",
                  {"align_epsilon", "orient_epsilon", "rotation_recentre", "rotation_gamma", "rest_distance",
-                  "push_end_tolerance", "angle_tolerance", "ready_timeout_steps", "max_steps"});
+                  "push_end_tolerance", "angle_tolerance", "ready_timeout_steps", "max_steps", "stall_steps"});
     auto deg = [&](const YAML::Node& n, const std::string& f) { return geom::deg_to_rad(r.positive(n, f)); };
     r.optional(co, "controller", "align_epsilon", s.controller.align_epsilon, pos);
     r.optional(co, "controller", "orient_epsilon", s.controller.orient_epsilon, deg);
@@ -374,6 +374,7 @@ void parse_controller(const YAML::Node& root, const Reader& r, Scenario& s) {
     auto steps = [&](const YAML::Node& n, const std::string& f) { return r.integer(n, f, 1); };
     r.optional(co, "controller", "ready_timeout_steps", s.controller.ready_timeout_steps, steps);
     r.optional(co, "controller", "max_steps", s.controller.max_steps, steps);
+    r.optional(co, "controller", "stall_steps", s.controller.stall_steps, steps);
   }
 }
 

@@ -212,10 +212,10 @@ struct ControllerNode::Impl {
       if (const auto* s = std::get_if<StatusView>(&out)) status_writer.write(to_msg(*s));
       if (const auto* f = std::get_if<FleetView>(&out)) fleet_writer.write(to_msg(*f));
       if (const auto* r = std::get_if<Reply>(&out)) reply_writer(r->robot_id).write(to_msg(*r));
-      if (std::holds_alternative<PlanRequestOut>(out)) {
+      if (const auto* p = std::get_if<PlanRequestOut>(&out)) {
         const scenario::Scenario& s = run.scenario();
-        plan_writer.write(
-            dds::plan_request(1, s.name, s.planner.algorithm, s.start, s.goal, static_cast<std::uint32_t>(opts.seed)));
+        plan_writer.write(dds::plan_request(p->request_id, s.name, s.planner.algorithm, p->start, p->goal,
+                                            static_cast<std::uint32_t>(opts.seed)));
       }
     }
     for (const TraceRow& row : run.take_trace()) results.trace(row);

@@ -2,10 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rp::controller {
 
 using geom::Vec2;
+
+namespace {
+std::string fmt_fixed(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+}  // namespace
 
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
@@ -29,6 +38,11 @@ PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, Stabilize
   for (const Task& t : tasks_) {
     if (t.type == TaskType::Push) total_length_ += t.length();
   }
+  set_done_task();
+}
+
+void PathMonitor::set_done_task() {
+  done_task_ = Task{};
   done_task_.type = TaskType::Done;
   if (!tasks_.empty()) {
     // After the last task robots keep the last frame.
@@ -243,6 +257,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
     } else {
       subtask_ = SubTask::None;
     }
+    feed_stall(step);
     if (subtask_ != previous) {
       couple_.restart(step);
       couple_.orient_best = std::abs(measure_.heading_error);
@@ -319,6 +334,7 @@ void PathMonitor::advance(std::uint32_t step, const std::vector<RobotView>& robo
     append_final_recentre(c);
   }
   if (tasks_[index_].type == TaskType::Push) done_length_ += tasks_[index_].length();
+  if (tasks_[index_].type != TaskType::Reposition) ++moves_completed_;
   ++index_;
   begin_task(step, robots);
 }
@@ -383,6 +399,54 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     stabilizer_.reset_memory();
     update_stabilizer();
   }
+}
+
+void PathMonitor::feed_stall(std::uint32_t step) {
+  TaskProgress p;
+  p.task_index = index_;
+  p.type = tasks_[index_].type;
+  p.remaining = measure_.remaining;
+  p.lateral = std::abs(measure_.lateral);
+  p.heading_error = std::abs(measure_.heading_error);
+  p.rotation_remaining = measure_.rotation_remaining;
+  p.off_centre = measure_.deviation_rotate ? measure_.deviation : 0.0;
+  stall_.update(step, p);
+}
+
+std::string PathMonitor::stall_report(std::uint32_t step) const {
+  const Task& t = task();
+  const std::string sub = subtask_ == SubTask::None ? "" : ", sub-task " + std::string(to_string(subtask_));
+  return "task " + std::to_string(index_ + 1) + " of " + std::to_string(tasks_.size()) + " (" +
+         std::string(to_string(t.type)) + sub + ") made no progress for " +
+         std::to_string(stall_.since_progress(step)) + " steps with M at (" + fmt_fixed(object_.x, 1) + ", " +
+         fmt_fixed(object_.y, 1) + ", " + fmt_fixed(geom::rad_to_deg(object_.theta), 1) + "°)";
+}
+
+void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {
+  if (index_ >= tasks_.size()) return;
+  Task r = tasks_[index_];
+  r.type = TaskType::Reposition;
+  r.to = r.from;
+  tasks_.insert(tasks_.begin() + static_cast<std::ptrdiff_t>(index_), r);
+  tasks_.reserve(tasks_.size() + 2);
+  stall_.restart(step);
+  begin_task(step, robots);
+}
+
+void PathMonitor::replace_rest(std::vector<Task> tasks, std::uint32_t step, const std::vector<RobotView>& robots) {
+  tasks_.erase(tasks_.begin() + static_cast<std::ptrdiff_t>(std::min(index_, tasks_.size())), tasks_.end());
+  index_ = tasks_.size();
+  tasks_.insert(tasks_.end(), tasks.begin(), tasks.end());
+  tasks_.reserve(tasks_.size() + 2);
+  total_length_ = done_length_;
+  for (std::size_t i = index_; i < tasks_.size(); ++i) {
+    if (tasks_[i].type == TaskType::Push) total_length_ += tasks_[i].length();
+  }
+  final_recentre_added_ = false;
+  set_done_task();
+  finished_ = false;
+  stall_.restart(step);
+  begin_task(step, robots);
 }
 
 }  // namespace rp::controller

@@ -18,7 +18,7 @@ Run::Run(scenario::Scenario scenario, RunParams params, TimePoint launched)
 
 void Run::begin(TimePoint now) {
   publish_status();
-  outbox_.emplace_back(PlanRequestOut{});
+  outbox_.emplace_back(PlanRequestOut{1, scenario_.start, scenario_.goal});
   plan_sent_ = now;
 }
 
@@ -61,6 +61,10 @@ void Run::interrupt() { fail("interrupted (SIGINT/SIGTERM)"); }
 void Run::end(TimePoint now) { wall_s_ = started_at_ ? seconds(*started_at_, now) : 0.0; }
 
 void Run::on_plan(const PlanResult& r) {
+  if (replan_pending_ != 0 && r.request_id == replan_pending_) {
+    on_replan(r);
+    return;
+  }
   if (plan_ || r.request_id != 1) return;
   plan_ = r;
   if (!r.ok) {
@@ -72,6 +76,8 @@ void Run::on_plan(const PlanResult& r) {
                    MonitorParams::from_scenario(scenario_));
   monitor_->set_free_space(
       [this](const Vec2& from, const Vec2& p) { return navigator_.point_free(p) && navigator_.line_free(from, p); });
+  monitor_->set_stall_params(StallParams::from_scenario(scenario_));
+  set_step_limit(r, 0);
   provider_.emplace(fleet_, *monitor_, navigator_, scenario_.robots.diameter);
   spdlog::info("plan: {} segments, {} rotations, length {:.1f}, {} tasks", r.segments, r.rotations, r.length,
                monitor_->task_count());
@@ -142,6 +148,10 @@ void Run::start(TimePoint now) {
   phase_ = RunPhase::Running;
   spdlog::info("all {} robots registered after {:.2f} s; run starts", fleet_.size(), discovery_s_);
   publish_fleet();
+  if (const auto problem = push_force_problem()) {
+    fail(*problem);
+    return;
+  }
   publish_status();
 }
 
@@ -151,7 +161,7 @@ void Run::tick(TimePoint now) {
     if (seconds(launched_, now) > params_.plan_timeout_s) {
       fail("planner did not answer within " + std::to_string(static_cast<int>(params_.plan_timeout_s)) + " s");
     } else if (seconds(plan_sent_, now) > params_.plan_resend_s) {
-      outbox_.emplace_back(PlanRequestOut{});
+      outbox_.emplace_back(PlanRequestOut{1, scenario_.start, scenario_.goal});
       plan_sent_ = now;
     }
     return;
@@ -195,9 +205,16 @@ bool Run::all_reports_in() const {
 
 nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traffic) const {
   const std::vector<std::string> expected = expected_reports();
-  return summary_json(RunRecord{scenario_, params_.seed, phase_, failure_, applied_step_, taxi_steps_, wall_s_,
-                                discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_, fleet_,
-                                joined_step_, reports_, expected, own_traffic, drops_});
+  nlohmann::json j =
+      summary_json(RunRecord{scenario_, params_.seed, phase_, failure_, applied_step_, taxi_steps_, wall_s_,
+                             discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_, fleet_,
+                             joined_step_, reports_, expected, own_traffic, drops_});
+  j["step_limit"] = step_limit_;
+  j["recoveries"] = nlohmann::json::array();
+  for (const Recovery& r : recoveries_) {
+    j["recoveries"].push_back({{"step", r.step}, {"rung", rung_name(r.rung)}, {"stall", r.stall}});
+  }
+  return j;
 }
 
 void Run::on_world(const WorldView& w, TimePoint now) {
@@ -214,6 +231,12 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
   std::vector<RobotView> views = robot_views(w);
   monitor_->update(k, object_pose_, w.object_velocity, views);
+  if (monitor_->moves_completed() != moves_seen_) {
+    moves_seen_ = monitor_->moves_completed();
+    ladder_.task_completed();
+  }
+  last_views_ = views;
+  if (monitor_->stalled() && !over()) recover(k, views);
   if (const auto late = monitor_->take_timed_out(); !late.empty()) {
     std::string who;
     for (const auto& [id, off] : late) who += fmt::format(" {} ({:.0f} px)", id, off);
@@ -227,8 +250,9 @@ void Run::on_world(const WorldView& w, TimePoint now) {
     publish_status();
     return;
   }
-  if (k >= static_cast<std::uint32_t>(scenario_.controller.max_steps)) {
-    fail("step limit of " + std::to_string(scenario_.controller.max_steps) + " reached before the goal");
+  if (k >= step_limit_) {
+    fail("step limit of " + std::to_string(step_limit_) +
+         (scenario_.controller.max_steps > 0 ? "" : " (20x the plan's lower bound)") + " reached before the goal");
     return;
   }
   if (k % static_cast<std::uint32_t>(params_.status_every_steps) == 0) publish_status();

@@ -86,7 +86,8 @@ struct ControllerSpec {
   double push_end_tolerance = 0.5;     ///< px: a push ends when C is this close to its segment end
   double angle_tolerance = 0.0087266;  ///< rad (0.5°): a rotation ends this close to its target
   int ready_timeout_steps = 1200;      ///< a reposition ends after this many steps regardless
-  int max_steps = 100000;              ///< a run that has not completed by then fails
+  int max_steps = 0;                   ///< a run that has not completed by then fails; 0: 20x the plan's lower bound
+  int stall_steps = 0;                 ///< steps without progress that make a stall; 0: 3 rounds of M's buffer ring
 };
 
 struct Scenario {

@@ -14,12 +14,14 @@
 #include "rigorpush/controller/monitor_params.hpp"
 #include "rigorpush/controller/speed_policy.hpp"
 #include "rigorpush/controller/stabilizer.hpp"
+#include "rigorpush/controller/stall.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
 #include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -116,6 +118,22 @@ class PathMonitor {
   /// Progress along the whole path, 0..1.
   double progress() const;
 
+  /// Stall detection (stall.hpp): the window and what counts as progress.
+  void set_stall_params(StallParams p) { stall_ = StallDetector(p); }
+  /// True when the current push or rotation has made no progress for the
+  /// stall window (until a recovery or the next task).
+  bool stalled() const { return stall_.stalled(); }
+  /// One line: the task, its sub-task, M's pose and how long it stalled.
+  std::string stall_report(std::uint32_t step) const;
+  /// Recovery rung (a): the teams go back to their rest slots (a reposition
+  /// in the current task's frame) and the task starts again.
+  void reissue_task(std::uint32_t step, const std::vector<RobotView>& robots);
+  /// Recovery rung (b): the tasks from the current one on are replaced by
+  /// `tasks` (a new plan from M's pose); the stall watch starts afresh.
+  void replace_rest(std::vector<Task> tasks, std::uint32_t step, const std::vector<RobotView>& robots);
+  /// Count of pushes and rotations completed so far (repositions not).
+  std::size_t moves_completed() const { return moves_completed_; }
+
  private:
   // One update, in named steps.
   /// Where C and M's heading stand against the task's frame.
@@ -138,6 +156,10 @@ class PathMonitor {
   /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
   void update_stabilizer();
+  /// The stall watch's measures of this step.
+  void feed_stall(std::uint32_t step);
+  /// The frame robots keep after the last task.
+  void set_done_task();
   bool robots_ready(const std::vector<RobotView>& robots) const;
   /// How far a robot stands from its own slot of point `t`, px.
   double off_slot(PointType t, const RobotView& r) const;
@@ -176,6 +198,8 @@ class PathMonitor {
   double total_length_ = 0.0;
   double done_length_ = 0.0;
   bool final_recentre_added_ = false;
+  StallDetector stall_{StallParams{}};
+  std::size_t moves_completed_ = 0;
 };
 
 }  // namespace rp::controller

@@ -19,6 +19,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 #include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/results.hpp"
+#include "rigorpush/controller/stall.hpp"
 #include "rigorpush/controller/target_provider.hpp"
 #include "rigorpush/controller/traffic_model.hpp"
 
@@ -91,9 +92,19 @@ struct FleetView {
   std::vector<Member> members;  ///< dealt members only
 };
 
-/// The planner request to (re)send.
+/// The planner request to (re)send: id 1 is the run's plan (start to goal),
+/// a higher id a re-plan of the rest of the path from M's pose.
 struct PlanRequestOut {
   std::uint32_t request_id = 1;
+  geom::Pose start{};
+  geom::Pose goal{};
+};
+
+/// One stall and what was done about it.
+struct Recovery {
+  std::uint32_t step = 0;
+  Rung rung = Rung::kFail;
+  std::string stall;  ///< PathMonitor::stall_report
 };
 
 using Outgoing = std::variant<StatusView, FleetView, Reply, PlanRequestOut>;
@@ -142,6 +153,9 @@ class Run {
   /// summary.json; `own_traffic` is the controller's own writes per topic.
   nlohmann::json summary(const std::map<std::string, TopicTraffic>& own_traffic) const;
   const std::vector<geom::Pose>& plan_poses() const { return plan_poses_; }
+  /// The step limit in force (the scenario's, or derived from the plan).
+  std::uint32_t step_limit() const { return step_limit_; }
+  const std::vector<Recovery>& recoveries() const { return recoveries_; }
   const std::vector<TraceSample>& samples() const { return samples_; }
 
  private:
@@ -157,6 +171,14 @@ class Run {
   std::vector<RobotView> robot_views(const WorldView& w);
   void lose(std::uint16_t id, std::uint32_t step);
   void record_step(std::uint32_t k);
+  // Recovery (run_recovery.cpp).
+  /// The physics check before the start: can the pushers slide M at all?
+  std::optional<std::string> push_force_problem() const;
+  /// A stalled task: the ladder's next rung.
+  void recover(std::uint32_t k, const std::vector<RobotView>& views);
+  /// A re-plan's answer: the rest of the path is replaced, or the run fails.
+  void on_replan(const PlanResult& r);
+  void set_step_limit(const PlanResult& r, std::uint32_t from_step);
   void answer_pending(std::uint32_t k);
   double seconds(TimePoint from, TimePoint to) const { return std::chrono::duration<double>(to - from).count(); }
 
@@ -190,6 +212,14 @@ class Run {
   std::map<std::uint16_t, std::uint32_t> joined_step_;  ///< robots that joined a running experiment
   std::map<std::string, NodeTraffic> reports_;
   std::vector<TraceSample> samples_;  ///< for the plots
+
+  RecoveryLadder ladder_;
+  std::vector<Recovery> recoveries_;
+  std::uint32_t next_request_id_ = 2;
+  std::uint32_t replan_pending_ = 0;  ///< id of the re-plan awaited, 0: none
+  std::uint32_t step_limit_ = 0;
+  std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
+  std::vector<RobotView> last_views_;
 
   std::vector<Outgoing> outbox_;
   std::vector<TraceRow> trace_;

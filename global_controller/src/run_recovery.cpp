@@ -1,0 +1,81 @@
+// The run's answers to a push that cannot go on (issue 12): a team too weak
+// for M's floor friction is refused at the start; a stalled task climbs the
+// recovery ladder (stall.hpp) and the run never runs silently to its limit.
+#include "rigorpush/controller/run.hpp"
+
+#include <spdlog/fmt/fmt.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+namespace rp::controller {
+
+namespace {
+
+double total_rotation(const std::vector<geom::Pose>& poses) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) sum += std::abs(geom::wrap_angle(poses[i].theta - poses[i - 1].theta));
+  return sum;
+}
+
+}  // namespace
+
+std::optional<std::string> Run::push_force_problem() const {
+  // During a push only the pushers push (the adjusters stand by), each at
+  // most MAX_FORCE; M slides once they beat Coulomb floor friction.
+  int pushers = 0;
+  for (const auto& [id, m] : fleet_.members()) pushers += (m.specialty == Specialty::Pusher && !m.lost) ? 1 : 0;
+  const double need = scenario_.object.floor_friction * scenario_.object.mass * scenario_.physics.gravity;
+  const double have = pushers * scenario_.robots.max_force;
+  if (have > need) return std::nullopt;
+  return fmt::format(
+      "M cannot be pushed: sliding it takes mu*m*g = {:.1f} N ({} kg, floor friction {}), more than its {} "
+      "pusher(s) give ({} x {:.1f} N)",
+      need, scenario_.object.mass, scenario_.object.floor_friction, pushers, pushers, scenario_.robots.max_force);
+}
+
+void Run::set_step_limit(const PlanResult& r, std::uint32_t from_step) {
+  if (scenario_.controller.max_steps > 0) {
+    step_limit_ = static_cast<std::uint32_t>(scenario_.controller.max_steps);
+    return;
+  }
+  const std::uint32_t limit = from_step + plan_step_limit(scenario_, r.length, total_rotation(r.poses));
+  step_limit_ = std::max(step_limit_, limit);
+  spdlog::info("step limit {} (20x the plan's lower bound)", step_limit_);
+}
+
+void Run::recover(std::uint32_t k, const std::vector<RobotView>& views) {
+  const std::string what = monitor_->stall_report(k);
+  const Rung rung = replan_pending_ != 0 ? Rung::kFail : ladder_.next();
+  recoveries_.push_back({k, rung, what});
+  spdlog::warn("step {}: stall: {}; recovery: {}", k, what, rung_name(rung));
+  if (rung == Rung::kReissueTask) {
+    monitor_->reissue_task(k, views);
+  } else if (rung == Rung::kReplan) {
+    // The teams stand back while the planner works; its answer replaces
+    // the rest of the path (on_replan).
+    replan_pending_ = next_request_id_++;
+    outbox_.emplace_back(PlanRequestOut{replan_pending_, object_pose_, scenario_.goal});
+    monitor_->reissue_task(k, views);
+  } else {
+    std::string tried;
+    for (const Recovery& r : recoveries_) {
+      if (r.rung != Rung::kFail) tried += fmt::format("{}{} at step {}", tried.empty() ? "" : ", ", rung_name(r.rung), r.step);
+    }
+    fail("stalled: " + what + (tried.empty() ? "" : "; recovery tried: " + tried));
+  }
+}
+
+void Run::on_replan(const PlanResult& r) {
+  replan_pending_ = 0;
+  const std::uint32_t k = applied_step_.value_or(0);
+  if (!r.ok) {
+    fail("stalled: " + recoveries_.back().stall + "; the re-plan from M's pose failed: " + r.error);
+    return;
+  }
+  spdlog::info("step {}: re-plan: {} segments, {} rotations, length {:.1f}", k, r.segments, r.rotations, r.length);
+  monitor_->replace_rest(build_tasks(r.poses), k, last_views_);
+  set_step_limit(r, k);
+}
+
+}  // namespace rp::controller

@@ -1,0 +1,110 @@
+#include "rigorpush/controller/stall.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+namespace {
+constexpr double kStepSeconds = 1.0 / 60.0;  // DESIGN.md: one time-step is 1/60 s
+}  // namespace
+
+StallParams StallParams::from_scenario(const scenario::Scenario& s) {
+  StallParams p;
+  if (s.controller.stall_steps > 0) {
+    p.window_steps = static_cast<std::uint32_t>(s.controller.stall_steps);
+  } else {
+    const double ring = geom::kPi * (s.object_diameter() + 2.0 * s.buffer());
+    p.window_steps = static_cast<std::uint32_t>(std::ceil(3.0 * ring / (s.robots.max_speed * kStepSeconds)));
+  }
+  // Progress is what a sub-task's threshold can see: half the alignment
+  // epsilon, a fifth of the orientation one.
+  p.length_epsilon = 0.5 * s.controller.align_epsilon;
+  p.angle_epsilon = 0.2 * s.controller.orient_epsilon;
+  return p;
+}
+
+bool StallDetector::improves(double& best, double value, double epsilon) {
+  if (value < best - epsilon) {
+    best = value;
+    return true;
+  }
+  return false;
+}
+
+void StallDetector::restart(std::uint32_t step) {
+  watching_ = false;
+  stalled_ = false;
+  last_progress_ = step;
+}
+
+bool StallDetector::update(std::uint32_t step, const TaskProgress& p) {
+  const bool watched = p.type == TaskType::Push || p.type == TaskType::Rotate;
+  if (!watched) {
+    watching_ = false;
+    stalled_ = false;
+    last_progress_ = step;
+    return false;
+  }
+  if (!watching_ || p.task_index != task_index_) {
+    watching_ = true;
+    stalled_ = false;
+    task_index_ = p.task_index;
+    last_progress_ = step;
+    best_remaining_ = p.remaining;
+    best_lateral_ = p.lateral;
+    best_heading_ = p.heading_error;
+    best_rotation_ = p.rotation_remaining;
+    best_off_centre_ = p.off_centre;
+    return false;
+  }
+  const double le = params_.length_epsilon, ae = params_.angle_epsilon;
+  // Every measure is tried (no short cut), so each best stays current.
+  bool progress = false;
+  if (p.type == TaskType::Push) {
+    progress |= improves(best_remaining_, p.remaining, le);
+    progress |= improves(best_lateral_, p.lateral, le);
+    progress |= improves(best_heading_, p.heading_error, ae);
+  } else {
+    progress |= improves(best_rotation_, p.rotation_remaining, ae);
+    progress |= improves(best_off_centre_, p.off_centre, le);
+  }
+  if (progress) last_progress_ = step;
+  if (step - last_progress_ >= params_.window_steps) stalled_ = true;
+  return stalled_;
+}
+
+const char* rung_name(Rung r) {
+  switch (r) {
+    case Rung::kReissueTask:
+      return "re-issue the task";
+    case Rung::kReplan:
+      return "re-plan from M's pose";
+    case Rung::kFail:
+      return "fail";
+  }
+  return "unknown";
+}
+
+Rung RecoveryLadder::next() {
+  ++stalls_;
+  Rung r = Rung::kFail;
+  if (stalls_ == 1) {
+    r = Rung::kReissueTask;
+  } else if (stalls_ == 2 && replans_ < kMaxReplans) {
+    r = Rung::kReplan;
+    ++replans_;
+  }
+  if (r != Rung::kFail) ++recoveries_;
+  return r;
+}
+
+std::uint32_t plan_step_limit(const scenario::Scenario& s, double length_px, double rotation_rad, double factor) {
+  const double radius = 0.5 * s.object_diameter();
+  const double taxi = (s.start.position() - s.robots.entrance).norm();
+  const double px = length_px + rotation_rad * radius + taxi;
+  const double steps = px / (s.robots.max_speed * kStepSeconds);
+  return static_cast<std::uint32_t>(std::ceil(factor * std::max(steps, 1.0)));
+}
+
+}  // namespace rp::controller

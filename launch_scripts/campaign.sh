@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# The generality campaign (issue 12): generates N random scenarios from the
+# object families (rp_scenario_gen), runs each at every team size, a few runs
+# at a time on separate DDS domains, and writes OUT/campaign.md: one row per
+# run and the completion rate within the bounds per family and team size.
+set -uo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+bin="${RP_BIN_DIR:-$root/build/bin}"
+count=24
+seed=1
+counts="3 12 48"
+out=""
+jobs=""
+domain=60
+families=()
+timeout=1800
+
+usage() {
+  cat <<EOF2
+usage: $(basename "$0") [--count N] [--seed S] [--robots "3 12 48"] [--out DIR] [--jobs J]
+                        [--domain D] [--family NAME]... [--timeout SECONDS]
+
+  --count N        generated scenarios (default 24; every family in turn)
+  --seed S         generator seed (default 1); the runs use seed 1
+  --robots "..."   team sizes (default "3 12 48")
+  --out DIR        results (default: results/campaign_s<seed>)
+  --jobs J         runs at a time (default: one per two cores, at least 1)
+  --domain D       first DDS domain; run k uses D + k mod J (default 60)
+  --family NAME    only this family (repeatable; see rp_scenario_gen --help)
+  --timeout S      wall-clock limit of one run (default 1800)
+
+Writes OUT/scenarios/*.yaml, OUT/runs/<scenario>_<N>r/, OUT/campaign.md and
+OUT/campaign.csv. Exits non-zero if the generator or the table fails (a run
+that fails is a row of the table, not an error of the campaign).
+EOF2
+}
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --count) count="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --robots) counts="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --family) families+=(--family "$2"); shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "campaign: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -n "$out" ] || out="$root/results/campaign_s$seed"
+if [ -z "$jobs" ]; then
+  jobs=$(( $(nproc) / 2 ))
+  [ "$jobs" -ge 1 ] || jobs=1
+fi
+
+mkdir -p "$out/scenarios" "$out/runs"
+"$bin/rp_scenario_gen" --seed "$seed" --count "$count" --out "$out/scenarios" "${families[@]}" \
+  >"$out/generator.log" || { cat "$out/generator.log" >&2; echo "campaign: the generator failed" >&2; exit 1; }
+mapfile -t files < <(awk '{print $1}' "$out/generator.log")
+
+# One line per run: "file robots"; the largest teams first so the long runs
+# overlap with the short ones instead of ending the campaign alone.
+plan=()
+for n in $(echo "$counts" | tr ' ' '\n' | sort -rn); do
+  for f in "${files[@]}"; do plan+=("$f $n"); done
+done
+total=${#plan[@]}
+start=$(date +%s)
+echo "campaign: $count scenarios x robots {$counts} = $total runs, $jobs at a time, in $out" >&2
+
+run_one() {  # index "file robots"
+  local k="$1" f="${2% *}" n="${2#* }"
+  local name dir t0 rc
+  name=$(basename "$f" .yaml)
+  dir="$out/runs/${name}_${n}r"
+  rm -rf "$dir"
+  t0=$(date +%s)
+  rc=0
+  "$here/run_experiment.sh" --scenario "$f" --robots "$n" --out "$dir" --domain $(( domain + k % jobs )) \
+    --timeout "$timeout" >"$out/runs/${name}_${n}r.log" 2>&1 || rc=$?
+  echo "$rc" >"$dir/exit_code" 2>/dev/null || true
+  local verdict
+  verdict=$(python3 "$here/campaign_table.py" --verdict "$dir" 2>/dev/null || echo "no summary")
+  echo "campaign: [$(( k + 1 ))/$total] $name at $n robots: $verdict ($(( $(date +%s) - t0 )) s)" >&2
+}
+
+running=0
+for k in "${!plan[@]}"; do
+  run_one "$k" "${plan[$k]}" &
+  running=$(( running + 1 ))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n
+    running=$(( running - 1 ))
+  fi
+done
+wait
+wall=$(( $(date +%s) - start ))
+python3 "$here/campaign_table.py" --wall "$wall" --seed "$seed" --out "$out/campaign.md" --csv "$out/campaign.csv" \
+  "$out"/runs/*/
