@@ -27,7 +27,7 @@ usage: $(basename "$0") [--count N] [--seed S] [--robots "3 12 48"] [--out DIR] 
   --robots "..."   team sizes (default "3 12 48")
   --out DIR        results (default: results/campaign_s<seed>)
   --jobs J         runs at a time (default: one per two cores, at least 1)
-  --domain D       first DDS domain; run k uses D + k mod J (default 60)
+  --domain D       first DDS domain; the J runs at a time use D .. D+J-1 (default 60)
   --family NAME    only this family (repeatable; see rp_scenario_gen --help)
   --timeout S      wall-clock limit of one run (default 1800)
 
@@ -57,7 +57,12 @@ if [ -z "$jobs" ]; then
   [ "$jobs" -ge 1 ] || jobs=1
 fi
 
-mkdir -p "$out/scenarios" "$out/runs"
+mkdir -p "$out/scenarios" "$out/runs" "$out/bin"
+# The runs use a copy of the binaries: a rebuild during a long campaign must
+# not change (or crash) the runs still to come.
+cp "$bin"/rp_* "$out/bin/" || { echo "campaign: cannot copy the binaries from $bin" >&2; exit 1; }
+bin="$out/bin"
+export RP_BIN_DIR="$bin"
 "$bin/rp_scenario_gen" --seed "$seed" --count "$count" --out "$out/scenarios" "${families[@]}" \
   >"$out/generator.log" || { cat "$out/generator.log" >&2; echo "campaign: the generator failed" >&2; exit 1; }
 mapfile -t files < <(awk '{print $1}' "$out/generator.log")
@@ -72,15 +77,15 @@ total=${#plan[@]}
 start=$(date +%s)
 echo "campaign: $count scenarios x robots {$counts} = $total runs, $jobs at a time, in $out" >&2
 
-run_one() {  # index "file robots"
-  local k="$1" f="${2% *}" n="${2#* }"
+run_one() {  # index slot "file robots"
+  local k="$1" slot="$2" f="${3% *}" n="${3#* }"
   local name dir t0 rc
   name=$(basename "$f" .yaml)
   dir="$out/runs/${name}_${n}r"
   rm -rf "$dir"
   t0=$(date +%s)
   rc=0
-  "$here/run_experiment.sh" --scenario "$f" --robots "$n" --out "$dir" --domain $(( domain + k % jobs )) \
+  "$here/run_experiment.sh" --scenario "$f" --robots "$n" --out "$dir" --domain $(( domain + slot )) \
     --timeout "$timeout" >"$out/runs/${name}_${n}r.log" 2>&1 || rc=$?
   echo "$rc" >"$dir/exit_code" 2>/dev/null || true
   local verdict
@@ -88,14 +93,21 @@ run_one() {  # index "file robots"
   echo "campaign: [$(( k + 1 ))/$total] $name at $n robots: $verdict ($(( $(date +%s) - t0 )) s)" >&2
 }
 
-running=0
+# Each slot is one DDS domain; a run takes a free slot, so two runs never
+# share a domain however long one of them takes.
+slots=()
+for (( j = 0; j < jobs; j++ )); do slots[j]=""; done
 for k in "${!plan[@]}"; do
-  run_one "$k" "${plan[$k]}" &
-  running=$(( running + 1 ))
-  if [ "$running" -ge "$jobs" ]; then
-    wait -n
-    running=$(( running - 1 ))
-  fi
+  while true; do
+    free=-1
+    for (( j = 0; j < jobs; j++ )); do
+      if [ -z "${slots[j]}" ] || ! kill -0 "${slots[j]}" 2>/dev/null; then free=$j; break; fi
+    done
+    [ "$free" -ge 0 ] && break
+    wait -n 2>/dev/null || sleep 1
+  done
+  run_one "$k" "$free" "${plan[$k]}" &
+  slots[free]=$!
 done
 wait
 wall=$(( $(date +%s) - start ))

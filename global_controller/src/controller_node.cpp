@@ -215,7 +215,7 @@ struct ControllerNode::Impl {
       if (const auto* p = std::get_if<PlanRequestOut>(&out)) {
         const scenario::Scenario& s = run.scenario();
         plan_writer.write(dds::plan_request(p->request_id, s.name, s.planner.algorithm, p->start, p->goal,
-                                            static_cast<std::uint32_t>(opts.seed)));
+                                            static_cast<std::uint32_t>(opts.seed), 0, p->buffer));
       }
     }
     for (const TraceRow& row : run.take_trace()) results.trace(row);

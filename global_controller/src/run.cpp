@@ -88,6 +88,17 @@ void Run::on_plan(const PlanResult& r) {
 void Run::register_robot(const Request& r) {
   const std::uint16_t id = r.query.robot_id;
   const bool known = fleet_.find(id) != nullptr;
+  if (!known && over()) {
+    // Too late to join: say so, so the robot leaves now instead of waiting.
+    Reply late;
+    late.robot_id = id;
+    late.step = r.query.step;
+    late.seq = r.seq;
+    late.registration = true;
+    late.answer.status = ReplyStatus::RunOver;
+    outbox_.emplace_back(std::move(late));
+    return;
+  }
   if (!known && fleet_.started() && phase_ != RunPhase::Running) return;  // too late to join
   std::vector<Vec2> occupied;
   for (const auto& [other, p] : positions_) occupied.push_back(p);

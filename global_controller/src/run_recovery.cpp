@@ -54,8 +54,8 @@ void Run::recover(std::uint32_t k, const std::vector<RobotView>& views) {
   } else if (rung == Rung::kReplan) {
     // The teams stand back while the planner works; its answer replaces
     // the rest of the path (on_replan).
-    replan_pending_ = next_request_id_++;
-    outbox_.emplace_back(PlanRequestOut{replan_pending_, object_pose_, scenario_.goal});
+    replan_buffer_ = scenario_.buffer();
+    request_replan();
     monitor_->reissue_task(k, views);
   } else {
     std::string tried;
@@ -66,9 +66,22 @@ void Run::recover(std::uint32_t k, const std::vector<RobotView>& views) {
   }
 }
 
+void Run::request_replan() {
+  replan_pending_ = next_request_id_++;
+  outbox_.emplace_back(PlanRequestOut{replan_pending_, object_pose_, scenario_.goal, replan_buffer_});
+}
+
 void Run::on_replan(const PlanResult& r) {
   replan_pending_ = 0;
   const std::uint32_t k = applied_step_.value_or(0);
+  if (!r.ok && replan_buffer_ > 0.25 * scenario_.buffer()) {
+    // M drifted near an obstacle, where M' with the full buffer no longer
+    // fits: the rest of the way with less room round M beats no way.
+    replan_buffer_ *= 0.5;
+    spdlog::warn("step {}: re-plan failed ({}); again with a {:.1f} px buffer", k, r.error, replan_buffer_);
+    request_replan();
+    return;
+  }
   if (!r.ok) {
     fail("stalled: " + recoveries_.back().stall + "; the re-plan from M's pose failed: " + r.error);
     return;

@@ -6,6 +6,7 @@ int main(int argc, char** argv) {
   rp::physics::PhysicsNodeOptions opts;
   CLI::App app{"the Box2D world and the lockstep clock", "rp_physics"};
   opts.common.add_to(app);
+  opts.common.add_peer_timeout_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
   app.add_option("--robot-timeout", opts.robot_timeout_s, "seconds a robot may take for one step before it is lost")
       ->check(CLI::PositiveNumber)

@@ -38,6 +38,8 @@ struct PhysicsNode::Impl {
   bool fleet_dealt = false;  // the controller dealt the team: the lockstep may start
   bool started = false;
   bool run_over = false;
+  PeerWatch watch;
+  std::string leave_reason;  ///< why physics gave up on its run, if it did
   std::map<std::uint16_t, msg::FleetMember> fleet;  // latest fleet
   std::map<std::uint16_t, std::uint8_t> behavior;   // per robot: behaviour of its last command
   msg::World last_world;                            // the step's samples, kept to re-send
@@ -55,7 +57,9 @@ struct PhysicsNode::Impl {
         contact_writer(participant, topics::kContact, dds::Qos::Step),
         reporter(participant),
         barrier(LockstepParams{o.robot_timeout_s, o.resend_s}),
-        gate(o.robot_timeout_s) {
+        gate(o.robot_timeout_s),
+        watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
+              std::chrono::steady_clock::now()) {
     waiter.attach(fleet_reader);
     waiter.attach(status_reader);
     waiter.attach(command_reader);
@@ -215,6 +219,13 @@ struct PhysicsNode::Impl {
   void take_control() {
     msg::RunStatus st;
     while (status_reader.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+    // The controller is the run_status writer: no match, no run.
+    const auto now = std::chrono::steady_clock::now();
+    watch.observe(status_reader.matched() > 0, now);
+    if (auto why = watch.give_up(now); why && !run_over) {
+      leave_reason = *why;
+      run_over = true;
+    }
     msg::Fleet f;
     while (fleet_reader.take(f)) {
       for (const auto& m : f.members()) fleet[m.id()] = m;
@@ -237,6 +248,10 @@ struct PhysicsNode::Impl {
     reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total()));
     spdlog::info("stopped at step {} ({} samples dropped, {} stalled steps re-sent)", world.step_count(), drops.total(),
                  barrier.resends());
+    if (!leave_reason.empty() && !waiter.stopped()) {
+      spdlog::error("physics leaves: {}", leave_reason);
+      return 3;
+    }
     return 0;
   }
 };

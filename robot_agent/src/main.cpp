@@ -6,6 +6,7 @@ int main(int argc, char** argv) {
   rp::robot::RobotNodeOptions opts;
   CLI::App app{"one robot agent (behaviour arbiter + seek steering)", "rp_robot"};
   opts.common.add_to(app);
+  opts.common.add_peer_timeout_to(app);
   app.add_option("--id", opts.id, "robot id, unique in the run (1-65534)")->required()->check(CLI::Range(1, 65534));
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")
       ->required();

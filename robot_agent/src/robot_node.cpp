@@ -74,6 +74,8 @@ struct RobotNode::Impl {
   std::optional<RobotBrain> brain;
   LockstepFollower lockstep;
   bool run_over = false;
+  PeerWatch watch;
+  std::string leave_reason;  ///< why the robot gave up on its run, if it did
   std::optional<msg::RobotCommand> last_command;
   std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
 
@@ -88,7 +90,8 @@ struct RobotNode::Impl {
         request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
         command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
         reporter(participant),
-        lockstep(o.reply_timeout_s) {
+        lockstep(o.reply_timeout_s),
+        watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(), Clock::now()) {
     waiter.attach(state_reader);
     waiter.attach(reply_reader);
     waiter.attach(status_reader);
@@ -100,6 +103,13 @@ struct RobotNode::Impl {
     msg::RunStatus st;
     while (status_reader.take(st)) {
       if (is_terminal(static_cast<RunPhase>(st.phase()))) run_over = true;
+    }
+    // The controller is the run_status writer: no match, no run.
+    const auto now = Clock::now();
+    watch.observe(status_reader.matched() > 0, now);
+    if (auto why = watch.give_up(now); why && !run_over) {
+      leave_reason = *why;
+      run_over = true;
     }
   }
 
@@ -125,6 +135,10 @@ struct RobotNode::Impl {
     while (!run_over && !waiter.stopped()) {
       auto r = ask(kNoStep, n, geom::Vec2{0, 0});
       if (!r) return false;
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::RunOver)) {
+        leave_reason = "the run on domain " + std::to_string(opts.common.domain) + " is over; nothing to join";
+        return false;
+      }
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Ok) && r->specialty() < 3) {
         brain.emplace(static_cast<Specialty>(r->specialty()), RobotParams::from_scenario(scenario));
         spdlog::info("registered as {} (spawn {:.1f}, {:.1f})", to_string(brain->specialty()), r->spawn().x(),
@@ -192,6 +206,10 @@ struct RobotNode::Impl {
     }
     reporter.publish(dds::make_node_report("robot", id, participant.traffic(), drops.total(), behavior_steps));
     spdlog::info("stopped after step {}", lockstep.step().value_or(0));
+    if (!leave_reason.empty() && !waiter.stopped()) {
+      spdlog::error("robot {} leaves: {}", id, leave_reason);
+      return 3;
+    }
     return 0;
   }
 };

@@ -98,6 +98,7 @@ struct PlanRequestOut {
   std::uint32_t request_id = 1;
   geom::Pose start{};
   geom::Pose goal{};
+  double buffer = -1.0;  ///< px per side of M'; <0: the scenario's
 };
 
 /// One stall and what was done about it.
@@ -178,6 +179,7 @@ class Run {
   void recover(std::uint32_t k, const std::vector<RobotView>& views);
   /// A re-plan's answer: the rest of the path is replaced, or the run fails.
   void on_replan(const PlanResult& r);
+  void request_replan();
   void set_step_limit(const PlanResult& r, std::uint32_t from_step);
   void answer_pending(std::uint32_t k);
   double seconds(TimePoint from, TimePoint to) const { return std::chrono::duration<double>(to - from).count(); }
@@ -217,6 +219,7 @@ class Run {
   std::vector<Recovery> recoveries_;
   std::uint32_t next_request_id_ = 2;
   std::uint32_t replan_pending_ = 0;  ///< id of the re-plan awaited, 0: none
+  double replan_buffer_ = -1.0;       ///< its buffer, px (halved when M is too near an obstacle for M')
   std::uint32_t step_limit_ = 0;
   std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
   std::vector<RobotView> last_views_;

@@ -27,11 +27,12 @@ inline msg::Pose2D to_msg(const geom::Pose& p) {
   return m;
 }
 
-/// A plan request that keeps the scenario's grid spacing, angle step,
-/// rotation cost and buffer (the fields' "keep" values, see the IDL).
+/// A plan request that keeps the scenario's grid spacing, angle step and
+/// rotation cost (the fields' "keep" values, see the IDL), and its buffer
+/// unless one (px, >= 0) is given.
 inline msg::PlanRequest plan_request(std::uint32_t id, const std::string& scenario, const std::string& planner,
                                      const geom::Pose& start, const geom::Pose& goal, std::uint32_t seed,
-                                     std::uint64_t max_iterations = 0) {
+                                     std::uint64_t max_iterations = 0, double buffer = -1.0) {
   msg::PlanRequest q;
   q.request_id(id);
   q.scenario(scenario);
@@ -41,7 +42,7 @@ inline msg::PlanRequest plan_request(std::uint32_t id, const std::string& scenar
   q.grid_spacing(0.0);
   q.angle_step(0.0);
   q.rotation_cost(0.0);
-  q.buffer(-1.0);
+  q.buffer(buffer);
   q.seed(seed);
   q.max_iterations(max_iterations);
   return q;

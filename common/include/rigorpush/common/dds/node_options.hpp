@@ -2,6 +2,7 @@
 // Flags every rigorpush executable shares, and its logger.
 
 #include "rigorpush/common/dds/participant.hpp"
+#include "rigorpush/common/peer_watch.hpp"
 #include "rigorpush/common/traffic.hpp"
 
 #include <spdlog/spdlog.h>
@@ -17,6 +18,7 @@ struct CommonFlags {
   std::string qos_file;
   std::string log_level = "info";
   double inject_loss = 0.0;
+  double peer_timeout_s = 60.0;  ///< no controller within this: no run to join (PeerWatch)
 
   void add_to(CLI::App& app) {
     app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
@@ -45,6 +47,22 @@ struct CommonFlags {
     o.inject_loss = inject_loss;
     o.outlives_writers = outlives_writers;
     return o;
+  }
+
+  /// --peer-timeout, for the nodes that wait for a run's controller.
+  void add_peer_timeout_to(CLI::App& app) {
+    app.add_option("--peer-timeout", peer_timeout_s,
+                   "seconds to wait for the run's controller to appear before leaving (its leaving ends the wait "
+                   "after 10 s)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+  }
+
+  /// The wait bounds of a node whose peer is the run's controller.
+  PeerWatchParams peer_watch() const {
+    PeerWatchParams p;
+    p.join_timeout_s = peer_timeout_s;
+    return p;
   }
 
   /// One line per event: "[time] [node] [level] message" on stderr.
