@@ -331,6 +331,74 @@ TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
   EXPECT_EQ(r.summary["time_steps"].get<int>(), 0);
 }
 
+TEST(System, WalledInEntranceIsRefusedBeforeAnythingStarts) {
+  const std::string out = out_dir("walled_in");
+  const RunResult r =
+      run_experiment("walled_in", "--scenario tests/integration/scenarios/walled_in.yaml --domain 77");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.output), 1u) << r.output;
+  EXPECT_NE(r.output.find("walled_in.yaml: robots.entrance: no way for a 10-px robot from the entrance to M"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "logs"));
+}
+
+TEST(System, HeavyObjectEndsTheRunAtOnceWithItsReason) {
+  const RunResult r =
+      run_experiment("heavy", "--scenario tests/integration/scenarios/heavy_pentagon.yaml --robots 3 --domain 78");
+  EXPECT_NE(r.exit_code, 0);
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  EXPECT_FALSE(r.summary["completed"].get<bool>());
+  EXPECT_NE(r.summary["failure"].get<std::string>().find("M cannot be pushed: sliding it takes mu*m*g = 44.1 N"),
+            std::string::npos)
+      << r.summary["failure"];
+  EXPECT_EQ(r.summary["time_steps"].get<int>(), 0);
+}
+
+TEST(System, StalledPushIsNoticedAndEndsOrRecoversLongBeforeTheStepLimit) {
+  const RunResult r =
+      run_experiment("stall", "--scenario tests/integration/scenarios/oblique_bar.yaml --robots 3 --domain 79");
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  const json& s = r.summary;
+  ASSERT_FALSE(s["recoveries"].empty()) << s.dump(2);
+  const json& first = s["recoveries"][0];
+  EXPECT_EQ(first["rung"], "re-issue the task");
+  EXPECT_NE(first["stall"].get<std::string>().find("(push"), std::string::npos) << first;
+  EXPECT_NE(first["stall"].get<std::string>().find("made no progress for"), std::string::npos) << first;
+  // Recovered, or failed naming the stall; either way far from the limit.
+  if (!s["completed"].get<bool>()) {
+    EXPECT_EQ(s["failure"].get<std::string>().rfind("stalled: task ", 0), 0u) << s["failure"];
+  }
+  EXPECT_LT(s["time_steps"].get<int>(), s["step_limit"].get<int>() / 2) << s.dump(2);
+}
+
+TEST(System, RobotWithNoRunToJoinLeavesWithAReason) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string said = shell("'" + std::string(RP_BIN_DIR) + "/rp_robot' --id 9 --scenario '" + kSource +
+                                 "/scenarios/exp1_rectangle.yaml' --domain 80 --peer-timeout 2 2>&1; echo exit $?");
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 10.0);
+  EXPECT_NE(said.find("robot 9 leaves: no controller on domain 80 within 2 s: no run to join"), std::string::npos)
+      << said;
+  EXPECT_NE(said.find("exit 3"), std::string::npos) << said;
+  const std::string physics = shell("'" + std::string(RP_BIN_DIR) + "/rp_physics' --scenario '" + kSource +
+                                    "/scenarios/exp1_rectangle.yaml' --domain 80 --peer-timeout 2 2>&1; echo exit $?");
+  EXPECT_NE(physics.find("physics leaves: no controller on domain 80"), std::string::npos) << physics;
+  EXPECT_NE(physics.find("exit 3"), std::string::npos) << physics;
+}
+
+TEST(System, RobotSpawnedAfterTheRunEndedLeavesWithinTheBound) {
+  // The run ends; its controller is gone; a robot started against the
+  // domain then has no run and must not wait for ever.
+  const RunResult r = run_experiment("spawn_late", "--scenario scenarios/corridor.yaml --robots 3 --domain 81");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string said = shell("'" + std::string(RP_BIN_DIR) + "/rp_robot' --id 4 --scenario '" + kSource +
+                                 "/scenarios/corridor.yaml' --domain 81 --peer-timeout 3 2>&1; echo exit $?");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 15.0);
+  EXPECT_NE(said.find("robot 4 leaves:"), std::string::npos) << said;
+}
+
 TEST(System, SpawnedRobotJoinsARunningExperiment) {
   BackgroundRun run("spawned", "--robots 6 --domain 76");
   ASSERT_TRUE(run.wait_for_start(60s));

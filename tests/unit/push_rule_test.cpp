@@ -1,0 +1,129 @@
+// The planner's push rule and the robots' reach (issue 12).
+#include "rigorpush/common/push_rule.hpp"
+#include "rigorpush/common/reachability.hpp"
+#include "rigorpush/common/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using rp::PushRule;
+using rp::geom::Polygon;
+using rp::geom::Vec2;
+
+namespace {
+
+constexpr double kDeg = rp::geom::kPi / 180.0;
+
+Polygon rect(double w, double h) { return {{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}}; }
+
+PushRule rule(Polygon m) { return PushRule{std::move(m), 10.0, std::atan(0.2)}; }
+
+}  // namespace
+
+TEST(PushRule, ASquarePushIsNotOblique) {
+  const PushRule r = rule(rect(200, 40));
+  EXPECT_NEAR(r.obliquity(0.0, {1, 0}), 0.0, 1e-9);
+  EXPECT_NEAR(r.obliquity(0.0, {0, 1}), 0.0, 1e-9);
+  EXPECT_NEAR(r.obliquity(90 * kDeg, {0, -1}), 0.0, 1e-9);
+  EXPECT_TRUE(r.allows(180 * kDeg, {-1, 0}));
+}
+
+TEST(PushRule, TheLongBarTurnedTo150DegreesCannotBePushedAlongTheGrid) {
+  // The issue's stall: the bar at 150° pushed north or east meets its edges
+  // 30° and 60° off their normals.
+  const PushRule r = rule(rect(200, 40));
+  for (const Vec2& d : {Vec2{1, 0}, Vec2{0, 1}, Vec2{-1, 0}, Vec2{0, -1}}) {
+    EXPECT_FALSE(r.allows(150 * kDeg, d)) << d.transpose();
+  }
+  EXPECT_NEAR(r.obliquity(150 * kDeg, {0, 1}), 30 * kDeg, 1e-9);
+}
+
+TEST(PushRule, WithinTheFrictionConeIsAllowedBeyondItNot) {
+  const PushRule r = rule(rect(111, 85));
+  EXPECT_TRUE(r.allows(10 * kDeg, {1, 0}));   // 10° < atan(0.2) = 11.3°
+  EXPECT_FALSE(r.allows(20 * kDeg, {1, 0}));  // 20°
+  EXPECT_FALSE(r.allows(230 * kDeg, {0, 1}));  // the issue's 40° case
+}
+
+TEST(PushRule, APushOnACornerIsRefused) {
+  // A diamond pushed at a vertex: the pusher could slide onto either edge.
+  const PushRule r = rule({{0, -50}, {50, 0}, {0, 50}, {-50, 0}});
+  EXPECT_FALSE(r.allows(0.0, {1, 0}));
+  EXPECT_TRUE(r.allows(45 * kDeg, {1, 0}));
+}
+
+TEST(PushRule, AnEdgeWhoseFootFromCIsOffItIsRefused) {
+  // An obtuse triangle: the ray from C meets the short edge, but the foot of
+  // the perpendicular from C on it lies outside it, so a push there turns M.
+  const Polygon tri{{-60, -10}, {60, -10}, {-50, 20}};
+  const Vec2 c = rp::geom::centroid(tri);
+  Polygon m;
+  for (const Vec2& v : tri) m.push_back(v - c);
+  const PushRule r = rule(m);
+  // Pushing straight up meets the long bottom edge squarely.
+  EXPECT_TRUE(r.allows(0.0, {0, 1}));
+  // The slanted long edge's normal: its foot from C lies inside, allowed.
+  bool some_refused = false;
+  for (int deg = 0; deg < 360; deg += 10) some_refused = some_refused || !r.allows(deg * kDeg, {0, 1});
+  EXPECT_TRUE(some_refused);
+}
+
+TEST(PushRule, ASmallObjectWithEdgesShorterThanARobotCanStillBePushed) {
+  const PushRule r = rule(rect(10, 10));
+  EXPECT_TRUE(r.allows(0.0, {1, 0}));
+}
+
+TEST(Reachability, AnEntranceWalledInByFourObstaclesCannotReachM) {
+  rp::scenario::ReachQuery q;
+  q.width = 1000;
+  q.height = 800;
+  q.obstacles = {{{10, 60}, {100, 60}, {100, 80}, {10, 80}},
+                 {{80, 0}, {100, 0}, {100, 60}, {80, 60}},
+                 {{0, 0}, {10, 0}, {10, 80}, {0, 80}},
+                 {{10, 0}, {80, 0}, {80, 5}, {10, 5}}};
+  q.object = rp::geom::transform(rect(96, 72), rp::geom::Pose{400, 400, 0});
+  q.entrance = {40, 30};
+  EXPECT_FALSE(rp::scenario::robots_reach_object(q));
+  q.obstacles.pop_back();  // the floor strip gone: still walled in by the workspace edge below
+  q.obstacles.erase(q.obstacles.begin());  // the lid gone: open
+  EXPECT_TRUE(rp::scenario::robots_reach_object(q));
+}
+
+TEST(Reachability, AGapNarrowerThanARobotClosesTheWay) {
+  rp::scenario::ReachQuery q;
+  q.width = 1000;
+  q.height = 800;
+  // A wall across the workspace with an 8 px gap: a 10 px robot cannot pass.
+  q.obstacles = {{{500, 0}, {520, 0}, {520, 396}, {500, 396}}, {{500, 404}, {520, 404}, {520, 800}, {500, 800}}};
+  q.object = rp::geom::transform(rect(96, 72), rp::geom::Pose{800, 400, 0});
+  q.entrance = {30, 30};
+  EXPECT_FALSE(rp::scenario::robots_reach_object(q));
+  q.obstacles[1] = {{500, 420}, {520, 420}, {520, 800}, {500, 800}};  // 24 px: passes
+  EXPECT_TRUE(rp::scenario::robots_reach_object(q));
+}
+
+TEST(Reachability, TheLoaderRefusesAWalledInEntranceInOneLine) {
+  const std::string yaml = R"(name: walled
+workspace: {width: 1000, height: 800}
+obstacles:
+  - [[10, 60], [100, 60], [100, 80], [10, 80]]
+  - [[80, 0], [100, 0], [100, 60], [80, 60]]
+  - [[0, 0], [10, 0], [10, 80], [0, 80]]
+  - [[10, 0], [80, 0], [80, 5], [10, 5]]
+object: {vertices: [[-48, -36], [48, -36], [48, 36], [-48, 36]]}
+start: {x: 400, y: 400, theta: 0}
+goal: {x: 800, y: 400, theta: 0}
+robots: {count: 3, diameter: 10, entrance: {x: 40, y: 30}}
+planner: {grid_spacing: 10, angle_step: 10}
+)";
+  try {
+    rp::scenario::parse_scenario(yaml, "walled.yaml");
+    FAIL() << "accepted";
+  } catch (const rp::scenario::ScenarioError& e) {
+    EXPECT_EQ(e.field(), "robots.entrance");
+    EXPECT_NE(std::string(e.what()).find("walled.yaml: robots.entrance: no way for a 10-px robot"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
