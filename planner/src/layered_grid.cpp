@@ -257,7 +257,7 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
     for (int dj = 0; dj <= (on_j ? 0 : 1); ++dj) corners.emplace_back(i0 + di, j0 + dj);
   }
   std::vector<Join> out;
-  for (int layer : layers) {
+  auto add_layer = [&](int layer) {
     for (const auto& [i, j] : corners) {
       if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
       const std::size_t cell = g.index(i, j);
@@ -271,6 +271,15 @@ std::vector<Join> joins(const ValidityChecker& checker, const LayeredGrid& grid,
       jn.poses = std::move(*poses);
       describe(jn, params);
       out.push_back(std::move(jn));
+    }
+  };
+  for (int layer : layers) add_layer(layer);
+  // A pose between layers whose nearest headings M cannot be pushed at (a
+  // re-plan from where a stalled M stands) may turn further, to any layer
+  // from which it can reach the grid.
+  if (out.empty() && exact < 0 && grid.layers() > 2) {
+    for (int layer = 0; layer < grid.layers(); ++layer) {
+      if (std::find(layers.begin(), layers.end(), layer) == layers.end()) add_layer(layer);
     }
   }
   return out;
