@@ -351,3 +351,76 @@ TEST(Run, TaxiStepsEndWithTheLastTaxiingRobotAndContactsAreCounted) {
   EXPECT_EQ(s["collisions_reposition"]["robot_robot"], 1);
   EXPECT_EQ(s["collisions_reposition"]["robot_object"], 0);
 }
+
+TEST(Run, PushersTooWeakForMsFloorFrictionEndTheRunAtTheStart) {
+  auto s = small_scenario();
+  s.object.mass = 15.0;  // 0.3 * 15 kg * 9.81 = 44 N against one pusher's 10 N
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::Failed);
+  EXPECT_EQ(run.failure(),
+            "M cannot be pushed: sliding it takes mu*m*g = 44.1 N (15 kg, floor friction 0.3), more than its 1 "
+            "pusher(s) give (1 x 10.0 N)");
+}
+
+TEST(Run, ARobotRegisteringAfterTheEndIsToldTheRunIsOver) {
+  RunCore run = running();
+  run.interrupt();
+  run.take_outbox();
+  run.on_request(registration(42));
+  const auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].robot_id, 42);
+  EXPECT_EQ(replies[0].answer.status, ReplyStatus::RunOver);
+}
+
+TEST(Run, TheDefaultStepLimitIsTwentyTimesThePlansLowerBound) {
+  auto s = small_scenario();
+  s.controller.max_steps = 0;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  EXPECT_EQ(run.step_limit(), plan_step_limit(s, 200.0, 0.0));
+  EXPECT_GT(run.step_limit(), 1000u);
+}
+
+TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
+  auto s = small_scenario();
+  s.controller.max_steps = 0;
+  s.controller.stall_steps = 50;
+  s.controller.ready_timeout_steps = 10;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + seconds(1));
+  run.take_outbox();
+  // M never moves: every push stalls.
+  std::uint32_t k = 0;
+  std::vector<PlanRequestOut> replans;
+  for (; k < 2000 && !run.over(); ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    for (const auto& p : sent<PlanRequestOut>(run)) {
+      replans.push_back(p);
+      PlanResult again = straight_plan();
+      again.request_id = p.request_id;
+      again.poses = {p.start, {500, 300, 0}};
+      run.on_plan(again);
+    }
+  }
+  ASSERT_EQ(run.phase(), RunPhase::Failed);
+  ASSERT_EQ(replans.size(), 1u);
+  EXPECT_EQ(replans[0].request_id, 2u);
+  EXPECT_EQ(replans[0].start.position(), Vec2(300, 300)) << "from M's pose";
+  ASSERT_EQ(run.recoveries().size(), 3u);
+  EXPECT_EQ(run.recoveries()[0].rung, Rung::kReissueTask);
+  EXPECT_EQ(run.recoveries()[1].rung, Rung::kReplan);
+  EXPECT_EQ(run.recoveries()[2].rung, Rung::kFail);
+  EXPECT_EQ(run.failure().rfind("stalled: task ", 0), 0u) << run.failure();
+  EXPECT_NE(run.failure().find("(push) made no progress for 50 steps with M at (300.0, 300.0, 0.0°)"),
+            std::string::npos)
+      << run.failure();
+  EXPECT_NE(run.failure().find("recovery tried: re-issue the task at step"), std::string::npos) << run.failure();
+  EXPECT_LT(k, 1000u) << "long before the step limit of " << run.step_limit();
+  EXPECT_EQ(run.summary({})["recoveries"].size(), 3u);
+}
