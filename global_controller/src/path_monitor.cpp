@@ -385,9 +385,15 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
   const double threshold =
       pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
-  if (short_of_target && off > threshold) {
+  // A couple whose two push directions both point along C's drift (edges
+  // whose normals are not opposite: a triangle's, a trapezoid's) eases both
+  // sides to a stop (SpeedPolicy::couple) and can never take the drift back:
+  // only the temporary push can, however small the drift.
+  const bool blocked = !pushing_back && couple_blocked(c - t.from);
+  if (short_of_target && (off > threshold || blocked || (pushing_back && temp_for_block_))) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;
+      temp_for_block_ = blocked && off <= threshold;
       temp_axis_world_ = (t.from - c).normalized();
       temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
       stabilizer_.reset_memory();
@@ -399,6 +405,15 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     stabilizer_.reset_memory();
     update_stabilizer();
   }
+}
+
+bool PathMonitor::couple_blocked(const Vec2& drift) const {
+  const double stop = 2.0 * params_.align_epsilon;  // where SpeedPolicy::couple stops a side
+  if (drift.norm() < stop) return false;
+  for (Specialty s : {Specialty::LeftAdjuster, Specialty::RightAdjuster}) {
+    if (drift.dot(-stabilizer_.world_normal(couple_point(s))) < stop) return false;
+  }
+  return true;
 }
 
 void PathMonitor::feed_stall(std::uint32_t step) {

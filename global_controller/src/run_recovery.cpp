@@ -74,10 +74,11 @@ void Run::request_replan() {
 void Run::on_replan(const PlanResult& r) {
   replan_pending_ = 0;
   const std::uint32_t k = applied_step_.value_or(0);
-  if (!r.ok && replan_buffer_ > 0.25 * scenario_.buffer()) {
+  if (!r.ok && replan_buffer_ > 0.0) {
     // M drifted near an obstacle, where M' with the full buffer no longer
-    // fits: the rest of the way with less room round M beats no way.
-    replan_buffer_ *= 0.5;
+    // fits: the rest of the way with less room round M beats no way. Half,
+    // a quarter, then M itself.
+    replan_buffer_ = replan_buffer_ > 0.3 * scenario_.buffer() ? 0.5 * replan_buffer_ : 0.0;
     spdlog::warn("step {}: re-plan failed ({}); again with a {:.1f} px buffer", k, r.error, replan_buffer_);
     request_replan();
     return;

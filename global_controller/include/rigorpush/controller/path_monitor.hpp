@@ -146,6 +146,9 @@ class PathMonitor {
   void push_subtask(std::uint32_t step);
   /// The temporary push of a rotation (Algorithm 4.6).
   void rotate_subtask(std::uint32_t step, const geom::Pose& object);
+  /// True when C's drift (px, from p_i) points along both couple sides'
+  /// push directions by more than the couple's stop distance.
+  bool couple_blocked(const geom::Vec2& drift) const;
   /// After the last task: M settles to rest.
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// The share of a robot in the couple (couple_active()).
@@ -193,6 +196,7 @@ class PathMonitor {
   std::vector<std::pair<std::uint16_t, double>> timed_out_;
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};
+  bool temp_for_block_ = false;  ///< the temporary push began because the couple was blocked
   CoupleState couple_;
   Task done_task_{};
   double total_length_ = 0.0;
