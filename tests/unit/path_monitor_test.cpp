@@ -222,3 +222,52 @@ TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   EXPECT_NEAR(m.frame_task().axis.x(), -1.0, 0.01);
   EXPECT_FALSE(m.settling());
 }
+
+TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) {
+  // A triangle pointing along the frame: its left and right edges' inward
+  // normals both lean back (-x), so C drifted 5 px back eases both sides of
+  // the couple to a stop. Far below the 10 px of Algorithm 4.6, the
+  // temporary push must take the drift back; a rectangle's couple (opposite
+  // pushes) is not blocked by the same drift.
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  for (const bool triangle : {true, false}) {
+    SCOPED_TRACE(triangle ? "triangle" : "rectangle");
+    PathMonitor m(build_tasks(path), triangle ? tri : kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {100, 0, 0}, {0, 0}, {});
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    m.update(3, {95, 0, 0.1}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), triangle ? SubTask::TemporaryPush : SubTask::None);
+    if (!triangle) continue;
+    // It runs until C is back on p_i's foot, not just inside the 3 px release.
+    m.update(4, {98, 0, 0.1}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+    m.update(5, {99.8, 0, 0.1}, {0, 0}, {});
+    EXPECT_EQ(m.subtask(), SubTask::None);
+  }
+}
+
+TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 100, 0}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  const std::size_t n = m.task_count();
+  m.reissue_task(2, {});
+  EXPECT_EQ(m.task_count(), n + 1);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_EQ(m.frame_task().type, TaskType::Push);
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(3, {40, 0, 0}, {0, 0}, far);  // M stalled 40 px along; the teams not back yet
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  m.update(4, {40, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  EXPECT_EQ(m.task().type, TaskType::Push) << "the same push again";
+  EXPECT_NEAR(m.task().to.x(), 100.0, 1e-9);
+  m.replace_rest(build_tasks({{40, 0, 0}, {40, 100, 0}, {100, 100, 0}}), 5, {});
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_NEAR(m.frame_task().axis.y(), 1.0, 1e-12) << "the new plan's first push, north";
+  EXPECT_FALSE(m.stalled());
+}
