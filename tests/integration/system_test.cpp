@@ -311,14 +311,20 @@ TEST(System, CtrlCStopsEveryProcessAndStillWritesTheSummary) {
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 83 ' || true").empty());
 }
 
-TEST(System, BadScenarioIsRefusedBeforeAnythingStarts) {
-  const std::string out = out_dir("bad_scenario");
-  const RunResult r =
-      run_experiment("bad_scenario", "--scenario tests/integration/scenarios/bad_nonconvex.yaml --domain 74");
+// The launcher refuses `file` with exit 2 and the one line `said`, before
+// it starts any process.
+static void expect_refused(const std::string& name, const std::string& file, int domain, const std::string& said) {
+  const std::string out = out_dir(name);
+  const RunResult r = run_experiment(name, "--scenario " + file + " --domain " + std::to_string(domain));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(count_lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("bad_nonconvex.yaml: obstacles[0]: polygon is not convex"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(said), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(fs::path(out) / "logs"));  // no process was started
+}
+
+TEST(System, BadScenarioIsRefusedBeforeAnythingStarts) {
+  expect_refused("bad_scenario", "tests/integration/scenarios/bad_nonconvex.yaml", 74,
+                 "bad_nonconvex.yaml: obstacles[0]: polygon is not convex");
 }
 
 TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
@@ -332,15 +338,8 @@ TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
 }
 
 TEST(System, WalledInEntranceIsRefusedBeforeAnythingStarts) {
-  const std::string out = out_dir("walled_in");
-  const RunResult r =
-      run_experiment("walled_in", "--scenario tests/integration/scenarios/walled_in.yaml --domain 77");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(count_lines(r.output), 1u) << r.output;
-  EXPECT_NE(r.output.find("walled_in.yaml: robots.entrance: no way for a 10-px robot from the entrance to M"),
-            std::string::npos)
-      << r.output;
-  EXPECT_FALSE(fs::exists(fs::path(out) / "logs"));
+  expect_refused("walled_in", "tests/integration/scenarios/walled_in.yaml", 77,
+                 "walled_in.yaml: robots.entrance: no way for a 10-px robot from the entrance to M");
 }
 
 TEST(System, HeavyObjectEndsTheRunAtOnceWithItsReason) {
