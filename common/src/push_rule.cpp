@@ -49,6 +49,8 @@ double PushRule::obliquity(double theta, const Vec2& dir) const {
   return worst;
 }
 
-bool PushRule::allows(double theta, const Vec2& dir) const { return obliquity(theta, dir) <= max_obliquity + 1e-9; }
+bool PushRule::allows(double theta, const Vec2& move) const {
+  return move.norm() < min_push || obliquity(theta, move) <= max_obliquity + 1e-9;
+}
 
 }  // namespace rp

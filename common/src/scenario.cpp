@@ -37,7 +37,9 @@ double Scenario::push_obliquity() const {
   return std::atan(object.contact_friction);
 }
 
-PushRule Scenario::push_rule() const { return PushRule{object.vertices, robots.diameter, push_obliquity()}; }
+PushRule Scenario::push_rule() const {
+  return PushRule{object.vertices, robots.diameter, push_obliquity(), 2.0 * controller.push_end_tolerance};
+}
 
 geom::Polygon Scenario::buffered_object() const {
   const double b = buffer();

@@ -57,7 +57,7 @@ LayeredGrid::LayeredGrid(const ValidityChecker& checker, double width, double he
   push_mask_.assign(static_cast<std::size_t>(layers_), 0);
   for (int k = 0; k < layers_; ++k) {
     for (int dir = 0; dir < 4; ++dir) {
-      if (checker.push_allowed(heading(k), geom::Vec2{kDirX[dir], kDirY[dir]})) {
+      if (checker.push_allowed(heading(k), geom::Vec2{kDirX[dir], kDirY[dir]} * d)) {
         push_mask_[static_cast<std::size_t>(k)] |= static_cast<std::uint8_t>(1u << dir);
       }
     }

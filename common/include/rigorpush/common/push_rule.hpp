@@ -20,14 +20,19 @@ struct PushRule {
   geom::Polygon shape;         ///< M (not M'), convex, CCW, about its centre C
   double robot_diameter = 10;  ///< px: the pusher must touch the edge away from its corners
   double max_obliquity = 0;    ///< rad: largest allowed angle between push direction and edge normal
+  /// px: a push shorter than this is allowed at any obliquity. The
+  /// controller ends a push within its end tolerance, so it never carries
+  /// such a push out; a re-plan from a stalled M's pose starts with one.
+  double min_push = 0;
 
   /// Angle (rad, in [0, π]) between the world push direction dir and the
   /// inward normal of the edge a pusher meets with M at heading theta; π when
   /// the foot of the perpendicular from C lies within a robot radius of the
   /// edge's ends (a pusher there would turn M).
   double obliquity(double theta, const geom::Vec2& dir) const;
-  /// True when M at heading theta may be pushed along world direction dir.
-  bool allows(double theta, const geom::Vec2& dir) const;
+  /// True when M at heading theta may be pushed by the world vector move
+  /// (px; its direction, and its length against min_push).
+  bool allows(double theta, const geom::Vec2& move) const;
 };
 
 }  // namespace rp

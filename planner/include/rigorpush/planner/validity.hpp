@@ -65,8 +65,8 @@ class ValidityChecker {
   /// can do it far faster, but must give the same answer.
   virtual void classify_layer(const GridLayout& grid, double theta, double rotate_by, std::uint8_t* flags) const;
 
-  /// M at heading theta (rad) may be pushed along world direction dir (the
-  /// controller's push rule, push_rule.hpp). The default allows every push;
+  /// M at heading theta (rad) may be pushed by the world vector dir (px;
+  /// the controller's push rule, push_rule.hpp). The default allows every push;
   /// the grid planners ask it per layer and direction, the sampling planners
   /// do not (their pushes run in any direction).
   virtual bool push_allowed(double theta, const geom::Vec2& dir) const {
