@@ -309,8 +309,11 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
     case TaskType::Rotate:
       // Past the target counts as done too: the next push's reorientation
       // takes back a small overshoot, where waiting for the window again
-      // would cost a whole extra turn.
-      return measure_.rotation_remaining <= params_.angle_tolerance;
+      // would cost a whole extra turn. But not more than a quarter turn
+      // past it: M turned the wrong way round (heading error near 180°) is
+      // not done, however the wrapped angle reads.
+      return measure_.rotation_remaining <= params_.angle_tolerance &&
+             measure_.rotation_remaining > -0.5 * geom::kPi;
     case TaskType::Reposition:
       if (robots_ready(robots)) return true;
       if (step - task_started_ < static_cast<std::uint32_t>(params_.ready_timeout_steps)) return false;

@@ -271,3 +271,19 @@ TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {
   EXPECT_NEAR(m.frame_task().axis.y(), 1.0, 1e-12) << "the new plan's first push, north";
   EXPECT_FALSE(m.stalled());
 }
+
+TEST(PathMonitor, ARotationThatWentTheWrongWayIsNotDone) {
+  // Planned: clockwise 60° from 0 to -60°. M turned counter-clockwise to
+  // +120° instead: the wrapped error reads 180° "past" the target, which
+  // must not count as an overshoot.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, -geom::kPi / 3}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  m.update(3, {100, 0, 2 * geom::kPi / 3}, {0, 0}, {});
+  EXPECT_EQ(m.task().type, TaskType::Rotate);
+  m.update(4, {100, 0, -geom::kPi / 3 - 0.05}, {0, 0}, {});  // a small overshoot is done
+  EXPECT_NE(m.task().type, TaskType::Rotate);
+}
