@@ -327,14 +327,19 @@ TEST(System, BadScenarioIsRefusedBeforeAnythingStarts) {
                  "bad_nonconvex.yaml: obstacles[0]: polygon is not convex");
 }
 
-TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
-  const RunResult r =
-      run_experiment("unreachable", "--scenario tests/integration/scenarios/unreachable.yaml --domain 75");
+// The run starts but fails before any time-step, its failure saying `reason`.
+static void expect_fails_at_once(const std::string& name, const std::string& args, const std::string& reason) {
+  const RunResult r = run_experiment(name, args);
   EXPECT_NE(r.exit_code, 0);
   ASSERT_TRUE(r.summary.is_object()) << r.output;
   EXPECT_FALSE(r.summary["completed"].get<bool>());
-  EXPECT_NE(r.summary["failure"].get<std::string>().find("unreachable"), std::string::npos) << r.summary["failure"];
+  EXPECT_NE(r.summary["failure"].get<std::string>().find(reason), std::string::npos) << r.summary["failure"];
   EXPECT_EQ(r.summary["time_steps"].get<int>(), 0);
+}
+
+TEST(System, UnreachableGoalEndsTheRunBeforeAnyRobotMoves) {
+  expect_fails_at_once("unreachable", "--scenario tests/integration/scenarios/unreachable.yaml --domain 75",
+                       "unreachable");
 }
 
 TEST(System, WalledInEntranceIsRefusedBeforeAnythingStarts) {
@@ -343,15 +348,8 @@ TEST(System, WalledInEntranceIsRefusedBeforeAnythingStarts) {
 }
 
 TEST(System, HeavyObjectEndsTheRunAtOnceWithItsReason) {
-  const RunResult r =
-      run_experiment("heavy", "--scenario tests/integration/scenarios/heavy_pentagon.yaml --robots 3 --domain 78");
-  EXPECT_NE(r.exit_code, 0);
-  ASSERT_TRUE(r.summary.is_object()) << r.output;
-  EXPECT_FALSE(r.summary["completed"].get<bool>());
-  EXPECT_NE(r.summary["failure"].get<std::string>().find("M cannot be pushed: sliding it takes mu*m*g = 44.1 N"),
-            std::string::npos)
-      << r.summary["failure"];
-  EXPECT_EQ(r.summary["time_steps"].get<int>(), 0);
+  expect_fails_at_once("heavy", "--scenario tests/integration/scenarios/heavy_pentagon.yaml --robots 3 --domain 78",
+                       "M cannot be pushed: sliding it takes mu*m*g = 44.1 N");
 }
 
 TEST(System, StalledPushIsNoticedAndEndsOrRecoversLongBeforeTheStepLimit) {
