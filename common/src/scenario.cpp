@@ -38,7 +38,15 @@ double Scenario::push_obliquity() const {
 }
 
 PushRule Scenario::push_rule() const {
-  return PushRule{object.vertices, robots.diameter, push_obliquity(), 2.0 * controller.push_end_tolerance};
+  // One adjuster a side must slide M sideways: MAX_FORCE cos φ > μ·m·g. An
+  // M no single robot can slide at all leaves the adjusters' edges free
+  // (the team's size decides; a team too weak to push is refused at the
+  // start).
+  const double friction = object.floor_friction * object.mass * physics.gravity;
+  const double ratio = friction / robots.max_force;
+  const bool off = planner.push_obliquity >= geom::kPi - 1e-9 || ratio >= 1.0;
+  return PushRule{object.vertices, robots.diameter, push_obliquity(), 2.0 * controller.push_end_tolerance,
+                  off ? 0.0 : ratio};
 }
 
 geom::Polygon Scenario::buffered_object() const {

@@ -24,14 +24,24 @@ struct PushRule {
   /// controller ends a push within its end tolerance, so it never carries
   /// such a push out; a re-plan from a stalled M's pose starts with one.
   double min_push = 0;
+  /// Smallest cosine allowed between an adjuster's push and the lateral: a
+  /// realignment pushes M sideways with one adjuster a side at MAX_FORCE,
+  /// which must beat floor friction, so cos φ > μ·m·g / MAX_FORCE. 0: no
+  /// condition on the adjusters' edges.
+  double adjuster_min_cos = 0;
 
   /// Angle (rad, in [0, π]) between the world push direction dir and the
   /// inward normal of the edge a pusher meets with M at heading theta; π when
   /// the foot of the perpendicular from C lies within a robot radius of the
   /// edge's ends (a pusher there would turn M).
   double obliquity(double theta, const geom::Vec2& dir) const;
+  /// Cosine between the lateral push of the adjuster on side `side` (+1
+  /// left, -1 right of the push direction dir) and the inward normal of the
+  /// edge the stabilizer gives it (its Figure 19 rule), at heading theta.
+  double adjuster_cos(double theta, const geom::Vec2& dir, int side) const;
   /// True when M at heading theta may be pushed by the world vector move
-  /// (px; its direction, and its length against min_push).
+  /// (px; its direction, and its length against min_push): the pusher's
+  /// edge within max_obliquity, each adjuster's within adjuster_min_cos.
   bool allows(double theta, const geom::Vec2& move) const;
 };
 
