@@ -127,3 +127,34 @@ planner: {grid_spacing: 10, angle_step: 10}
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
   }
 }
+
+TEST(PushRule, AnAdjusterThatCannotSlideMSidewaysRefusesThePush) {
+  // exp3's uneven pentagon at 70° pushed east: the pusher's edge is within
+  // the friction cone, but the right adjuster's edge (the stabilizer's
+  // Figure 19 choice) is 59° off the lateral: 10 N · cos 59° = 5.1 N
+  // against 0.3 · 2 kg · 9.81 = 5.9 N of floor friction.
+  const Polygon pentagon{{-58.38, -23.23}, {34.74, -39.55}, {56.82, 10.37}, {20.34, 39.17}, {-42.06, 29.57}};
+  PushRule r = rule(pentagon);
+  r.adjuster_min_cos = 0.3 * 2.0 * 9.81 / 10.0;
+  EXPECT_LE(r.obliquity(70 * kDeg, {1, 0}), std::atan(0.2) + 1e-9);
+  EXPECT_NEAR(r.adjuster_cos(70 * kDeg, {1, 0}, -1), std::cos(59.0 * kDeg), 0.02);
+  EXPECT_FALSE(r.allows(70 * kDeg, {10, 0}));
+  r.adjuster_min_cos = 0.0;
+  EXPECT_TRUE(r.allows(70 * kDeg, {10, 0}));
+  // A rectangle's adjusters push square.
+  PushRule box = rule(rect(96, 72));
+  box.adjuster_min_cos = 0.9;
+  EXPECT_NEAR(box.adjuster_cos(0.0, {1, 0}, 1), 1.0, 1e-9);
+  EXPECT_TRUE(box.allows(0.0, {10, 0}));
+}
+
+TEST(PushRule, TheScenarioDerivesTheAdjusterBoundFromFriction) {
+  rp::scenario::Scenario s;
+  s.object.vertices = rect(96, 72);
+  EXPECT_NEAR(s.push_rule().adjuster_min_cos, 0.3 * 2.0 * 9.81 / 10.0, 1e-12);
+  s.object.mass = 15.0;  // no single robot slides it: the team decides, not the rule
+  EXPECT_EQ(s.push_rule().adjuster_min_cos, 0.0);
+  s.object.mass = 2.0;
+  s.planner.push_obliquity = rp::geom::kPi;  // the rule turned off
+  EXPECT_EQ(s.push_rule().adjuster_min_cos, 0.0);
+}
