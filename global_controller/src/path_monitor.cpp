@@ -437,7 +437,7 @@ std::string PathMonitor::stall_report(std::uint32_t step) const {
   return "task " + std::to_string(index_ + 1) + " of " + std::to_string(tasks_.size()) + " (" +
          std::string(to_string(t.type)) + sub + ") made no progress for " +
          std::to_string(stall_.since_progress(step)) + " steps with M at (" + fmt_fixed(object_.x, 1) + ", " +
-         fmt_fixed(object_.y, 1) + ", " + fmt_fixed(geom::rad_to_deg(object_.theta), 1) + "°)";
+         fmt_fixed(object_.y, 1) + ", " + fmt_fixed(geom::rad_to_deg(geom::wrap_angle(object_.theta)), 1) + "°)";
 }
 
 void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {
