@@ -1,20 +1,13 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace rp::controller {
 
 using geom::Vec2;
-
-namespace {
-std::string fmt_fixed(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-}  // namespace
 
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
@@ -434,10 +427,9 @@ void PathMonitor::feed_stall(std::uint32_t step) {
 std::string PathMonitor::stall_report(std::uint32_t step) const {
   const Task& t = task();
   const std::string sub = subtask_ == SubTask::None ? "" : ", sub-task " + std::string(to_string(subtask_));
-  return "task " + std::to_string(index_ + 1) + " of " + std::to_string(tasks_.size()) + " (" +
-         std::string(to_string(t.type)) + sub + ") made no progress for " +
-         std::to_string(stall_.since_progress(step)) + " steps with M at (" + fmt_fixed(object_.x, 1) + ", " +
-         fmt_fixed(object_.y, 1) + ", " + fmt_fixed(geom::rad_to_deg(geom::wrap_angle(object_.theta)), 1) + "°)";
+  return fmt::format("task {} of {} ({}{}) made no progress for {} steps with M at ({:.1f}, {:.1f}, {:.1f}°)",
+                     index_ + 1, tasks_.size(), to_string(t.type), sub, stall_.since_progress(step), object_.x,
+                     object_.y, geom::rad_to_deg(geom::wrap_angle(object_.theta)));
 }
 
 void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {
