@@ -1,6 +1,7 @@
 add_library(rp_controller_core STATIC
   src/task_list.cpp
   src/stabilizer.cpp
+  src/couple_axis.cpp
   src/formation.cpp
   src/speed_policy.cpp
   src/path_monitor.cpp

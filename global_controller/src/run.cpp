@@ -72,7 +72,7 @@ void Run::on_plan(const PlanResult& r) {
     return;
   }
   plan_poses_ = r.poses;
-  monitor_.emplace(build_tasks(r.poses), scenario_.object.vertices, StabilizerParams::from_scenario(scenario_),
+  monitor_.emplace(tasks_for(r.poses), scenario_.object.vertices, StabilizerParams::from_scenario(scenario_),
                    MonitorParams::from_scenario(scenario_));
   monitor_->set_free_space(
       [this](const Vec2& from, const Vec2& p) { return navigator_.point_free(p) && navigator_.line_free(from, p); });

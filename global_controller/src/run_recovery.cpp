@@ -2,6 +2,8 @@
 // for M's floor friction is refused at the start; a stalled task climbs the
 // recovery ladder (stall.hpp) and the run never runs silently to its limit.
 #include "rigorpush/controller/run.hpp"
+#include "rigorpush/controller/couple_axis.hpp"
+#include "rigorpush/controller/task_list.hpp"
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
@@ -32,6 +34,10 @@ std::optional<std::string> Run::push_force_problem() const {
       "M cannot be pushed: sliding it takes mu*m*g = {:.1f} N ({} kg, floor friction {}), more than its {} "
       "pusher(s) give ({} x {:.1f} N)",
       need, scenario_.object.mass, scenario_.object.floor_friction, pushers, pushers, scenario_.robots.max_force);
+}
+
+std::vector<Task> Run::tasks_for(const std::vector<geom::Pose>& poses) const {
+  return with_couple_axes(build_tasks(poses), scenario_.object.vertices, StabilizerParams::from_scenario(scenario_));
 }
 
 void Run::set_step_limit(const PlanResult& r, std::uint32_t from_step) {
@@ -88,7 +94,7 @@ void Run::on_replan(const PlanResult& r) {
     return;
   }
   spdlog::info("step {}: re-plan: {} segments, {} rotations, length {:.1f}", k, r.segments, r.rotations, r.length);
-  monitor_->replace_rest(build_tasks(r.poses), k, last_views_);
+  monitor_->replace_rest(tasks_for(r.poses), k, last_views_);
   set_step_limit(r, k);
 }
 

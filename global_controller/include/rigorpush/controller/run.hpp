@@ -181,6 +181,8 @@ class Run {
   void on_replan(const PlanResult& r);
   void request_replan();
   void set_step_limit(const PlanResult& r, std::uint32_t from_step);
+  /// The plan's tasks, each rotation in its best couple's frame.
+  std::vector<Task> tasks_for(const std::vector<geom::Pose>& poses) const;
   void answer_pending(std::uint32_t k);
   double seconds(TimePoint from, TimePoint to) const { return std::chrono::duration<double>(to - from).count(); }
 
