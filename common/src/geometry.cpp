@@ -469,6 +469,16 @@ std::optional<RayHit> ray_exit(const Vec2& origin, const Vec2& dir, const Polygo
   return best;
 }
 
+std::optional<RayHit> figure19_hit(const Vec2& dir, const Polygon& poly, double margin) {
+  auto hit = ray_exit(Vec2{0, 0}, dir, poly);
+  if (!hit) return hit;
+  const std::size_t n = poly.size();
+  const Vec2& a = poly[hit->edge];
+  const Vec2& b = poly[(hit->edge + 1) % n];
+  if ((hit->point - b).norm() <= std::min(margin, 0.25 * (b - a).norm())) hit->edge = (hit->edge + 1) % n;
+  return hit;
+}
+
 Polygon offset_convex(const Polygon& poly, double d) {
   const std::size_t n = poly.size();
   if (n < 3 || d <= 0.0) return poly;

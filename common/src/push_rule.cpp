@@ -54,15 +54,11 @@ double PushRule::adjuster_cos(double theta, const Vec2& dir, int side) const {
   const Vec2 d = geom::rotate(dir.normalized(), -theta);
   const Vec2 left{-d.y(), d.x()};
   const Vec2 ray = left * static_cast<double>(side);  // from C to the adjuster's side
-  const auto hit = geom::ray_exit(Vec2{0, 0}, ray, shape);
+  // The edge the stabilizer gives that adjuster (its Figure 19 rule).
+  const auto hit = geom::figure19_hit(ray, shape, robot_diameter);
   if (!hit) return -1.0;
-  // The stabilizer's Figure 19 rule: a hit within a robot diameter (a
-  // quarter of a short edge) of the edge's end counts for the next edge.
   const std::size_t n = shape.size();
-  std::size_t e = hit->edge;
-  const Vec2& a = shape[e];
-  const Vec2& b = shape[(e + 1) % n];
-  if ((hit->point - b).norm() <= std::min(robot_diameter, 0.25 * (b - a).norm())) e = (e + 1) % n;
+  const std::size_t e = hit->edge;
   const Vec2 ab = shape[(e + 1) % n] - shape[e];
   const Vec2 inward = Vec2{-ab.y(), ab.x()}.normalized();
   return inward.dot(-ray);  // the adjuster pushes M away from its side

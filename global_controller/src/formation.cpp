@@ -119,7 +119,17 @@ std::optional<EdgeColumns> edge_columns(const Stabilizer& st, PointType t, int t
     }
   }
   if (c.hi <= c.lo) return std::nullopt;
-  c.columns = std::max(1, std::min(team, static_cast<int>((c.hi - c.lo) / (kColumnSpacing * d)) + 1));
+  const double spacing = kColumnSpacing * d;
+  int fit = static_cast<int>((c.hi - c.lo) / spacing) + 1;
+  if (kind_of(t) == Kind::Balance) {
+    // A balance row must stay symmetric about its point, or the team's push
+    // misses C and turns M (4 pushers on an obtuse triangle's edge whose
+    // foot lies 16 px from a corner, shifted 7 px off it, turned M 0.4° per
+    // 2 px pushed). The rest queue behind and push along the same line.
+    const double room = std::min(c.at - c.lo, c.hi - c.at);
+    fit = room > 0.0 ? static_cast<int>(2.0 * room / spacing) + 1 : 1;
+  }
+  c.columns = std::max(1, std::min(team, fit));
   return c;
 }
 

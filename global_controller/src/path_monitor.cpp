@@ -427,9 +427,15 @@ void PathMonitor::feed_stall(std::uint32_t step) {
 std::string PathMonitor::stall_report(std::uint32_t step) const {
   const Task& t = task();
   const std::string sub = subtask_ == SubTask::None ? "" : ", sub-task " + std::string(to_string(subtask_));
-  return fmt::format("task {} of {} ({}{}) made no progress for {} steps with M at ({:.1f}, {:.1f}, {:.1f}°)",
-                     index_ + 1, tasks_.size(), to_string(t.type), sub, stall_.since_progress(step), object_.x,
-                     object_.y, geom::rad_to_deg(geom::wrap_angle(object_.theta)));
+  const std::string how =
+      !stall_.crawling() ? fmt::format("made no progress for {} steps", stall_.since_progress(step))
+      : t.type == TaskType::Push
+          ? fmt::format("crawled: {:.1f} px along in {} steps", stall_.crawl_gain(), stall_.params().window_steps)
+          : fmt::format("crawled: {:.2f}° in {} steps", geom::rad_to_deg(stall_.crawl_gain()),
+                        stall_.params().window_steps);
+  return fmt::format("task {} of {} ({}{}) {} with M at ({:.1f}, {:.1f}, {:.1f}°)", index_ + 1, tasks_.size(),
+                     to_string(t.type), sub, how, object_.x, object_.y,
+                     geom::rad_to_deg(geom::wrap_angle(object_.theta)));
 }
 
 void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {

@@ -263,7 +263,8 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   }
   if (k >= step_limit_) {
     fail("step limit of " + std::to_string(step_limit_) +
-         (scenario_.controller.max_steps > 0 ? "" : " (20x the plan's lower bound)") + " reached before the goal");
+         (scenario_.controller.max_steps > 0 ? "" : " (20x the plan's lower bound)") + " reached before the goal" +
+         (recoveries_.empty() ? "" : "; last stall: " + recoveries_.back().stall));
     return;
   }
   if (k % static_cast<std::uint32_t>(params_.status_every_steps) == 0) publish_status();

@@ -46,7 +46,11 @@ void Run::set_step_limit(const PlanResult& r, std::uint32_t from_step) {
     return;
   }
   const std::uint32_t limit = from_step + plan_step_limit(scenario_, r.length, total_rotation(r.poses));
-  step_limit_ = std::max(step_limit_, limit);
+  if (first_step_limit_ == 0) first_step_limit_ = limit;
+  // A re-plan earns the new path its own bound, but the run as a whole
+  // gets at most twice the first plan's: re-plans that each stall again
+  // must not stretch a run without end (one ran 102,856 steps).
+  step_limit_ = std::min(std::max(step_limit_, limit), 2 * first_step_limit_);
   spdlog::info("step limit {} (20x the plan's lower bound)", step_limit_);
 }
 

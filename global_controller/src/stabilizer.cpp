@@ -21,25 +21,16 @@ void Stabilizer::reset_memory() { memory_.fill(std::nullopt); }
 
 std::size_t Stabilizer::choose_edge(int ray, const Vec2& dir) {
   const std::size_t n = shape_.size();
-  const auto hit = geom::ray_exit(Vec2{0, 0}, dir, shape_);
-  std::size_t edge = hit ? hit->edge : 0;
-  if (hit) {
-    // Figure 19: a hit on (or within a robot diameter of) the edge's end
-    // vertex counts for the next edge. On an edge shorter than four
-    // diameters the margin shrinks to a quarter of it, or it would swallow
-    // the whole edge.
-    const Vec2& start = shape_[edge];
-    const Vec2& end = shape_[(edge + 1) % n];
-    const double margin = std::min(params_.robot_diameter, 0.25 * (end - start).norm());
-    if ((hit->point - end).norm() <= margin) edge = (edge + 1) % n;
-    auto& mem = memory_[static_cast<std::size_t>(ray)];
-    if (mem && *mem != edge) {
-      const Vec2& a = shape_[*mem];
-      const Vec2& b = shape_[(*mem + 1) % n];
-      if (geom::distance_point_segment(hit->point, a, b) <= params_.robot_diameter) edge = *mem;
-    }
-    mem = edge;
+  const auto hit = geom::figure19_hit(dir, shape_, params_.robot_diameter);
+  if (!hit) return 0;
+  std::size_t edge = hit->edge;
+  auto& mem = memory_[static_cast<std::size_t>(ray)];
+  if (mem && *mem != edge) {
+    const Vec2& a = shape_[*mem];
+    const Vec2& b = shape_[(*mem + 1) % n];
+    if (geom::distance_point_segment(hit->point, a, b) <= params_.robot_diameter) edge = *mem;
   }
+  mem = edge;
   return edge;
 }
 

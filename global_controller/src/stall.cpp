@@ -21,6 +21,8 @@ StallParams StallParams::from_scenario(const scenario::Scenario& s) {
   // epsilon, a fifth of the orientation one.
   p.length_epsilon = 0.5 * s.controller.align_epsilon;
   p.angle_epsilon = 0.2 * s.controller.orient_epsilon;
+  p.crawl_length = s.robots.diameter;
+  p.crawl_angle = s.robots.diameter / std::max(1e-9, 0.5 * s.object_diameter());
   return p;
 }
 
@@ -35,7 +37,39 @@ bool StallDetector::improves(double& best, double value, double epsilon) {
 void StallDetector::restart(std::uint32_t step) {
   watching_ = false;
   stalled_ = false;
+  crawling_ = false;
   last_progress_ = step;
+}
+
+void StallDetector::watch(std::uint32_t step, const TaskProgress& p) {
+  watching_ = true;
+  stalled_ = false;
+  crawling_ = false;
+  task_index_ = p.task_index;
+  last_progress_ = step;
+  window_start_ = step;
+  window_value_ = p.type == TaskType::Push ? p.remaining : p.rotation_remaining;
+  best_remaining_ = p.remaining;
+  best_lateral_ = p.lateral;
+  best_heading_ = p.heading_error;
+  best_rotation_ = p.rotation_remaining;
+  best_off_centre_ = p.off_centre;
+}
+
+void StallDetector::check_crawl(std::uint32_t step, const TaskProgress& p) {
+  if (step - window_start_ < params_.window_steps) return;
+  const bool push = p.type == TaskType::Push;
+  const double main = push ? p.remaining : p.rotation_remaining;
+  const double crawl = push ? params_.crawl_length : params_.crawl_angle;
+  // Near the end a task has less than a crawl left to gain: only the
+  // no-progress rule watches it there.
+  if (crawl > 0.0 && window_value_ > 2.0 * crawl && window_value_ - main < crawl) {
+    stalled_ = true;
+    crawling_ = true;
+    crawl_gain_ = window_value_ - main;
+  }
+  window_start_ = step;
+  window_value_ = main;
 }
 
 bool StallDetector::update(std::uint32_t step, const TaskProgress& p) {
@@ -47,15 +81,7 @@ bool StallDetector::update(std::uint32_t step, const TaskProgress& p) {
     return false;
   }
   if (!watching_ || p.task_index != task_index_) {
-    watching_ = true;
-    stalled_ = false;
-    task_index_ = p.task_index;
-    last_progress_ = step;
-    best_remaining_ = p.remaining;
-    best_lateral_ = p.lateral;
-    best_heading_ = p.heading_error;
-    best_rotation_ = p.rotation_remaining;
-    best_off_centre_ = p.off_centre;
+    watch(step, p);
     return false;
   }
   const double le = params_.length_epsilon, ae = params_.angle_epsilon;
@@ -71,6 +97,7 @@ bool StallDetector::update(std::uint32_t step, const TaskProgress& p) {
   }
   if (progress) last_progress_ = step;
   if (step - last_progress_ >= params_.window_steps) stalled_ = true;
+  if (!stalled_) check_crawl(step, p);
   return stalled_;
 }
 

@@ -45,6 +45,24 @@ TEST(Formation, BalanceColumnsSitOnTheEdgeSymmetricAboutThePoint) {
   EXPECT_NEAR(ys[3], 16.5, 1e-9);
 }
 
+TEST(Formation, BalanceRowNearACornerStaysCentredAndQueues) {
+  // The obtuse triangle whose back edge's foot lies 15.7 px from a corner:
+  // only one column fits symmetric about p_u (within 0.6 d of the corner
+  // leaves 9.7 px each side), so 4 pushers stand in one line behind it and
+  // their pushes act through C.
+  const Polygon tri{{-15.7, -31.4}, {59.96, -31.4}, {-44.25, 62.8}};
+  Stabilizer st(tri, params());
+  st.update({0, 0, 0}, {0, 1});
+  const Vec2 pu = st.point(PointType::PushBalance);
+  Vec2 sum{0, 0};
+  for (int r = 0; r < 4; ++r) {
+    const Vec2 p = formation_point(st, PointType::PushBalance, {r, 4}, 10.0);
+    sum += p;
+  }
+  EXPECT_NEAR(sum.x() / 4, pu.x(), 1e-9);
+  EXPECT_NEAR(pu.x(), 0.0, 1e-9);
+}
+
 TEST(Formation, RotationColumnsStayOnTheirSideOfTheFoot) {
   // Left adjusters turning M counter-clockwise push the top edge left of
   // x = 0 (the foot): every slot must have x < 0, or its push would turn M

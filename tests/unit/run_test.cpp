@@ -424,3 +424,32 @@ TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
   EXPECT_LT(k, 1000u) << "long before the step limit of " << run.step_limit();
   EXPECT_EQ(run.summary({})["recoveries"].size(), 3u);
 }
+
+TEST(Run, ARePlanCannotStretchTheRunPastTwiceTheFirstLimit) {
+  auto s = small_scenario();
+  s.controller.max_steps = 0;
+  s.controller.stall_steps = 50;
+  s.controller.ready_timeout_steps = 10;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  const std::uint32_t first = run.step_limit();
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + seconds(1));
+  run.take_outbox();
+  bool replanned = false;
+  for (std::uint32_t k = 0; k < 2000 && !run.over() && !replanned; ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    for (const auto& p : sent<PlanRequestOut>(run)) {
+      // A detour forty times as long: its own 20x bound would be huge.
+      PlanResult again = straight_plan();
+      again.request_id = p.request_id;
+      again.length = 8000.0;
+      again.poses = {p.start, {300, 700, 0}, {500, 700, 0}, {500, 300, 0}};
+      run.on_plan(again);
+      replanned = true;
+    }
+  }
+  ASSERT_TRUE(replanned);
+  EXPECT_GT(run.step_limit(), first);
+  EXPECT_LE(run.step_limit(), 2 * first);
+}

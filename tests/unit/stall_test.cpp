@@ -13,6 +13,8 @@ StallParams params(std::uint32_t window) {
   p.window_steps = window;
   p.length_epsilon = 0.25;
   p.angle_epsilon = 0.001;
+  p.crawl_length = 0.0;  // the crawl rule has its own tests
+  p.crawl_angle = 0.0;
   return p;
 }
 
@@ -87,6 +89,50 @@ TEST(StallDetector, RotationsAreWatchedByTheirAngleRepositionsNot) {
   for (std::uint32_t k = 200; k < 1000; ++k) EXPECT_FALSE(d.update(k, rep));
 }
 
+TEST(StallDetector, APushThatCrawlsStallsAtTheEndOfAWindow) {
+  // obtuse_triangle_20 at 12 robots: every 2 px a reorientation, 7.6 px
+  // per 1500 steps, and each reorientation a real gain, so no measure ever
+  // stood still for a window.
+  StallParams p = params(100);
+  p.crawl_length = 10.0;
+  StallDetector d(p);
+  bool stalled = false;
+  std::uint32_t k = 0;
+  for (; k < 1000 && !stalled; ++k) stalled = d.update(k, push(1, 600.0 - 0.05 * k, 0.0, 0.01 * (k % 7)));
+  EXPECT_TRUE(stalled);
+  EXPECT_EQ(k, 101u) << "at the end of the first window";
+  EXPECT_TRUE(d.crawling());
+  EXPECT_NEAR(d.crawl_gain(), 5.0, 1e-9);
+}
+
+TEST(StallDetector, APushThatAdvancesACrawlPerWindowAndItsEndAreNotCrawls) {
+  StallParams p = params(100);
+  p.crawl_length = 10.0;
+  StallDetector d(p);
+  // 12 px per window is slow but honest progress.
+  for (std::uint32_t k = 0; k < 1000; ++k) ASSERT_FALSE(d.update(k, push(1, 200.0 - 0.12 * k))) << k;
+  // The last 15 px (less than two crawls): only the no-progress rule applies.
+  StallDetector end(p);
+  for (std::uint32_t k = 0; k < 90; ++k) ASSERT_FALSE(end.update(k, push(2, 15.0, 3.0 - 0.01 * k))) << k;
+  for (std::uint32_t k = 90; k < 190; ++k) ASSERT_FALSE(end.update(k, push(2, 15.0, 2.1 - 0.01 * (k - 90)))) << k;
+}
+
+TEST(StallDetector, ARotationThatCrawlsStalls) {
+  StallParams p = params(100);
+  p.crawl_angle = 0.1;
+  StallDetector d(p);
+  TaskProgress r;
+  r.task_index = 3;
+  r.type = TaskType::Rotate;
+  bool stalled = false;
+  for (std::uint32_t k = 0; k < 300 && !stalled; ++k) {
+    r.rotation_remaining = 1.0 - 0.0005 * k;  // 0.05 rad per window
+    stalled = d.update(k, r);
+  }
+  EXPECT_TRUE(stalled);
+  EXPECT_TRUE(d.crawling());
+}
+
 TEST(StallParams, TheWindowScalesWithMAndTheRobotsSpeed) {
   rp::scenario::Scenario s;
   s.object.vertices = {{-48, -36}, {48, -36}, {48, 36}, {-48, 36}};  // 120 px across
@@ -99,6 +145,10 @@ TEST(StallParams, TheWindowScalesWithMAndTheRobotsSpeed) {
   EXPECT_NEAR(StallParams::from_scenario(s).window_steps, base / 2.0, 1.0);
   s.controller.stall_steps = 777;
   EXPECT_EQ(StallParams::from_scenario(s).window_steps, 777u);
+  // A crawl: a robot diameter along, or the turn that moves M's farthest
+  // point (60 px out) a diameter.
+  EXPECT_DOUBLE_EQ(StallParams::from_scenario(s).crawl_length, 10.0);
+  EXPECT_NEAR(StallParams::from_scenario(s).crawl_angle, 10.0 / 60.0, 1e-12);
 }
 
 TEST(RecoveryLadder, ReissueThenReplanThenFail) {

@@ -125,6 +125,12 @@ struct RayHit {
   double t = 0.0;
 };
 std::optional<RayHit> ray_exit(const Vec2& origin, const Vec2& dir, const Polygon& poly);
+/// The edge the stabilizer gives the ray from the polygon's centre (the
+/// origin) along dir, thesis Figure 19: the edge the ray leaves through, or
+/// the next one when it leaves within `margin` px of the edge's end (at most
+/// a quarter of the edge, or a short edge would be swallowed whole). The hit
+/// point stays where the ray left.
+std::optional<RayHit> figure19_hit(const Vec2& dir, const Polygon& poly, double margin);
 
 /// Offsets a convex CCW polygon outward by distance d (edges moved out, miter
 /// corners). d >= 0.

@@ -223,6 +223,7 @@ class Run {
   std::uint32_t replan_pending_ = 0;  ///< id of the re-plan awaited, 0: none
   double replan_buffer_ = -1.0;       ///< its buffer, px (halved when M is too near an obstacle for M')
   std::uint32_t step_limit_ = 0;
+  std::uint32_t first_step_limit_ = 0;  ///< the first plan's derived limit
   std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
   std::vector<RobotView> last_views_;
 

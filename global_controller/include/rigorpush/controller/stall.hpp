@@ -21,11 +21,19 @@ struct StallParams {
   std::uint32_t window_steps = 2000;  ///< steps without progress that make a stall
   double length_epsilon = 0.5;        ///< px a length measure must gain to count as progress
   double angle_epsilon = 0.0034907;   ///< rad (0.2°) an angle measure must gain
+  /// px a push must advance along its segment in every window while more
+  /// than twice this remains, and rad a rotation must turn: a task that
+  /// keeps improving by crumbs (a reorientation after every 2 px) is as
+  /// stuck as one that does not move, and would run into the step limit.
+  double crawl_length = 10.0;
+  double crawl_angle = 0.2;
 
   /// The window from the scenario's controller.stall_steps, or by default
   /// the time a robot at MAX_SPEED takes to go three times round M's
   /// buffer ring (diameter + 2 buffers): long enough for every team to move
   /// to the points a new sub-task needs, and scaled with M and the robots.
+  /// A crawl is less than a robot diameter per window along a push, or the
+  /// angle that moves M's farthest point a robot diameter in a rotation.
   static StallParams from_scenario(const scenario::Scenario& s);
 };
 
@@ -53,16 +61,27 @@ class StallDetector {
   bool stalled() const { return stalled_; }
   /// Steps since the last progress.
   std::uint32_t since_progress(std::uint32_t step) const { return step - last_progress_; }
+  /// True when the stall is a crawl: the task kept improving, too slowly.
+  bool crawling() const { return crawling_; }
+  /// A crawl's gain over its window: px along a push, rad of a rotation.
+  double crawl_gain() const { return crawl_gain_; }
   const StallParams& params() const { return params_; }
 
  private:
   bool improves(double& best, double value, double epsilon);
+  void watch(std::uint32_t step, const TaskProgress& p);
+  /// The crawl check at the end of each window of the task's main measure.
+  void check_crawl(std::uint32_t step, const TaskProgress& p);
 
   StallParams params_;
   bool watching_ = false;
   std::size_t task_index_ = 0;
   std::uint32_t last_progress_ = 0;
   bool stalled_ = false;
+  bool crawling_ = false;
+  double crawl_gain_ = 0.0;
+  std::uint32_t window_start_ = 0;
+  double window_value_ = 0.0;
   double best_remaining_ = 0, best_lateral_ = 0, best_heading_ = 0, best_rotation_ = 0, best_off_centre_ = 0;
 };
 
