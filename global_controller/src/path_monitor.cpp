@@ -404,10 +404,15 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
 }
 
 bool PathMonitor::couple_blocked(const Vec2& drift) const {
+  // Blocked once C has drifted as far as a side's stop into the wedge where
+  // both pushes carry it further. Waiting until both sides stand still is
+  // too late: each slows the other towards a standstill it only approaches
+  // (a generated acute triangle froze 2.09 px off with one side stopped and
+  // the other at a crawl too weak for the floor).
   const double stop = 2.0 * params_.align_epsilon;  // where SpeedPolicy::couple stops a side
   if (drift.norm() < stop) return false;
   for (Specialty s : {Specialty::LeftAdjuster, Specialty::RightAdjuster}) {
-    if (drift.dot(-stabilizer_.world_normal(couple_point(s))) < stop) return false;
+    if (drift.dot(-stabilizer_.world_normal(couple_point(s))) <= 0.0) return false;
   }
   return true;
 }

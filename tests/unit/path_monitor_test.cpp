@@ -240,13 +240,32 @@ TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) 
     ASSERT_EQ(m.task().type, TaskType::Rotate);
     m.update(3, {95, 0, 0.1}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), triangle ? SubTask::TemporaryPush : SubTask::None);
-    if (!triangle) continue;
+    if (!triangle) {
+      m.update(4, {98.2, 0.3, 0.1}, {0, 0}, {});
+      EXPECT_EQ(m.subtask(), SubTask::None) << "a drift against one of the pushes is the couple's to take back";
+      continue;
+    }
     // It runs until C is back on p_i's foot, not just inside the 3 px release.
     m.update(4, {98, 0, 0.1}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
     m.update(5, {99.8, 0, 0.1}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), SubTask::None);
   }
+}
+
+TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
+  // C 1.8 px back and 0.3 px to the right: the right side's push carries it
+  // 1.07 px further (that side stops), the left side's 0.17 px (it slows).
+  // Neither can take the drift back, so the temporary push starts now.
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  PathMonitor m(build_tasks(path), tri, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  m.update(3, {98.2, 0.3, 0.1}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
 }
 
 TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {
