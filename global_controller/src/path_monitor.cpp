@@ -13,7 +13,14 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
   p.align_epsilon = s.controller.align_epsilon;
   p.orient_epsilon = s.controller.orient_epsilon;
-  p.rotation_recentre = s.controller.rotation_recentre;
+  // The thesis recentres a rotation 10 px off p_i, more than the rotation
+  // bound (5% of M's diameter) of an M under 200 px: recentre at half the
+  // bound instead, the other half for the overshoot while the pusher gets
+  // there. A rotation ends with C within half the push bound, or the next
+  // push starts out of its bound (an 8-gon 95 px across: 3.1 px, 3.4%).
+  const double d = s.object_diameter();
+  p.rotation_recentre = std::min(s.controller.rotation_recentre, 0.5 * scenario::kRotateDeviationBound * d);
+  p.rotation_end_offset = 0.5 * scenario::kPushDeviationBound * d;
   p.push_end_tolerance = s.controller.push_end_tolerance;
   p.final_tolerance = std::hypot(p.push_end_tolerance, p.align_epsilon);
   p.angle_tolerance = s.controller.angle_tolerance;
@@ -306,7 +313,8 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
       // past it: M turned the wrong way round (heading error near 180°) is
       // not done, however the wrapped angle reads.
       return measure_.rotation_remaining <= params_.angle_tolerance &&
-             measure_.rotation_remaining > -0.5 * geom::kPi;
+             measure_.rotation_remaining > -0.5 * geom::kPi && subtask_ != SubTask::TemporaryPush &&
+             (object_.position() - tasks_[index_].from).norm() <= params_.rotation_end_offset;
     case TaskType::Reposition:
       if (robots_ready(robots)) return true;
       if (step - task_started_ < static_cast<std::uint32_t>(params_.ready_timeout_steps)) return false;
@@ -385,7 +393,10 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // whose normals are not opposite: a triangle's, a trapezoid's) eases both
   // sides to a stop (SpeedPolicy::couple) and can never take the drift back:
   // only the temporary push can, however small the drift.
-  const bool blocked = !pushing_back && couple_blocked(c - t.from);
+  // At the target heading only C's offset is left to take back.
+  const bool at_angle = measure_.rotation_remaining <= params_.angle_tolerance;
+  const bool blocked =
+      !pushing_back && (couple_blocked(c - t.from) || (at_angle && off > params_.rotation_end_offset));
   if (short_of_target && (off > threshold || blocked || (pushing_back && temp_for_block_))) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;

@@ -137,9 +137,11 @@ TEST(PathMonitor, APathEndingInARotationIsRecentredOnTheGoal) {
   // C is to the goal follow, at the goal heading, and the run ends only
   // once that push is done. Within the final tolerance nothing is added.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  MonitorParams mp = monitor_params();
+  mp.rotation_end_offset = 5.0;  // the rotation itself lets C end 2 px off
   for (const double off : {2.0, 0.5}) {
     SCOPED_TRACE(off);
-    PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+    PathMonitor m(build_tasks(path), kRect, params(), mp);
     m.update(0, {0, 0, 0}, {0, 0}, {});
     m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
     m.update(2, {100, 0, 0}, {0, 0}, {});
@@ -266,6 +268,24 @@ TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   m.update(3, {98.2, 0.3, 0.1}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+}
+
+TEST(PathMonitor, ARotationAtItsHeadingButOffCentreTakesTheOffsetBackFirst) {
+  // The next push would start as far off its line as C is off p_i.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 100, 0.5}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  const std::size_t rotation = m.task_index();
+  m.update(3, {101.5, 0, 0.5}, {0, 0}, {});
+  EXPECT_EQ(m.task_index(), rotation) << "1.5 px off: not done";
+  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+  m.update(4, {100.2, 0, 0.5}, {0, 0}, {});  // the temporary push ends
+  EXPECT_EQ(m.subtask(), SubTask::None);
+  m.update(5, {100.2, 0, 0.5}, {0, 0}, {});
+  EXPECT_NE(m.task_index(), rotation) << "back within the end offset";
 }
 
 TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {

@@ -90,6 +90,13 @@ struct ControllerSpec {
   int stall_steps = 0;                 ///< steps without progress that make a stall; 0: 3 rounds of M's buffer ring
 };
 
+/// The rigor bounds of DESIGN.md "Results", as shares of M's diameter: C's
+/// largest distance from the path during a push and from its centre during
+/// a rotation. The controller keeps inside them; the result tables check
+/// them (launch_scripts/bounds.py).
+inline constexpr double kPushDeviationBound = 0.02;
+inline constexpr double kRotateDeviationBound = 0.05;
+
 struct Scenario {
   std::string file;  ///< where it was loaded from, for messages
   std::string name;

@@ -12,6 +12,8 @@ struct MonitorParams {
   double orient_epsilon = 0.0087;   ///< rad heading error that starts a reorientation
   double release_fraction = 0.3;    ///< a sub-task ends when its error falls below this share of its threshold
   double rotation_recentre = 10.0;  ///< px from p_i that starts the temporary push
+  /// px C may be off p_i when a rotation ends: the next push starts there.
+  double rotation_end_offset = 1.0;
   double push_end_tolerance = 0.5;  ///< px
   /// px from the goal the path's last task may leave C at; beyond it one
   /// re-centring push follows (from_scenario: the last push's own end
