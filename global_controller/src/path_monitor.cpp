@@ -88,14 +88,23 @@ double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& ro
     return 0.0;
   }
   // The side whose push direction C has drifted along eases off: from p_i
-  // in a rotation, from the segment's line in a reorientation.
+  // in a rotation; in a reorientation off the segment's line, or back along
+  // it from the furthest point reached (on edges that are not parallel the
+  // couple's net force can point backwards: an obtuse triangle slid 300 px
+  // back down its segment while its pushers could not get behind it).
   const Task& t = task();
   const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
-  const Vec2 c = object_.position();
+  // A side whose edge's foot lies off the edge's usable middle gets a point
+  // clamped onto the wrong side of it: its push would turn M the wrong way
+  // (a hull's final re-centre reoriented it 9° further off). It stands.
+  const double sense = couple_point(s) == couple_point_of(s, true) ? 1.0 : -1.0;
+  if (sense * geom::cross(stabilizer_.point(couple_point(s)) - object_.position(), push_dir) <= 0.0) return 0.0;
+  const bool rotation = t.type == TaskType::Rotate;
   const Task& ft = frame_task();
-  const Vec2 ref = t.type == TaskType::Rotate ? Vec2(tasks_[index_].from)
-                                              : Vec2(c - Vec2{-ft.axis.y(), ft.axis.x()} * measure_.lateral);
-  return speed_.couple(t.type == TaskType::Rotate, measure_, (c - ref).dot(push_dir));
+  const double back = std::max(0.0, measure_.remaining - couple_.least_remaining);
+  const Vec2 drift = rotation ? Vec2(object_.position() - tasks_[index_].from)
+                              : Vec2(Vec2{-ft.axis.y(), ft.axis.x()} * measure_.lateral - ft.axis * back);
+  return speed_.couple(rotation, measure_, drift.dot(push_dir));
 }
 
 double PathMonitor::progress() const {
@@ -348,6 +357,7 @@ void PathMonitor::push_subtask(std::uint32_t step) {
   const double oe = params_.orient_epsilon, ae = params_.align_epsilon, rel = params_.release_fraction;
   const bool orienting = subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw;
   const bool aligning = subtask_ == SubTask::DriftedLeft || subtask_ == SubTask::DriftedRight;
+  if (orienting) couple_.least_remaining = std::min(couple_.least_remaining, measure_.remaining);
   // A couple still waiting to be manned is not stalled: it has not begun.
   if (orienting && (!couple_.manned || std::abs(he) < couple_.orient_best - kProgressEpsilon)) {
     couple_.orient_best = std::abs(he);

@@ -196,6 +196,49 @@ TEST(PathMonitor, AStalledReorientationLetsGoForAWhile) {
   }
 }
 
+TEST(PathMonitor, AReorientationsCoupleMayNotSlideMBackDownItsSegment) {
+  // The triangle's side edges both lean back: its couple pushes M back
+  // along -x as it turns it. Slid 4 px back from the furthest point reached,
+  // both sides stop (1.4 px along each push is past the 1 px stop), as they
+  // would for a drift off the line.
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), tri, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {50, 0, geom::deg_to_rad(2.0)}, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+  const std::uint32_t manned = 2 + PathMonitor::kMannedTimeoutSteps;
+  for (std::uint32_t k = 3; k <= manned; ++k) m.update(k, {50, 0, geom::deg_to_rad(2.0)}, {0, 0}, {});
+  EXPECT_GT(m.speed_scale(Specialty::LeftAdjuster), 0.0);
+  EXPECT_GT(m.speed_scale(Specialty::RightAdjuster), 0.0);
+  m.update(manned + 1, {46, 0, geom::deg_to_rad(1.9)}, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster), 0.0);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.0);
+}
+
+TEST(PathMonitor, ACoupleSideThatWouldTurnMTheWrongWayStands) {
+  // A generated 10-gon's final re-centre, pushed west-north-west at -159.8°:
+  // the left edge's foot lies off its middle, so its clockwise point is
+  // clamped onto the counter-clockwise side of it. Reorienting M clockwise,
+  // the left side would turn it further off; only the right side pushes.
+  const Polygon hull{{33.98, -87.39}, {49.18, -41.05}, {36.3, 46.25}, {29.37, 74.7}, {11.33, 83.68},
+                     {-29.4, 81.27}, {-50.19, 55.73}, {-35.58, -66.83}, {-23.61, -71.5}, {18.81, -86.81}};
+  const double heading = geom::deg_to_rad(-159.8);
+  const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
+  PathMonitor m(build_tasks({{0, 0, heading}, {100 * dir.x(), 100 * dir.y(), heading}}), hull, params(),
+                monitor_params());
+  m.update(0, {0, 0, heading}, {0, 0}, {});
+  m.update(1, {0, 0, heading}, {0, 0}, robots_at(m.stabilizer()));
+  const geom::Pose turned{10 * dir.x(), 10 * dir.y(), heading + geom::deg_to_rad(2.0)};
+  m.update(2, turned, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+  const std::uint32_t manned = 2 + PathMonitor::kMannedTimeoutSteps;
+  for (std::uint32_t k = 3; k <= manned; ++k) m.update(k, turned, {0, 0}, {});
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster), 0.0);
+  EXPECT_GT(m.speed_scale(Specialty::RightAdjuster), 0.0);
+}
+
 TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
   PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
   m.update(0, {0, 0, 0}, {0, 0}, {});

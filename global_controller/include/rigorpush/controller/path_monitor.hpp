@@ -35,10 +35,14 @@ struct CoupleState {
   double orient_best = 0.0;                ///< smallest |heading error| of the current reorientation, rad
   std::uint32_t orient_best_step = 0;      ///< step it was reached
   std::uint32_t orient_blocked_until = 0;  ///< no reorientation starts before this step (after a stall)
+  /// px: the least distance still to go a reorientation's push has reached
+  /// since the couple formed; C slid back from it counts as drift.
+  double least_remaining = std::numeric_limits<double>::infinity();
   /// A new couple (or none) from `step`: it waits to be manned again.
   void restart(std::uint32_t step) {
     manned = false;
     wait_since = step;
+    least_remaining = std::numeric_limits<double>::infinity();
   }
 };
 
