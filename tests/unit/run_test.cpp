@@ -90,6 +90,23 @@ RunCore running(int robots = 3) {
   run.take_outbox();
   return run;
 }
+
+/// A scenario whose stalls come quickly and whose limit is derived.
+scenario::Scenario stalling_scenario() {
+  auto s = small_scenario();
+  s.controller.max_steps = 0;
+  s.controller.stall_steps = 50;
+  s.controller.ready_timeout_steps = 10;
+  return s;
+}
+
+/// Planned, the three robots registered, running at t0 + 1 s.
+void start(RunCore& run) {
+  run.on_plan(straight_plan());
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + seconds(1));
+  run.take_outbox();
+}
 }  // namespace
 
 TEST(Run, BeginsByAnnouncingItselfAndAskingForThePlanAgainUntilAnswered) {
@@ -386,15 +403,8 @@ TEST(Run, TheDefaultStepLimitIsTwentyTimesThePlansLowerBound) {
 }
 
 TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
-  auto s = small_scenario();
-  s.controller.max_steps = 0;
-  s.controller.stall_steps = 50;
-  s.controller.ready_timeout_steps = 10;
-  RunCore run(s, RunParams{}, t0);
-  run.on_plan(straight_plan());
-  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
-  run.tick(t0 + seconds(1));
-  run.take_outbox();
+  RunCore run(stalling_scenario(), RunParams{}, t0);
+  start(run);
   // M never moves: every push stalls.
   std::uint32_t k = 0;
   std::vector<PlanRequestOut> replans;
@@ -426,16 +436,9 @@ TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
 }
 
 TEST(Run, ARePlanCannotStretchTheRunPastTwiceTheFirstLimit) {
-  auto s = small_scenario();
-  s.controller.max_steps = 0;
-  s.controller.stall_steps = 50;
-  s.controller.ready_timeout_steps = 10;
-  RunCore run(s, RunParams{}, t0);
-  run.on_plan(straight_plan());
+  RunCore run(stalling_scenario(), RunParams{}, t0);
+  start(run);
   const std::uint32_t first = run.step_limit();
-  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
-  run.tick(t0 + seconds(1));
-  run.take_outbox();
   bool replanned = false;
   for (std::uint32_t k = 0; k < 2000 && !run.over() && !replanned; ++k) {
     run.on_world(world(k, run), t0 + seconds(1));
