@@ -1,5 +1,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
+#include "rigorpush/common/push_rule.hpp"
+
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
@@ -8,6 +10,32 @@
 namespace rp::controller {
 
 using geom::Vec2;
+
+namespace {
+
+// The temporary push's direction: of the edges' inward normals that a
+// pusher can push along through C (the foot of the perpendicular on the
+// edge's middle, PushRule), the one nearest `wanted`, if within 60° of it.
+// A push along the wanted direction itself meets an arbitrary edge, whose
+// normal then carries M off it: an obtuse triangle's recentre moved C 6 px
+// sideways and out of the rotation bound.
+Vec2 square_push_axis(const geom::Polygon& shape, double theta, const Vec2& wanted, double robot_diameter) {
+  const PushRule rule{shape, robot_diameter};
+  Vec2 best = wanted;
+  double best_cos = 0.5;
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    const Vec2 e = shape[(i + 1) % shape.size()] - shape[i];
+    const Vec2 inward = geom::rotate(Vec2{-e.y(), e.x()}.normalized(), theta);
+    if (rule.obliquity(theta, inward) > 1e-6) continue;
+    if (inward.dot(wanted) > best_cos) {
+      best_cos = inward.dot(wanted);
+      best = inward;
+    }
+  }
+  return best;
+}
+
+}  // namespace
 
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
@@ -411,7 +439,8 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;
       temp_for_block_ = blocked && off <= threshold;
-      temp_axis_world_ = (t.from - c).normalized();
+      temp_axis_world_ = square_push_axis(stabilizer_.shape(), object.theta, (t.from - c).normalized(),
+                                          params_.robot_diameter);
       temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
       stabilizer_.reset_memory();
       update_stabilizer();

@@ -285,6 +285,11 @@ TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) 
     ASSERT_EQ(m.task().type, TaskType::Rotate);
     m.update(3, {95, 0, 0.1}, {0, 0}, {});
     EXPECT_EQ(m.subtask(), triangle ? SubTask::TemporaryPush : SubTask::None);
+    if (triangle) {
+      // Pushed square to the back edge (turned 0.1 rad with M), not along
+      // C -> p_i (0 rad), which would meet the edge obliquely.
+      EXPECT_NEAR(m.stabilizer().axis_angle(), 0.1, 1e-9);
+    }
     if (!triangle) {
       m.update(4, {98.2, 0.3, 0.1}, {0, 0}, {});
       EXPECT_EQ(m.subtask(), SubTask::None) << "a drift against one of the pushes is the couple's to take back";
