@@ -34,7 +34,13 @@ double PushRule::obliquity(double theta, const Vec2& dir) const {
   const auto hit = geom::ray_exit(Vec2{0, 0}, -push_body, shape);
   if (!hit) return geom::kPi;
   const double radius = 0.5 * robot_diameter;
-  double worst = edge_obliquity(shape, hit->edge, push_body, radius);
+  // The pusher stands on the edge the stabilizer gives the ray (Figure 19:
+  // the next edge when the ray leaves within a diameter of an edge's end).
+  // Judging the edge the ray leaves through instead let a temporary push
+  // meant for an obtuse triangle's short side push on its long one, 80°
+  // off, and drive C out of its bound.
+  const auto given = geom::figure19_hit(-push_body, shape, robot_diameter);
+  double worst = edge_obliquity(shape, given->edge, push_body, radius);
   // A hit within a robot radius of a corner (a quarter of a short edge) may
   // put the pusher on either edge (the stabilizer's Figure 19 rule): both
   // must be square.

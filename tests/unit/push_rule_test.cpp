@@ -158,3 +158,19 @@ TEST(PushRule, TheScenarioDerivesTheAdjusterBoundFromFriction) {
   s.planner.push_obliquity = rp::geom::kPi;  // the rule turned off
   EXPECT_EQ(s.push_rule().adjuster_min_cos, 0.0);
 }
+
+TEST(PushRule, JudgesTheEdgeTheStabilizerGivesThePusher) {
+  // The obtuse triangle's short side: the foot from C lies 7.5 px from its
+  // end vertex, within a robot diameter, so the stabilizer (Figure 19) puts
+  // the pusher on the next edge, 73° off a push along the short side's
+  // normal. That push is not square, though its ray leaves through the
+  // short side at its foot.
+  PushRule rule;
+  rule.shape = {{-30.53, -17.33}, {77.21, -17.33}, {-46.69, 34.67}};
+  rule.robot_diameter = 10;
+  const Vec2 e = rule.shape[0] - rule.shape[2];
+  const Vec2 inward = Vec2{-e.y(), e.x()}.normalized();
+  EXPECT_GT(rule.obliquity(0.0, inward), 1.2);
+  // The bottom edge's own normal is square: its foot is 30 px from a corner.
+  EXPECT_NEAR(rule.obliquity(0.0, Vec2{0, 1}), 0.0, 1e-9);
+}
