@@ -62,7 +62,8 @@ void Run::end(TimePoint now) { wall_s_ = started_at_ ? seconds(*started_at_, now
 
 void Run::on_plan(const PlanResult& r) {
   if (replan_pending_ != 0 && r.request_id == replan_pending_) {
-    on_replan(r);
+    replan_answer_ = r;
+    if (holding()) apply_replan();
     return;
   }
   if (plan_ || r.request_id != 1) return;
@@ -141,8 +142,8 @@ void Run::on_request(const Request& r) {
     drop("gc_request from an unregistered robot", "robot " + std::to_string(id));
     return;
   }
-  if (!applied_step_ || r.query.step > *applied_step_) {
-    pending_[id] = r;  // answered once the world of that step is applied
+  if (!applied_step_ || r.query.step > *applied_step_ || (r.query.step == *applied_step_ && holding())) {
+    pending_[id] = r;  // answered once the world of that step is applied (and a due re-plan)
     return;
   }
   if (r.query.step < *applied_step_) {
@@ -182,6 +183,11 @@ void Run::tick(TimePoint now) {
   if (started_at_ && last_world_at_ && seconds(*last_world_at_, now) > params_.physics_timeout_s) {
     fail("physics server silent for " + std::to_string(static_cast<int>(params_.physics_timeout_s)) +
          " s (no rp/world sample)");
+    return;
+  }
+  if (held_since_ && holding() && seconds(*held_since_, now) > params_.replan_hold_s) {
+    fail(fmt::format("planner did not answer re-plan request {} within {} steps and {:.0f} s", replan_pending_,
+                     params_.replan_wait_steps, params_.replan_hold_s));
     return;
   }
   if (phase_ != RunPhase::WaitingRobots) return;
@@ -268,6 +274,15 @@ void Run::on_world(const WorldView& w, TimePoint now) {
     return;
   }
   if (k % static_cast<std::uint32_t>(params_.status_every_steps) == 0) publish_status();
+  if (holding()) {
+    if (replan_answer_) {
+      apply_replan();
+    } else {
+      held_since_ = now;
+      spdlog::info("step {}: the lockstep holds for re-plan request {}", k, replan_pending_);
+    }
+    return;
+  }
   answer_pending(k);
 }
 

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <utility>
 
 namespace rp::controller {
 
@@ -78,7 +79,16 @@ void Run::recover(std::uint32_t k, const std::vector<RobotView>& views) {
 
 void Run::request_replan() {
   replan_pending_ = next_request_id_++;
+  replan_due_ = applied_step_.value_or(0) + params_.replan_wait_steps;
+  replan_answer_.reset();
   outbox_.emplace_back(PlanRequestOut{replan_pending_, object_pose_, scenario_.goal, replan_buffer_});
+}
+
+void Run::apply_replan() {
+  const PlanResult r = *std::exchange(replan_answer_, std::nullopt);
+  held_since_.reset();
+  on_replan(r);
+  if (!over() && !holding()) answer_pending(*applied_step_);
 }
 
 void Run::on_replan(const PlanResult& r) {

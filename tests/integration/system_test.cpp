@@ -369,6 +369,22 @@ TEST(System, StalledPushIsNoticedAndEndsOrRecoversLongBeforeTheStepLimit) {
   EXPECT_LT(s["time_steps"].get<int>(), s["step_limit"].get<int>() / 2) << s.dump(2);
 }
 
+TEST(System, ARunThatRePlansGivesTheSameTraceEveryTime) {
+  // The planner's answer takes wall time; where the new path starts must
+  // not. Two runs that stall, re-issue and re-plan are the same run.
+  const std::string args = "--scenario tests/integration/scenarios/oblique_bar.yaml --robots 3 --domain 74";
+  const RunResult a = run_experiment("replan_a", args);
+  const RunResult b = run_experiment("replan_b", args);
+  ASSERT_TRUE(a.summary.is_object()) << a.output;
+  ASSERT_TRUE(b.summary.is_object()) << b.output;
+  bool replanned = false;
+  for (const json& r : a.summary["recoveries"]) replanned |= r["rung"] == "re-plan from M's pose";
+  ASSERT_TRUE(replanned) << a.summary["recoveries"].dump(2) << ": no re-plan, the test tests nothing";
+  const std::string ta = read_file(fs::path(kRuns) / "replan_a" / "trace.csv");
+  EXPECT_TRUE(ta == read_file(fs::path(kRuns) / "replan_b" / "trace.csv")) << "the re-planned runs differ";
+  EXPECT_EQ(a.summary["recoveries"], b.summary["recoveries"]);
+}
+
 TEST(System, RobotWithNoRunToJoinLeavesWithAReason) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string said = shell("'" + std::string(RP_BIN_DIR) + "/rp_robot' --id 9 --scenario '" + kSource +

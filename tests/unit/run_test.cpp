@@ -402,8 +402,15 @@ TEST(Run, TheDefaultStepLimitIsTwentyTimesThePlansLowerBound) {
   EXPECT_GT(run.step_limit(), 1000u);
 }
 
+/// Re-plans take effect 20 steps after their request (stalls come every 50).
+RunParams quick_replans() {
+  RunParams p;
+  p.replan_wait_steps = 20;
+  return p;
+}
+
 TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
-  RunCore run(stalling_scenario(), RunParams{}, t0);
+  RunCore run(stalling_scenario(), quick_replans(), t0);
   start(run);
   // M never moves: every push stalls.
   std::uint32_t k = 0;
@@ -436,11 +443,11 @@ TEST(Run, AStalledPushClimbsTheLadderAndFailsNamingTheStall) {
 }
 
 TEST(Run, ARePlanCannotStretchTheRunPastTwiceTheFirstLimit) {
-  RunCore run(stalling_scenario(), RunParams{}, t0);
+  RunCore run(stalling_scenario(), quick_replans(), t0);
   start(run);
   const std::uint32_t first = run.step_limit();
   bool replanned = false;
-  for (std::uint32_t k = 0; k < 2000 && !run.over() && !replanned; ++k) {
+  for (std::uint32_t k = 0; k < 2000 && !run.over() && run.step_limit() == first; ++k) {
     run.on_world(world(k, run), t0 + seconds(1));
     for (const auto& p : sent<PlanRequestOut>(run)) {
       // A detour forty times as long: its own 20x bound would be huge.
@@ -455,4 +462,110 @@ TEST(Run, ARePlanCannotStretchTheRunPastTwiceTheFirstLimit) {
   ASSERT_TRUE(replanned);
   EXPECT_GT(run.step_limit(), first);
   EXPECT_LE(run.step_limit(), 2 * first);
+}
+
+namespace {
+struct Replayed {
+  std::vector<TraceRow> trace;
+  std::vector<std::uint32_t> answered;  ///< step of every reply, in order
+  std::uint32_t replan_request_step = 0;
+};
+
+/// Steps a stalling run to its re-plan and beyond, the planner answering
+/// `late_by` steps after the answer's due step (negative: before it). Each
+/// step the robots ask; what the run answers and records is kept.
+Replayed replay(int late_by) {
+  RunParams params = quick_replans();
+  RunCore run(stalling_scenario(), params, t0);
+  start(run);
+  Replayed out;
+  std::optional<PlanRequestOut> asked;
+  std::uint32_t due = 0;
+  for (std::uint32_t k = 0; k < 400 && !run.over(); ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(task_query(id, k));
+    for (int wait = 0; asked && static_cast<int>(k) >= static_cast<int>(due) + late_by && wait < 1; ++wait) {
+      PlanResult again = straight_plan();
+      again.request_id = asked->request_id;
+      again.poses = {asked->start, {300, 500, 0}, {500, 500, 0}};
+      again.length = 400;
+      again.segments = 2;
+      run.on_plan(again);
+      asked.reset();
+    }
+    for (auto& o : run.take_outbox()) {
+      if (auto* p = std::get_if<PlanRequestOut>(&o)) {
+        asked = *p;
+        out.replan_request_step = k;
+        due = k + params.replan_wait_steps;
+      }
+      if (auto* r = std::get_if<Reply>(&o)) out.answered.push_back(r->step);
+    }
+    auto rows = run.take_trace();
+    out.trace.insert(out.trace.end(), rows.begin(), rows.end());
+  }
+  return out;
+}
+
+bool same(const std::vector<TraceRow>& a, const std::vector<TraceRow>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].step != b[i].step || a[i].task_index != b[i].task_index || a[i].task_type != b[i].task_type ||
+        a[i].subtask != b[i].subtask || a[i].deviation != b[i].deviation) {
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+TEST(Run, ARePlanTakesEffectAtItsDueStepHoweverLateThePlannerAnswers) {
+  const Replayed early = replay(-15), on_time = replay(0);
+  ASSERT_GT(early.replan_request_step, 0u);
+  // The answer came 15 steps early, yet the path changed at the same step.
+  EXPECT_TRUE(same(early.trace, on_time.trace));
+  EXPECT_EQ(early.answered, on_time.answered);
+  // Late: while the planner works past the due step, that step's requests
+  // wait (the lockstep holds); once it answers, the same run goes on.
+  RunCore run(stalling_scenario(), quick_replans(), t0);
+  start(run);
+  std::optional<PlanRequestOut> asked;
+  std::uint32_t k = 0;
+  for (; k < 400 && !asked; ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    for (const auto& p : sent<PlanRequestOut>(run)) asked = p;
+  }
+  ASSERT_TRUE(asked);
+  const std::uint32_t due = k - 1 + quick_replans().replan_wait_steps;
+  for (; k <= due; ++k) run.on_world(world(k, run), t0 + seconds(1));
+  run.take_outbox();
+  run.on_request(task_query(1, due));
+  EXPECT_TRUE(sent<Reply>(run).empty()) << "answered while the re-plan is due";
+  PlanResult again = straight_plan();
+  again.request_id = asked->request_id;
+  again.poses = {asked->start, {500, 300, 0}};
+  run.on_plan(again);
+  const auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].step, due);
+}
+
+TEST(Run, APlannerThatNeverAnswersARePlanFailsTheHeldRunWithinItsBound) {
+  RunCore run(stalling_scenario(), quick_replans(), t0);
+  start(run);
+  std::uint32_t k = 0;
+  bool asked = false;
+  for (; k < 400 && !asked; ++k) {
+    run.on_world(world(k, run), t0 + seconds(1));
+    asked = !sent<PlanRequestOut>(run).empty();
+  }
+  ASSERT_TRUE(asked);
+  for (std::uint32_t i = 0; i <= quick_replans().replan_wait_steps; ++i, ++k) {
+    run.on_world(world(k, run), t0 + seconds(2));
+  }
+  run.tick(t0 + seconds(4));
+  EXPECT_FALSE(run.over()) << "held 2 s: within the bound";
+  run.tick(t0 + seconds(6));
+  ASSERT_EQ(run.phase(), RunPhase::Failed);
+  EXPECT_EQ(run.failure(), "planner did not answer re-plan request 2 within 20 steps and 3 s");
 }

@@ -40,6 +40,14 @@ struct RunParams {
   double register_timeout_s = 120.0;  ///< every robot must register within this of the launch, s
   double physics_timeout_s = 10.0;    ///< a running experiment without a world for this long fails, s
   int status_every_steps = 60;        ///< rp/run_status goes out every this many steps besides phase changes
+  /// A re-plan's answer takes effect this many steps after its request,
+  /// however early it arrives, and the lockstep holds at that step until it
+  /// does: the step a new path starts at never depends on the planner's
+  /// wall time. 100 steps: 0.5 s at 12 robots, 1.3 s at 48 (75 steps/s).
+  std::uint32_t replan_wait_steps = 100;
+  /// The longest the lockstep may hold for a re-plan, s: under the physics
+  /// server's default 5-s robot timeout, so robots are not lost waiting.
+  double replan_hold_s = 3.0;
 };
 
 /// A robot's gc_request, converted.
@@ -180,6 +188,10 @@ class Run {
   /// A re-plan's answer: the rest of the path is replaced, or the run fails.
   void on_replan(const PlanResult& r);
   void request_replan();
+  /// The lockstep is held at the re-plan's due step (its answer is late).
+  bool holding() const { return replan_pending_ != 0 && applied_step_ && *applied_step_ >= replan_due_; }
+  /// Applies the re-plan's answer at its due step and answers the step.
+  void apply_replan();
   void set_step_limit(const PlanResult& r, std::uint32_t from_step);
   /// The plan's tasks, each rotation in its best couple's frame.
   std::vector<Task> tasks_for(const std::vector<geom::Pose>& poses) const;
@@ -222,6 +234,9 @@ class Run {
   std::uint32_t next_request_id_ = 2;
   std::uint32_t replan_pending_ = 0;  ///< id of the re-plan awaited, 0: none
   double replan_buffer_ = -1.0;       ///< its buffer, px (halved when M is too near an obstacle for M')
+  std::uint32_t replan_due_ = 0;      ///< the step whose end the re-plan takes effect at
+  std::optional<PlanResult> replan_answer_;  ///< arrived before its due step
+  std::optional<TimePoint> held_since_;      ///< the lockstep waits for the re-plan since
   std::uint32_t step_limit_ = 0;
   std::uint32_t first_step_limit_ = 0;  ///< the first plan's derived limit
   std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
