@@ -47,12 +47,36 @@ Needs RobotBrain::initial_needs() const {
   return n;
 }
 
+std::variant<Needs, Want> RobotBrain::choose_want(const Situation& s) {
+  const ControllerInfo& info = s.info;
+  Want w = wanted_point(specialty_, info.task, info.subtask, info.rotation_dir);
+  const Want rest{rest_point_of(specialty_), Behavior::Repositioning, false};
+  if (detour_ && detour_->balance != w.point) detour_.reset();  // the task moved on
+  if (detour_ && !detour_->reached_rest) {
+    if (info.points.count(rest.point) && parked(s, rest)) {
+      detour_->reached_rest = true;
+    } else {
+      w = rest;
+    }
+  }
+  // Every behaviour at M needs its point and whether the robot sees it.
+  if (!info.points.count(w.point) || info.visibility_of != w.point) return point_needs(w.point);
+  if (w.balance && !info.visible && !detour_) {
+    // Straight at a point M hides, a robot rubs round M's side and pushes
+    // it on the way: a temporary push's pushers, called from the far side,
+    // moved a hull's C 4 px off p_i before the push began.
+    detour_ = Detour{w.point};
+    return point_needs(rest.point);
+  }
+  return w;
+}
+
 Outcome RobotBrain::propose(Behavior b, const Situation& s, std::optional<Want>& want) {
   if (b == Behavior::Taxiing) return taxiing_.propose(s);
   if (!want) {
-    // Every behaviour at M needs its point and whether the robot sees it.
-    want = wanted_point(specialty_, s.info.task, s.info.subtask, s.info.rotation_dir);
-    if (!s.info.points.count(want->point) || s.info.visibility_of != want->point) return point_needs(want->point);
+    auto w = choose_want(s);
+    if (auto* n = std::get_if<Needs>(&w)) return *n;
+    want = std::get<Want>(w);
   }
   switch (b) {
     case Behavior::Repositioning:

@@ -113,16 +113,48 @@ TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
   RobotBrain b = working_brain(Specialty::Pusher);
   ControllerInfo i = working_info(TaskType::Push);
   see(i, PointType::PushBalance, {-50, 0}, false);
+  // M hides its balance point: it goes to the rest point behind it first.
   auto out = b.decide({5, {80, 0}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  ASSERT_EQ(std::get<Needs>(out).targets.size(), 1u);
+  EXPECT_EQ(std::get<Needs>(out).targets[0], PointType::PushRest);
+  see(i, PointType::PushRest, {-75, 0}, false);
+  out = b.decide({5, {80, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
   EXPECT_TRUE(std::get<Needs>(out).queries & query::kRepositionPath);
-  i.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}, {-80, 0}, {-50, 0}};
+  i.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}, {-75, 0}};
   out = b.decide({5, {80, 0}, {0, 0}}, i);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   const Decision d = std::get<Decision>(out);
   EXPECT_EQ(d.behavior, Behavior::Repositioning);
   ASSERT_TRUE(d.target);
   EXPECT_EQ(*d.target, Vec2(80, 50));
+  EXPECT_EQ(b.initial_needs().targets[0], PointType::PushRest) << "still on its way round";
+}
+
+TEST(RobotBrain, FromItsRestPointTheRobotGoesInAlongThePush) {
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push);
+  see(i, PointType::PushBalance, {-50, 0}, false);
+  ASSERT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, i)));
+  // Parked at the rest point: in to the balance point, however it is seen
+  // (the detour is made once per point, never twice).
+  see(i, PointType::PushRest, {-75, 0}, true);
+  auto out = b.decide({6, {-74, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  EXPECT_EQ(std::get<Needs>(out).visibility_target, PointType::PushBalance);
+  see(i, PointType::PushBalance, {-50, 0}, true);
+  out = b.decide({6, {-74, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Pushing);
+  EXPECT_GT(std::get<Decision>(out).force.x(), 0.0) << "along the push, towards M";
+  // A point in view from the start is pushed at straight away.
+  RobotBrain seen = working_brain(Specialty::Pusher);
+  ControllerInfo j = working_info(TaskType::Push);
+  see(j, PointType::PushBalance, {-50, 0}, true);
+  out = seen.decide({5, {-70, 0}, {0, 0}}, j);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Pushing);
 }
 
 TEST(RobotBrain, ParkedAtItsRestPointIsWaitingAndACrowdMakesItAvoidBySpinning) {
@@ -227,6 +259,8 @@ TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
   ControllerInfo r = working_info(TaskType::Push);
   r.collision = true;
   see(r, PointType::PushBalance, {-50, 0}, false);
+  ASSERT_TRUE(std::holds_alternative<Needs>(round.decide({5, {80, 0}, {0, 0}}, r)));
+  see(r, PointType::PushRest, {-75, 0}, false);
   r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
   out = round.decide({5, {80, 0}, {0, 0}}, r);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
@@ -252,6 +286,8 @@ TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
   RobotBrain b = working_brain(Specialty::Pusher);
   ControllerInfo i = working_info(TaskType::Push);
   see(i, PointType::PushBalance, {-50, 0}, false);
+  ASSERT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, i)));
+  see(i, PointType::PushRest, {-75, 0}, false);
   i.reposition_path = std::vector<Vec2>{{80, 50}, {80, 100}};
   double built = 0.0;
   for (std::uint32_t k = 5; k < 60; ++k) {

@@ -46,6 +46,9 @@ class RobotBrain {
   /// behaviour at M that is asked.
   Outcome propose(Behavior b, const Situation& s, std::optional<Want>& want);
   Decision drive(const Situation& s, const Arbitration& a);
+  /// This step's want: the behaviours' point, or the rest point on the way
+  /// to a balance point that M hides; Needs while a point is not known yet.
+  std::variant<Needs, Want> choose_want(const Situation& s);
 
   Specialty specialty_;
   RobotParams params_;
@@ -53,6 +56,13 @@ class RobotBrain {
   Repositioning repositioning_;
   Drive drive_;
   PointType last_want_ = PointType::PushRest;
+  /// A balance point M hid from the robot: it goes round to its rest point
+  /// first (once), so the way in runs along the push, not across M.
+  struct Detour {
+    PointType balance;
+    bool reached_rest = false;
+  };
+  std::optional<Detour> detour_;
 };
 
 }  // namespace rp::robot
