@@ -49,6 +49,12 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   const double d = s.object_diameter();
   p.rotation_recentre = std::min(s.controller.rotation_recentre, 0.5 * scenario::kRotateDeviationBound * d);
   p.rotation_end_offset = 0.5 * scenario::kPushDeviationBound * d;
+  // The pushers of a realignment ease off from ε and stand still at 3ε; on
+  // an M under 100 px 3ε is past the push bound itself (a 61-px 9-gon
+  // drifted 1.33 px, 2.2%): stop within three quarters of it, the rest for
+  // M's slide while the adjuster comes in.
+  p.push_stop_lateral = std::max(std::min(3.0 * p.align_epsilon, 0.75 * scenario::kPushDeviationBound * d),
+                                 1.5 * p.align_epsilon);
   p.push_end_tolerance = s.controller.push_end_tolerance;
   p.final_tolerance = std::hypot(p.push_end_tolerance, p.align_epsilon);
   p.angle_tolerance = s.controller.angle_tolerance;

@@ -38,9 +38,10 @@ double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   if (!realigning) return std::min(p_.cruise_speed_scale, ramp(m.remaining, p_.slow_distance));
   // A back edge that is not square to the push (a diamond, a polygon's
   // oblique side) pushes M sideways as well as forward: the pushers ease off
-  // as the drift grows and stand still beyond three ε, so the adjuster's
+  // as the drift grows and stand still beyond push_stop_lateral, so the adjuster's
   // correction wins instead of chasing it.
-  const double ease = std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / (2.0 * p_.align_epsilon), 0.0, 1.0);
+  const double span = std::max(1e-6, p_.push_stop_lateral - p_.align_epsilon);
+  const double ease = std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / span, 0.0, 1.0);
   return ease * std::min(p_.correcting_speed_scale, ramp(m.remaining, p_.slow_distance));
 }
 

@@ -68,3 +68,17 @@ TEST(SpeedPolicy, AStandingByCoupleMemberParksAtItsSlot) {
   EXPECT_DOUBLE_EQ(p.standby(3.0), 0.0);
   EXPECT_DOUBLE_EQ(p.standby(30.0), 0.3);
 }
+
+TEST(SpeedPolicy, OnASmallMTheRealigningPushersStandStillWithinThePushBound) {
+  scenario::Scenario s;
+  s.object.vertices = {{-21.2, -21.2}, {21.2, -21.2}, {21.2, 21.2}, {-21.2, 21.2}};  // 60 px across
+  const MonitorParams small = MonitorParams::from_scenario(s);
+  const double bound = scenario::kPushDeviationBound * s.object_diameter();  // 1.2 px
+  EXPECT_NEAR(small.push_stop_lateral, 0.75 * bound, 1e-9) << "3ε (1.5 px) is past the bound";
+  const SpeedPolicy p(small);
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(200, 0.75 * bound)), 0.0, 1e-12);
+  EXPECT_GT(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(200, 0.6)), 0.0);
+  // A 120-px M keeps the thesis's 3ε.
+  for (auto& v : s.object.vertices) v *= 2.0;
+  EXPECT_DOUBLE_EQ(MonitorParams::from_scenario(s).push_stop_lateral, 1.5);
+}

@@ -15,6 +15,9 @@ struct MonitorParams {
   /// px C may be off p_i when a rotation ends: the next push starts there.
   double rotation_end_offset = 1.0;
   double push_end_tolerance = 0.5;  ///< px
+  /// px of lateral drift at which a realignment's pushers stand still: three
+  /// ε, but within three quarters of the push bound (from_scenario).
+  double push_stop_lateral = 1.5;
   /// px from the goal the path's last task may leave C at; beyond it one
   /// re-centring push follows (from_scenario: the last push's own end
   /// window, hypot(push_end_tolerance, align_epsilon)).
