@@ -56,7 +56,11 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   p.push_stop_lateral = std::max(std::min(3.0 * p.align_epsilon, 0.75 * scenario::kPushDeviationBound * d),
                                  1.5 * p.align_epsilon);
   p.push_end_tolerance = s.controller.push_end_tolerance;
-  p.final_tolerance = std::hypot(p.push_end_tolerance, p.align_epsilon);
+  // The last push may end hypot(end tolerance, ε) off the goal, more than
+  // the final-error bound of an M under 71 px (a 61-px 9-gon ended 0.66 px
+  // off, 1.08%): there one re-centring push follows from three quarters of it.
+  p.final_tolerance =
+      std::min(std::hypot(p.push_end_tolerance, p.align_epsilon), 0.75 * scenario::kFinalErrorBound * d);
   p.angle_tolerance = s.controller.angle_tolerance;
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
   p.robot_diameter = s.robots.diameter;

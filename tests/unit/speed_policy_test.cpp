@@ -82,3 +82,13 @@ TEST(SpeedPolicy, OnASmallMTheRealigningPushersStandStillWithinThePushBound) {
   for (auto& v : s.object.vertices) v *= 2.0;
   EXPECT_DOUBLE_EQ(MonitorParams::from_scenario(s).push_stop_lateral, 1.5);
 }
+
+TEST(SpeedPolicy, OnASmallMTheLastPushMayEndOnlyWithinTheFinalErrorBound) {
+  scenario::Scenario s;
+  s.object.vertices = {{-21.2, -21.2}, {21.2, -21.2}, {21.2, 21.2}, {-21.2, 21.2}};  // 60 px across
+  const double bound = scenario::kFinalErrorBound * s.object_diameter();              // 0.6 px
+  EXPECT_NEAR(MonitorParams::from_scenario(s).final_tolerance, 0.75 * bound, 1e-9)
+      << "the last push's own window, hypot(0.5, 0.5) px, is past the bound";
+  for (auto& v : s.object.vertices) v *= 2.0;
+  EXPECT_NEAR(MonitorParams::from_scenario(s).final_tolerance, std::hypot(0.5, 0.5), 1e-12);
+}

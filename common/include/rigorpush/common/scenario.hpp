@@ -96,6 +96,8 @@ struct ControllerSpec {
 /// them (launch_scripts/bounds.py).
 inline constexpr double kPushDeviationBound = 0.02;
 inline constexpr double kRotateDeviationBound = 0.05;
+/// C's distance from the goal when the run ends, as a share of M's diameter.
+inline constexpr double kFinalErrorBound = 0.01;
 
 struct Scenario {
   std::string file;  ///< where it was loaded from, for messages
