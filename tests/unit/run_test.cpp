@@ -484,10 +484,11 @@ Replayed replay(int late_by) {
   for (std::uint32_t k = 0; k < 400 && !run.over(); ++k) {
     run.on_world(world(k, run), t0 + seconds(1));
     for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(task_query(id, k));
-    for (int wait = 0; asked && static_cast<int>(k) >= static_cast<int>(due) + late_by && wait < 1; ++wait) {
+    if (asked && static_cast<int>(k) >= static_cast<int>(due) + late_by) {
+      const PlanRequestOut q = *asked;
       PlanResult again = straight_plan();
-      again.request_id = asked->request_id;
-      again.poses = {asked->start, {300, 500, 0}, {500, 500, 0}};
+      again.request_id = q.request_id;
+      again.poses = {q.start, {300, 500, 0}, {500, 500, 0}};
       again.length = 400;
       again.segments = 2;
       run.on_plan(again);
