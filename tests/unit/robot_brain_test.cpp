@@ -42,6 +42,15 @@ RobotBrain working_brain(Specialty s) {
   EXPECT_TRUE(std::holds_alternative<Needs>(out));  // it now needs its target
   return b;
 }
+// A pusher 130 px from its balance point, which M hides: it has asked
+// where its rest point is, to go round to it first.
+RobotBrain detouring_pusher(ControllerInfo& i) {
+  RobotBrain b = working_brain(Specialty::Pusher);
+  i = working_info(TaskType::Push);
+  see(i, PointType::PushBalance, {-50, 0}, false);
+  EXPECT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, i)));
+  return b;
+}
 }  // namespace
 
 TEST(RobotBrain, WantedPointsFollowTheThesisBehaviours) {
@@ -133,10 +142,8 @@ TEST(RobotBrain, HiddenTargetMeansRepositioningAlongTheControllersPath) {
 }
 
 TEST(RobotBrain, FromItsRestPointTheRobotGoesInAlongThePush) {
-  RobotBrain b = working_brain(Specialty::Pusher);
-  ControllerInfo i = working_info(TaskType::Push);
-  see(i, PointType::PushBalance, {-50, 0}, false);
-  ASSERT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, i)));
+  ControllerInfo i;
+  RobotBrain b = detouring_pusher(i);
   // Parked at the rest point: in to the balance point, however it is seen
   // (the detour is made once per point, never twice).
   see(i, PointType::PushRest, {-75, 0}, true);
@@ -283,10 +290,8 @@ TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
   // builds up to MAX_FORCE; the next waypoint, straight on, is a new target:
   // moving at the desired speed already, the robot then needs next to no
   // force, where a carried-over integral would still push with 10 N.
-  RobotBrain b = working_brain(Specialty::Pusher);
-  ControllerInfo i = working_info(TaskType::Push);
-  see(i, PointType::PushBalance, {-50, 0}, false);
-  ASSERT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, i)));
+  ControllerInfo i;
+  RobotBrain b = detouring_pusher(i);
   see(i, PointType::PushRest, {-75, 0}, false);
   i.reposition_path = std::vector<Vec2>{{80, 50}, {80, 100}};
   double built = 0.0;
