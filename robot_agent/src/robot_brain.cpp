@@ -50,7 +50,7 @@ Needs RobotBrain::initial_needs() const {
 std::variant<Needs, Want> RobotBrain::choose_want(const Situation& s) {
   const ControllerInfo& info = s.info;
   Want w = wanted_point(specialty_, info.task, info.subtask, info.rotation_dir);
-  const Want rest{rest_point_of(specialty_), Behavior::Repositioning, false};
+  const Want rest = rest_want(specialty_);
   if (detour_ && detour_->balance != w.point) detour_.reset();  // the task moved on
   if (detour_ && !detour_->reached_rest) {
     if (info.points.count(rest.point) && parked(s, rest)) {

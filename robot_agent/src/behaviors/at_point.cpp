@@ -28,8 +28,10 @@ Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir) {
   if (auto w = rotating_want(s, task, sub, rotation_dir)) return *w;
   // Repositioning, standing by during a push or the temporary push,
   // settling: each robot to its rest point.
-  return {rest_point_of(s), Behavior::Repositioning, false};
+  return rest_want(s);
 }
+
+Want rest_want(Specialty s) { return {rest_point_of(s), Behavior::Repositioning, false}; }
 
 bool parked(const Situation& s, const Want& want) {
   const auto point = s.info.points.find(want.point);

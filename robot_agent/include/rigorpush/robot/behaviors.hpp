@@ -173,6 +173,8 @@ Outcome waiting(const Situation& s, const Want& want);
 /// realignment, pushing, rotating), else the robot's rest point for
 /// repositioning.
 Want wanted_point(Specialty s, TaskType task, SubTask sub, int rotation_dir);
+/// Repositioning to the robot's own rest point.
+Want rest_want(Specialty s);
 
 /// A couple's want for behaviour `b` turning M counter-clockwise (`ccw`) or
 /// clockwise: the adjusters at their rotation points, the pushers at p_r.
