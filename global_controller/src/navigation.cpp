@@ -22,6 +22,8 @@ constexpr int kLanes = 5;  // lanes round M, 14 to 62 px out for a 10 px robot
 // A robot this share of a pitch outside a lane still takes it (it stands in
 // it, give or take a push).
 constexpr double kLaneSlack = 0.05;
+// Sides of the polygon round M's sweep: within 1% of the circle.
+constexpr int kSweepSides = 24;
 }  // namespace
 
 using geom::Polygon;
@@ -43,12 +45,20 @@ bool Navigator::segment_clear(const Vec2& a, const Vec2& b, const std::vector<Po
   return true;
 }
 
-std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object) const {
+std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object,
+                                      const Vec2& centre) const {
   std::vector<Polygon> blocks = grown_;
-  // Round M outside its repositioning lane: a line of robots brushing its
-  // corners would turn it.
-  blocks.push_back(geom::offset_convex(
-      object, std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance)));
+  // Round the disk M sweeps turning about its centre, outside its
+  // repositioning lane: the path is fixed when the robot leaves the entrance,
+  // and a rotation that begins while it is on its way swings M's corners
+  // into a path planned round M's sides (a rectangle at 48 robots, whose
+  // late arrivals shoved it 7 px off p_i in mid-turn). Where its slot lies
+  // inside the disk, the taxi ends on the disk and the robot goes on to its
+  // slot the way every robot near M does, round M's current lanes.
+  double reach = 0.0;
+  for (const Vec2& v : object) reach = std::max(reach, (v - centre).norm());
+  const double margin = std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance);
+  blocks.push_back(geom::translate(geom::disk_polygon(reach + margin, kSweepSides), centre));
   auto containing = [&](const Vec2& p) {
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
@@ -59,13 +69,12 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
     Vec2 p;
     int inside;  // block the node sits in (start or goal may), or -1
   };
-  // A robot pushed into M's margin leaves it straight away from M first,
+  // A robot inside the sweep leaves it straight away from M's centre first,
   // rather than along M's side.
   Vec2 start = from;
   std::vector<Vec2> prefix;
   if (geom::point_strictly_in_convex(from, blocks.back(), 1e-6)) {
-    const Vec2 c = geom::centroid(object);
-    const Vec2 away = (from - c).norm() > 1e-9 ? Vec2((from - c).normalized()) : Vec2{1, 0};
+    const Vec2 away = (from - centre).norm() > 1e-9 ? Vec2((from - centre).normalized()) : Vec2{1, 0};
     if (const auto hit = geom::ray_exit(from, away, blocks.back())) {
       start = hit->point + away * 1.0;
       prefix.push_back(start);
@@ -113,6 +122,15 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
   }
   path.insert(path.end(), prefix.begin(), prefix.end());
   std::reverse(path.begin(), path.end());
+  // The last leg into a slot inside the sweep ends where it enters it.
+  const bool slot_inside = nodes[1].inside == static_cast<int>(blocks.size()) - 1;
+  if (slot_inside && parent[1] >= 0) {
+    const Vec2 prev = path.size() >= 2 ? path[path.size() - 2] : start;
+    if (const auto cut = geom::clip_segment(prev, to, blocks.back())) {
+      path.back() = prev + (to - prev) * cut->first;
+      if (path.size() >= 2 && (path.back() - prev).norm() < 1e-6) path.pop_back();
+    }
+  }
   return path;
 }
 

@@ -63,7 +63,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
         nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, robots);
-  if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object);
+  if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose);
   if (q.queries & query::kCollision) a.collision = crowded(q, robots);
   return a;
 }
@@ -94,11 +94,12 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   return {};
 }
 
-std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, const geom::Polygon& object) const {
+std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, const geom::Polygon& object,
+                                            const geom::Pose& pose) const {
   // The thesis taxis every robot to q0, the lane point behind M, and
   // repositions it from there; a whole team arriving at one point jams it
-  // and shoves M. Each robot taxis to its own rest slot instead, around
-  // the obstacles and M.
+  // and shoves M. Each robot taxis towards its own rest slot instead,
+  // around the obstacles and the disk M sweeps turning.
   // The team leaves the entrance one robot at a time, the robot nearest
   // M first, so nobody's way there runs through robots still waiting.
   const Vec2 start = monitor_.start_position();
@@ -112,7 +113,7 @@ std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, con
     return {};  // an empty taxiing path means: not yet
   }
   const Specialty s = *m.specialty;
-  return nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object);
+  return nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object, pose.position());
 }
 
 bool TargetProvider::crowded(const Query& q, const RobotPositions& robots) const {

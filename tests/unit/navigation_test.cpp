@@ -21,7 +21,7 @@ TEST(Navigation, TaxiPathGoesAroundObstacles) {
   const Polygon wall{{400, 0}, {500, 0}, {500, 600}, {400, 600}};
   Navigator nav({wall}, p);
   const Polygon far_object = geom::translate(kRect, {900, 700});
-  const auto path = nav.taxi_path({300, 100}, {600, 100}, far_object);
+  const auto path = nav.taxi_path({300, 100}, {600, 100}, far_object, {900, 700});
   ASSERT_GE(path.size(), 2u);
   Vec2 prev{300, 100};
   for (const Vec2& q : path) {
@@ -29,6 +29,35 @@ TEST(Navigation, TaxiPathGoesAroundObstacles) {
     prev = q;
   }
   EXPECT_EQ(path.back(), Vec2(600, 100));
+}
+
+TEST(Navigation, ATaxiPathKeepsOutOfTheDiskMSweepsTurningAndEndsWhereItEntersIt) {
+  // kRect at (300, 300) reaches 59.9 px from its centre when it turns. A
+  // robot crossing from behind it to in front of it goes round that disk
+  // (grown by the 14 px clearance), not round M's sides; one whose slot is
+  // 20 px above M's top side (inside the disk) stops on the disk's rim.
+  const NavigationParams p = workspace();
+  Navigator nav({}, p);
+  const Vec2 c{300, 300};
+  const double reach = std::hypot(50.0, 33.0), rim = reach + p.reposition_clearance;
+  auto outside_sweep = [&](const std::vector<Vec2>& path, const Vec2& from) {
+    Vec2 prev = from;
+    for (const Vec2& q : path) {
+      EXPECT_GE(geom::distance_point_segment(c, prev, q), rim - 1e-6) << q.transpose();
+      prev = q;
+    }
+  };
+  const auto across = nav.taxi_path({150, 300}, {450, 300}, kPlacedRect, c);
+  ASSERT_GE(across.size(), 2u);
+  outside_sweep(across, {150, 300});
+  EXPECT_EQ(across.back(), Vec2(450, 300));
+
+  const Vec2 slot{300, 353};
+  const auto in = nav.taxi_path({300, 700}, slot, kPlacedRect, c);
+  ASSERT_FALSE(in.empty());
+  outside_sweep(in, {300, 700});
+  EXPECT_NEAR((in.back() - c).norm(), rim, 0.01 * rim);  // on the rim (a 24-gon round the circle)
+  EXPECT_LT((in.back() - slot).norm(), rim - 53.0 + 1.0);  // the rim point nearest the slot
 }
 
 TEST(Navigation, RepositionPathGoesRoundTheObjectAndVisibilityNeedsAClearLine) {

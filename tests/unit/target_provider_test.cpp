@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace rp;
 using namespace rp::controller;
 using namespace rp::controller::testing;
@@ -137,8 +139,16 @@ TEST(TargetProvider, TheTeamTaxisOutOneByOneNearestMFirstToItsRestSlots) {
     }
     const auto path = w.ask(id, query::kTaxiPath, step).path;
     ASSERT_FALSE(path.empty()) << id;
+    // To its rest slot, or where the way enters the disk M sweeps turning
+    // (kRect reaches 59.9 px; grown by the 14 px clearance).
     const Specialty s = *w.fleet.find(id)->specialty;
-    EXPECT_EQ(path.back(), w.monitor.point_for(w.monitor.rest_point(s), id, s));
+    const Vec2 slot = w.monitor.point_for(w.monitor.rest_point(s), id, s);
+    const double rim = std::hypot(50.0, 33.0) + 14.0, off = (path.back() - Vec2{300, 300}).norm();
+    if (path.back() != slot) {
+      EXPECT_GE(off, rim - 1e-6) << id;
+      EXPECT_LE(off, 1.01 * rim) << id;
+      EXPECT_LT((slot - Vec2{300, 300}).norm(), rim) << id;
+    }
   }
 }
 

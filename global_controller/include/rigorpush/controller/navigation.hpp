@@ -28,11 +28,14 @@ class Navigator {
  public:
   Navigator(std::vector<geom::Polygon> obstacles, NavigationParams params);
 
-  /// Shortest collision-free polyline for a robot from `from` to `to`
-  /// around the obstacles and `object` (M where it is now). The first point
-  /// is the first waypoint after `from`; the last is `to`. Falls back to the
-  /// straight line when no path exists.
-  std::vector<geom::Vec2> taxi_path(const geom::Vec2& from, const geom::Vec2& to, const geom::Polygon& object) const;
+  /// Shortest collision-free polyline for a robot from `from` to `to` (px)
+  /// around the obstacles and the disk `object` (M where it is now) sweeps
+  /// turning about `centre`, grown by the repositioning clearance. The
+  /// first point is the first waypoint after `from`; the last is `to`, or
+  /// where the way enters the sweep if `to` lies inside it. Falls back to
+  /// the straight line when no path exists.
+  std::vector<geom::Vec2> taxi_path(const geom::Vec2& from, const geom::Vec2& to, const geom::Polygon& object,
+                                    const geom::Vec2& centre) const;
 
   /// Waypoints around M's repositioning lane from the lane point nearest the
   /// robot to the lane point nearest `target`, the shorter way round unless

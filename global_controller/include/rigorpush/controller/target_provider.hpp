@@ -68,7 +68,8 @@ class TargetProvider {
   std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object,
                                           const RobotPositions& robots) const;
   /// Its way from the entrance to its rest slot, empty until it is released.
-  std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object) const;
+  std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object,
+                                    const geom::Pose& pose) const;
   /// The collision check of Behaviour 4.10: another robot within 1.05 diameters.
   bool crowded(const Query& q, const RobotPositions& robots) const;
 
