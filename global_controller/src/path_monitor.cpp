@@ -131,12 +131,8 @@ double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& ro
   // couple's net force can point backwards: an obtuse triangle slid 300 px
   // back down its segment while its pushers could not get behind it).
   const Task& t = task();
+  if (!side_turns(s)) return 0.0;
   const Vec2 push_dir = -stabilizer_.world_normal(couple_point(s));
-  // A side whose edge's foot lies off the edge's usable middle gets a point
-  // clamped onto the wrong side of it: its push would turn M the wrong way
-  // (a hull's final re-centre reoriented it 9° further off). It stands.
-  const double sense = couple_point(s) == couple_point_of(s, true) ? 1.0 : -1.0;
-  if (sense * geom::cross(stabilizer_.point(couple_point(s)) - object_.position(), push_dir) <= 0.0) return 0.0;
   const bool rotation = t.type == TaskType::Rotate;
   const Task& ft = frame_task();
   const double back = std::max(0.0, measure_.remaining - couple_.least_remaining);
@@ -226,8 +222,21 @@ bool PathMonitor::couple_active() const {
   return t.type == TaskType::Push && (subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw);
 }
 
+bool PathMonitor::side_turns(Specialty s) const {
+  // A side whose edge's foot lies off the edge's usable middle gets a point
+  // clamped onto the wrong side of it: its push would turn M the wrong way
+  // (a hull's final re-centre reoriented it 9° further off). It stands.
+  const PointType t = couple_point(s);
+  const double sense = t == couple_point_of(s, true) ? 1.0 : -1.0;
+  return sense * geom::cross(stabilizer_.point(t) - object_.position(), -stabilizer_.world_normal(t)) > 0.0;
+}
+
 bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
-  bool left = false, right = false;
+  // A side that stands (side_turns) is never coming: waiting for it held a
+  // right triangle's reorientations at 48 robots 240 steps each, the left
+  // side at its point and the right still at its rest rows, and the push
+  // of 800 px took 17496 steps (2858 at 12 robots).
+  bool left = !side_turns(Specialty::LeftAdjuster), right = !side_turns(Specialty::RightAdjuster);
   for (const RobotView& r : robots) {
     if (r.lost || r.specialty == Specialty::Pusher) continue;
     if (formation_standby(stabilizer_, couple_point(r.specialty), slot(r.id, r.specialty), params_.robot_diameter)) {

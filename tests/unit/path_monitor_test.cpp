@@ -239,6 +239,30 @@ TEST(PathMonitor, ACoupleSideThatWouldTurnMTheWrongWayStands) {
   EXPECT_GT(m.speed_scale(Specialty::RightAdjuster), 0.0);
 }
 
+TEST(PathMonitor, ACoupleWhoseOtherSideStandsIsMannedByTheSideThatTurns) {
+  // The same 10-gon: the left side stands, so the right side, at its point,
+  // starts turning M at once instead of waiting the manning timeout for a
+  // side that will never come.
+  const Polygon hull{{33.98, -87.39}, {49.18, -41.05}, {36.3, 46.25}, {29.37, 74.7}, {11.33, 83.68},
+                     {-29.4, 81.27}, {-50.19, 55.73}, {-35.58, -66.83}, {-23.61, -71.5}, {18.81, -86.81}};
+  const double heading = geom::deg_to_rad(-159.8);
+  const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
+  PathMonitor m(build_tasks({{0, 0, heading}, {100 * dir.x(), 100 * dir.y(), heading}}), hull, params(),
+                monitor_params());
+  m.update(0, {0, 0, heading}, {0, 0}, {});
+  m.update(1, {0, 0, heading}, {0, 0}, robots_at(m.stabilizer()));
+  const geom::Pose turned{10 * dir.x(), 10 * dir.y(), heading + geom::deg_to_rad(2.0)};
+  m.update(2, turned, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
+  const RobotView right{3, Specialty::RightAdjuster, m.point_for(PointType::RightRotCw, 3, Specialty::RightAdjuster),
+                        false};
+  const RobotView left{2, Specialty::LeftAdjuster, {-400, 0}, false};
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster, right), 0.0);  // not manned yet: it waits
+  m.update(3, turned, {0, 0}, {right, left});
+  EXPECT_GT(m.speed_scale(Specialty::RightAdjuster, right), 0.0);
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
+}
+
 TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
   PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
   m.update(0, {0, 0, 0}, {0, 0}, {});

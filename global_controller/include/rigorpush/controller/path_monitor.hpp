@@ -175,7 +175,10 @@ class PathMonitor {
   bool couple_active() const;
   /// The rotation point an adjuster of `s` pushes at in the current couple.
   PointType couple_point(Specialty s) const;
-  /// True when an adjuster of each side stands at its couple point.
+  /// True if side `s`'s push at its couple point turns M the couple's way.
+  bool side_turns(Specialty s) const;
+  /// True when an adjuster of each side that turns M stands at its couple
+  /// point.
   bool couple_manned(const std::vector<RobotView>& robots) const;
   static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
   /// Robot diameters from its rest slot: where a robot counts itself parked
