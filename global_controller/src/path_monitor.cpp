@@ -13,28 +13,44 @@ using geom::Vec2;
 
 namespace {
 
-// The temporary push's direction: of the edges' inward normals that a
-// pusher can push along through C (the foot of the perpendicular on the
-// edge's middle, PushRule), the one nearest `wanted`, if within 60° of it.
-// A push along the wanted direction itself meets an arbitrary edge, whose
-// normal then carries M off it: an obtuse triangle's recentre moved C 6 px
-// sideways and out of the rotation bound.
-Vec2 square_push_axis(const geom::Polygon& shape, double theta, const Vec2& wanted, double robot_diameter) {
+// The pushes a pusher can make through C: the edges' inward normals whose
+// feet of the perpendicular from C lie on the edge's middle (PushRule).
+std::vector<Vec2> square_pushes(const geom::Polygon& shape, double theta, double robot_diameter) {
   const PushRule rule{shape, robot_diameter};
-  Vec2 best = wanted;
-  double best_cos = 0.5;
+  std::vector<Vec2> out;
   for (std::size_t i = 0; i < shape.size(); ++i) {
     const Vec2 e = shape[(i + 1) % shape.size()] - shape[i];
     const Vec2 inward = geom::rotate(Vec2{-e.y(), e.x()}.normalized(), theta);
-    if (rule.obliquity(theta, inward) > 1e-6) continue;
-    if (inward.dot(wanted) > best_cos) {
-      best_cos = inward.dot(wanted);
-      best = inward;
-    }
+    if (rule.obliquity(theta, inward) <= 1e-6) out.push_back(inward);
   }
-  return best;
+  return out;
 }
 
+}  // namespace
+
+TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object, const Vec2& target,
+                           double robot_diameter) {
+  const Vec2 w = target - object.position();
+  const Vec2 wanted = w / std::max(w.norm(), 1e-12);
+  // The square push nearest the way, to p_i's foot on it: along it C only
+  // nears p_i. Where it is far off the way (a triangle's normals lie 120° or
+  // more apart) the next leg, from the foot, is along another edge's normal:
+  // alternating, the legs close in on p_i. Two legs summing to the way
+  // would take C further off than it is whenever no normal lies within 60°
+  // of the way. Only if no square push gains at all, along the way itself
+  // (an arbitrary edge meets it, and that edge's normal carries M off it).
+  TemporaryLeg leg{wanted, target};
+  double best_cos = 0.0;
+  for (const Vec2& n : square_pushes(shape, object.theta, robot_diameter)) {
+    if (n.dot(wanted) > best_cos) {
+      best_cos = n.dot(wanted);
+      leg.axis = n;
+    }
+  }
+  return leg;
+}
+
+namespace {
 }  // namespace
 
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
@@ -352,6 +368,8 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     m.rotation_remaining = ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);
     m.deviation = (c - ft.from).norm();
     m.deviation_rotate = ft.type == TaskType::Rotate;
+    // A rotation's temporary push is a push of its own, to its leg's end.
+    if (subtask_ == SubTask::TemporaryPush) m.remaining = (temp_target_ - c).dot(temp_axis_world_);
   }
 }
 
@@ -440,10 +458,12 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   const Vec2 c = object.position();
   const double off = (c - t.from).norm();
   const bool pushing_back = subtask_ == SubTask::TemporaryPush;
-  // The temporary push is a push task of its own from where C was to p_i:
-  // it ends at p_i's foot on its line even if C is not exactly back (a new
-  // one starts, along the new direction, if still needed).
-  const bool short_of_target = !pushing_back || (t.from - c).dot(temp_axis_world_) > params_.push_end_tolerance;
+  // The temporary push is a push task of its own from where C was towards
+  // p_i (temporary_leg): it ends at its target's foot on its line even if C
+  // is not exactly back (a new one starts, along the new direction, if
+  // still needed).
+  const bool short_of_target =
+      !pushing_back || (temp_target_ - c).dot(temp_axis_world_) > params_.push_end_tolerance;
   const double threshold =
       pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
   // A couple whose two push directions both point along C's drift (edges
@@ -458,8 +478,10 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;
       temp_for_block_ = blocked && off <= threshold;
-      temp_axis_world_ = square_push_axis(stabilizer_.shape(), object.theta, (t.from - c).normalized(),
-                                          params_.robot_diameter);
+      const TemporaryLeg leg = temporary_leg(stabilizer_.shape(), object, t.from, params_.robot_diameter);
+      temp_axis_world_ = leg.axis;
+      temp_target_ = leg.target;
+      measure_.remaining = (temp_target_ - c).dot(temp_axis_world_);
       temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
       stabilizer_.reset_memory();
       update_stabilizer();

@@ -27,7 +27,11 @@ double SpeedPolicy::standby(double off_slot) const {
 
 double SpeedPolicy::temporary_push(Specialty s, const Measure& m) const {
   if (s != Specialty::Pusher) return 1.0;
-  return std::min(p_.correcting_speed_scale, ramp(m.deviation, 2.0 * p_.rotation_recentre));
+  // On what is left of its own leg, not on C's distance from p_i: pushed
+  // the wrong way (a pusher on an edge whose normal leads off the leg),
+  // the deviation grows and a ramp on it never slowed them (an obtuse
+  // triangle at 48 robots: 7.6 -> 27 px in 100 steps).
+  return std::min(p_.correcting_speed_scale, ramp(std::max(0.0, m.remaining), 2.0 * p_.rotation_recentre));
 }
 
 double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {

@@ -327,6 +327,39 @@ TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) 
   }
 }
 
+TEST(PathMonitor, ATemporaryPushIsSquareToTheEdgeNearestTheWayAndOnlyNearsPi) {
+  // The generated obtuse triangle at 48 robots, at 122.4° and 8.3 px off
+  // p_i towards its obtuse corner: no edge's normal lies within 60° of the
+  // way. Pushed along the way itself, its long edge carried C 27 px off.
+  // The square push nearest the way (75° off) takes C to p_i's foot on it;
+  // from there the next leg is square to another edge; every leg leaves C
+  // nearer p_i.
+  const Polygon obtuse{{-8, -17.97}, {44.07, -17.97}, {-36.07, 35.94}};
+  const double theta = geom::deg_to_rad(122.39);
+  const Vec2 p_i{290, 110};
+  auto is_square = [&](const Vec2& axis) {
+    const Vec2 body = geom::rotate(axis, -theta);
+    for (std::size_t i = 0; i < obtuse.size(); ++i) {
+      const Vec2 e = obtuse[(i + 1) % obtuse.size()] - obtuse[i];
+      if (body.dot(Vec2{-e.y(), e.x()}.normalized()) > 1.0 - 1e-9) return true;
+    }
+    return false;
+  };
+  Vec2 c{287.74, 101.98};
+  double off = (p_i - c).norm();
+  for (int leg_no = 0; leg_no < 6; ++leg_no) {
+    SCOPED_TRACE(leg_no);
+    const TemporaryLeg leg = temporary_leg(obtuse, {c.x(), c.y(), theta}, p_i, 10.0);
+    EXPECT_EQ(leg.target, p_i);
+    EXPECT_TRUE(is_square(leg.axis));
+    ASSERT_GT(leg.axis.dot(p_i - c), 0.0);
+    c += leg.axis * leg.axis.dot(p_i - c);  // to the foot
+    EXPECT_LT((p_i - c).norm(), off);
+    off = (p_i - c).norm();
+  }
+  EXPECT_LT(off, 0.6 * 8.33);  // slowly: 8.33 -> 4.22 px in six legs
+}
+
 TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
   // C 1.8 px back and 0.3 px to the right: the right side's push carries it
   // 1.07 px further (that side stops), the left side's 0.17 px (it slows).

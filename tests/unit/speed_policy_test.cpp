@@ -38,13 +38,17 @@ TEST(SpeedPolicy, ARealignmentSlowsThePushersAndEasesThemOffAsTheDriftGrows) {
   EXPECT_DOUBLE_EQ(p.push(Specialty::RightAdjuster, SubTask::DriftedRight, push_at(200, -9)), 1.0);
 }
 
-TEST(SpeedPolicy, TheTemporaryPushSlowsAsCNearsItsPoint) {
+TEST(SpeedPolicy, TheTemporaryPushSlowsAsCNearsItsLegsEndHoweverFarOffPiItIs) {
   const SpeedPolicy p = policy();
   Measure m;
   m.deviation = 20.0;
+  m.remaining = 20.0;
   EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::Pusher, m), 0.3);
-  m.deviation = 4.0;
+  m.remaining = 4.0;
   EXPECT_NEAR(p.temporary_push(Specialty::Pusher, m), 0.2, 1e-12);
+  // Pushed off its leg, C is far from p_i but the leg is nearly done.
+  m.remaining = -3.0;
+  EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::Pusher, m), 0.1);
   EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::LeftAdjuster, m), 1.0);
 }
 

@@ -46,6 +46,21 @@ struct CoupleState {
   }
 };
 
+/// One temporary push (Algorithm 4.6): along `axis` (unit, world) until C
+/// reaches `target`'s foot on it (px, world).
+struct TemporaryLeg {
+  geom::Vec2 axis{1, 0};
+  geom::Vec2 target{0, 0};
+};
+
+/// The temporary push that takes C from `object`'s position towards
+/// `target` (p_i), px: along the square push (an inward edge normal a
+/// pusher can push along through C) nearest the way, to p_i's foot on it,
+/// or along the way itself if no square push gains. `shape` is M in its
+/// body frame.
+TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object, const geom::Vec2& target,
+                           double robot_diameter);
+
 /// What the monitor saw of one robot this step.
 struct RobotView {
   std::uint16_t id = 0;
@@ -203,6 +218,7 @@ class PathMonitor {
   std::vector<std::pair<std::uint16_t, double>> timed_out_;
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};
+  geom::Vec2 temp_target_{0, 0};  ///< where the temporary push ends (its foot on the axis), world px
   bool temp_for_block_ = false;  ///< the temporary push began because the couple was blocked
   CoupleState couple_;
   Task done_task_{};
