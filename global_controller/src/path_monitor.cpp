@@ -124,7 +124,19 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   if (couple_active()) return couple_speed(s, robot);
   if (t.type == TaskType::Rotate) return speed_.temporary_push(s, measure_);
   if (t.type != TaskType::Push) return 1.0;
+  if (s == Specialty::Pusher && correction_pushes_back()) return 0.0;
   return speed_.push(s, subtask_, measure_);
+}
+
+bool PathMonitor::correction_pushes_back() const {
+  // A realignment on an edge whose normal leans back along the push (a
+  // triangle's hypotenuse) presses M into the pushers: pushing on, however
+  // slowly, a blocked pusher's drive presses with all of MAX_FORCE, and a
+  // right triangle at 3 robots stood 2400 steps between the two. They stand
+  // (and yield, robot side) while it realigns.
+  if (subtask_ != SubTask::DriftedLeft && subtask_ != SubTask::DriftedRight) return false;
+  const PointType side = subtask_ == SubTask::DriftedLeft ? PointType::LeftBalance : PointType::RightBalance;
+  return -stabilizer_.world_normal(side).dot(frame_task().axis) < 0.0;
 }
 
 double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& robot) const {

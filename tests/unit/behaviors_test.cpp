@@ -158,6 +158,20 @@ TEST(Realignment, TheSideCDriftedToPushesTheOtherRests) {
   EXPECT_FALSE(p.motion.arrive) << "a balance point is pushed against, not parked at";
 }
 
+TEST(Realignment, APusherToldToStandYieldsToM) {
+  // Its share 0: it holds its point with a tenth of MAX_FORCE, not braced
+  // at all of it against the adjuster's correction.
+  Fixture f;
+  f.see(PointType::PushBalance, {-5, 0});
+  f.info.speed_scale = 0.0;
+  const Want w = *realignment_want(Specialty::Pusher, TaskType::Push, SubTask::DriftedRight);
+  const Proposal p = proposal(realignment(f.situation(), w));
+  EXPECT_EQ(p.motion.speed, 0.0);
+  EXPECT_DOUBLE_EQ(p.motion.force_limit, 0.1 * f.params.max_force);
+  f.info.speed_scale = 0.3;
+  EXPECT_EQ(proposal(realignment(f.situation(), w)).motion.force_limit, 0.0) << "pushing: all of MAX_FORCE";
+}
+
 TEST(Pushing, PushersPushAtTheBalancePointAlsoInTheTemporaryPush) {
   EXPECT_EQ(pushing_want(Specialty::Pusher, TaskType::Push, SubTask::None)->point, PointType::PushBalance);
   EXPECT_EQ(pushing_want(Specialty::Pusher, TaskType::Rotate, SubTask::TemporaryPush)->point, PointType::PushBalance);

@@ -277,6 +277,27 @@ TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
   EXPECT_EQ(m.subtask(), SubTask::TurnedCw);  // beyond the threshold the heading comes first again
 }
 
+TEST(PathMonitor, PushersStandWhileARealignmentPushesMBackIntoThem) {
+  // The triangle's side edges' inward normals lean back (-x): a realignment
+  // there presses M into the pushers, who stand. A rectangle's side push is
+  // square to the path: its pushers ease on as the drift says.
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  for (const bool triangle : {true, false}) {
+    SCOPED_TRACE(triangle ? "triangle" : "rectangle");
+    PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), triangle ? tri : kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {50, 0.7, 0}, {0, 0}, {});
+    ASSERT_EQ(m.subtask(), SubTask::DriftedLeft);
+    if (triangle) {
+      EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.0);
+    } else {
+      EXPECT_GT(m.speed_scale(Specialty::Pusher), 0.0);
+    }
+    EXPECT_GT(m.speed_scale(Specialty::LeftAdjuster), 0.0);
+  }
+}
+
 TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   // A reorientation's couple crept M 3 px past the goal: the push counts as
   // done, and a push back from there (with its reposition) follows.

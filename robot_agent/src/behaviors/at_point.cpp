@@ -8,6 +8,11 @@ namespace rp::robot {
 
 namespace {
 constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired speed a pushing robot is stalled
+/// The share of MAX_FORCE a robot told to stand at its point holds with.
+/// Enough to stop its own drift (0.5 kg: 2 m/s² at the default 10 N); far
+/// less than what one adjuster at MAX_FORCE has left over M's floor
+/// friction (5.9 N for the default 2 kg at 0.3), so it yields to a push on M.
+constexpr double kStandForceShare = 0.1;
 
 }  // namespace
 
@@ -55,11 +60,17 @@ Motion point_motion(const Situation& s, const Want& want) {
   const bool stalled = s.self.velocity.norm() < kStallSpeedShare * speed;
   const bool pressed =
       touching && (want.behavior == Behavior::Rotating || (want.behavior == Behavior::Reorientation && stalled));
+  // Told to stand (a pusher while an adjuster realigns, a couple side that
+  // waits), a robot braced at MAX_FORCE is a wall: a right triangle's
+  // realignment at 3 robots pushed M into its standing pusher and neither
+  // moved for 2400 steps. It yields instead.
+  const bool standing = want.balance && speed <= 0.0;
+  const double force_limit = standing ? kStandForceShare * p.max_force : pressed ? p.max_force * p.boost_factor : 0.0;
   return Motion{target,
                 speed,
                 !want.balance,
                 {DriveTarget::StabilizerPoint, static_cast<int>(want.point)},
-                pressed ? p.max_force * p.boost_factor : 0.0,
+                force_limit,
                 !want.balance};
 }
 

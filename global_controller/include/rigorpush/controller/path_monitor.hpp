@@ -170,6 +170,8 @@ class PathMonitor {
   bool couple_blocked(const geom::Vec2& drift) const;
   /// After the last task: M settles to rest.
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
+  /// True while a realignment's push has a component back along the push.
+  bool correction_pushes_back() const;
   /// The share of a robot in the couple (couple_active()).
   double couple_speed(Specialty s, const std::optional<RobotView>& robot) const;
 
