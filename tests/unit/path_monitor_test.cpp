@@ -217,48 +217,51 @@ TEST(PathMonitor, AReorientationsCoupleMayNotSlideMBackDownItsSegment) {
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster), 0.0);
 }
 
+// A generated 10-gon's final re-centre, pushed west-north-west at -159.8°,
+// turned 2° counter-clockwise at step 2 (TurnedCcw): its left edge's foot
+// lies off its middle, so its clockwise point is clamped onto the
+// counter-clockwise side of it.
+struct HullRecentre {
+  static geom::Pose turned() {
+    const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
+    return {10 * dir.x(), 10 * dir.y(), heading() + geom::deg_to_rad(2.0)};
+  }
+  static double heading() { return geom::deg_to_rad(-159.8); }
+  static PathMonitor monitor() {
+    const Polygon hull{{33.98, -87.39}, {49.18, -41.05}, {36.3, 46.25}, {29.37, 74.7}, {11.33, 83.68},
+                       {-29.4, 81.27}, {-50.19, 55.73}, {-35.58, -66.83}, {-23.61, -71.5}, {18.81, -86.81}};
+    const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
+    PathMonitor m(build_tasks({{0, 0, heading()}, {100 * dir.x(), 100 * dir.y(), heading()}}), hull, params(),
+                  monitor_params());
+    m.update(0, {0, 0, heading()}, {0, 0}, {});
+    m.update(1, {0, 0, heading()}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, turned(), {0, 0}, {});
+    return m;
+  }
+};
+
 TEST(PathMonitor, ACoupleSideThatWouldTurnMTheWrongWayStands) {
-  // A generated 10-gon's final re-centre, pushed west-north-west at -159.8°:
-  // the left edge's foot lies off its middle, so its clockwise point is
-  // clamped onto the counter-clockwise side of it. Reorienting M clockwise,
-  // the left side would turn it further off; only the right side pushes.
-  const Polygon hull{{33.98, -87.39}, {49.18, -41.05}, {36.3, 46.25}, {29.37, 74.7}, {11.33, 83.68},
-                     {-29.4, 81.27}, {-50.19, 55.73}, {-35.58, -66.83}, {-23.61, -71.5}, {18.81, -86.81}};
-  const double heading = geom::deg_to_rad(-159.8);
-  const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
-  PathMonitor m(build_tasks({{0, 0, heading}, {100 * dir.x(), 100 * dir.y(), heading}}), hull, params(),
-                monitor_params());
-  m.update(0, {0, 0, heading}, {0, 0}, {});
-  m.update(1, {0, 0, heading}, {0, 0}, robots_at(m.stabilizer()));
-  const geom::Pose turned{10 * dir.x(), 10 * dir.y(), heading + geom::deg_to_rad(2.0)};
-  m.update(2, turned, {0, 0}, {});
+  // Reorienting M clockwise, the left side would turn it further off; only
+  // the right side pushes.
+  PathMonitor m = HullRecentre::monitor();
   ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
   const std::uint32_t manned = 2 + PathMonitor::kMannedTimeoutSteps;
-  for (std::uint32_t k = 3; k <= manned; ++k) m.update(k, turned, {0, 0}, {});
+  for (std::uint32_t k = 3; k <= manned; ++k) m.update(k, HullRecentre::turned(), {0, 0}, {});
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster), 0.0);
   EXPECT_GT(m.speed_scale(Specialty::RightAdjuster), 0.0);
 }
 
 TEST(PathMonitor, ACoupleWhoseOtherSideStandsIsMannedByTheSideThatTurns) {
-  // The same 10-gon: the left side stands, so the right side, at its point,
-  // starts turning M at once instead of waiting the manning timeout for a
-  // side that will never come.
-  const Polygon hull{{33.98, -87.39}, {49.18, -41.05}, {36.3, 46.25}, {29.37, 74.7}, {11.33, 83.68},
-                     {-29.4, 81.27}, {-50.19, 55.73}, {-35.58, -66.83}, {-23.61, -71.5}, {18.81, -86.81}};
-  const double heading = geom::deg_to_rad(-159.8);
-  const Vec2 dir = Vec2{-0.966, 0.257}.normalized();
-  PathMonitor m(build_tasks({{0, 0, heading}, {100 * dir.x(), 100 * dir.y(), heading}}), hull, params(),
-                monitor_params());
-  m.update(0, {0, 0, heading}, {0, 0}, {});
-  m.update(1, {0, 0, heading}, {0, 0}, robots_at(m.stabilizer()));
-  const geom::Pose turned{10 * dir.x(), 10 * dir.y(), heading + geom::deg_to_rad(2.0)};
-  m.update(2, turned, {0, 0}, {});
+  // The left side stands, so the right side, at its point, starts turning M
+  // at once instead of waiting the manning timeout for a side that will
+  // never come.
+  PathMonitor m = HullRecentre::monitor();
   ASSERT_EQ(m.subtask(), SubTask::TurnedCcw);
   const RobotView right{3, Specialty::RightAdjuster, m.point_for(PointType::RightRotCw, 3, Specialty::RightAdjuster),
                         false};
   const RobotView left{2, Specialty::LeftAdjuster, {-400, 0}, false};
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::RightAdjuster, right), 0.0);  // not manned yet: it waits
-  m.update(3, turned, {0, 0}, {right, left});
+  m.update(3, HullRecentre::turned(), {0, 0}, {right, left});
   EXPECT_GT(m.speed_scale(Specialty::RightAdjuster, right), 0.0);
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::LeftAdjuster, left), 0.0);
 }
