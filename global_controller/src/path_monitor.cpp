@@ -89,6 +89,7 @@ PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, Stabilize
   // Room for a final re-centre, so appending it never moves the task a
   // reference in update() points at.
   tasks_.reserve(tasks_.size() + 2);
+  for (const Vec2& v : stabilizer_.shape()) sweep_radius_ = std::max(sweep_radius_, v.norm());
   for (const Task& t : tasks_) {
     if (t.type == TaskType::Push) total_length_ += t.length();
   }
@@ -288,7 +289,25 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
 }
 
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
-  return formation_point(stabilizer_, t, slot(id, s), params_.robot_diameter, free_);
+  const TeamSlot sl = slot(id, s);
+  const Vec2 p = formation_point(stabilizer_, t, sl, params_.robot_diameter, free_);
+  const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
+  return standing_by && frame_task().type == TaskType::Rotate ? outside_sweep(p) : p;
+}
+
+Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
+  // A rest slot 2.5 diameters off an edge's middle is well inside the disk
+  // a turning M's corners sweep: a hull at 12 robots turning 0.8° a step
+  // struck its pushers standing by and was thrown 13 px off p_i. Through
+  // a rotation (and the reposition before it) those standing by wait on
+  // the ray from C through their slot, beyond the sweep and the innermost
+  // lane's clearance, unless that place is walled off.
+  const Vec2 c = object_.position();
+  const Vec2 out = p - c;
+  const double r = sweep_radius_ + kSweepClearance * params_.robot_diameter;
+  if (out.norm() >= r || out.norm() < 1e-9) return p;
+  const Vec2 q = c + out.normalized() * r;
+  return !free_ || free_(p, q) ? q : p;
 }
 
 double PathMonitor::off_slot(PointType t, const RobotView& r) const {

@@ -64,7 +64,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   }
   if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, robots);
   if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose);
-  if (q.queries & query::kCollision) a.collision = crowded(q, robots);
+  if (q.queries & query::kCollision) a.collision = crowded(q, robots, object);
   return a;
 }
 
@@ -116,7 +116,11 @@ std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, con
   return nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object, pose.position());
 }
 
-bool TargetProvider::crowded(const Query& q, const RobotPositions& robots) const {
+bool TargetProvider::crowded(const Query& q, const RobotPositions& robots, const geom::Polygon& object) const {
+  // A robot touching M never spins out of a crowd: spinning, it drives M
+  // along its edge like a wheel through the contact's friction (a 48-robot
+  // 8-gon's adjusters standing by shoved it 7 px off p_i in mid-rotation).
+  if (geom::distance_point_convex(q.position, object) < kTouchingM * robot_diameter_) return false;
   for (const auto& [id, p] : robots) {
     if (id != q.robot_id && (p - q.position).norm() < 1.05 * robot_diameter_) return true;
   }

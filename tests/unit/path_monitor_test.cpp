@@ -301,6 +301,39 @@ TEST(PathMonitor, PushersStandWhileARealignmentPushesMBackIntoThem) {
   }
 }
 
+TEST(PathMonitor, ThroughARotationThoseStandingByWaitBeyondMsSweep) {
+  // kRect reaches 59.9 px from C. A rest slot 2.5 diameters off an edge's
+  // middle is nearer than that on its long sides. In the reposition before
+  // a rotation and in the rotation, those standing by wait on the ray from
+  // C through their slot, at the sweep plus 1.4 diameters (73.9 px) if
+  // nearer; points on M stay where they are, and so do rest slots in a push.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 1.0}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  const double rim = std::hypot(50.0, 33.0) + 14.0;
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.frame_task().type, TaskType::Push);
+  for (PointType t : {PointType::LeftRest, PointType::RightRest, PointType::PushRest}) {
+    EXPECT_EQ(m.point_for(t, 1, Specialty::LeftAdjuster), formation_point(m.stabilizer(), t, TeamSlot{}, 10.0));
+  }
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.frame_task().type, TaskType::Rotate);
+  const Vec2 c{100, 0};
+  bool moved = false;
+  for (const auto& [t, s] : {std::pair{PointType::LeftRest, Specialty::LeftAdjuster},
+                             std::pair{PointType::RightRest, Specialty::RightAdjuster},
+                             std::pair{PointType::PushRest, Specialty::Pusher}}) {
+    const Vec2 slot = formation_point(m.stabilizer(), t, TeamSlot{}, 10.0);
+    const Vec2 rest = m.point_for(t, 1, s);
+    EXPECT_NEAR((rest - c).norm(), std::max(rim, (slot - c).norm()), 1e-6);
+    EXPECT_NEAR(geom::cross((rest - c).normalized(), (slot - c).normalized()), 0.0, 1e-9);
+    moved = moved || (rest - slot).norm() > 1.0;
+  }
+  EXPECT_TRUE(moved);
+  const Vec2 balance = m.point_for(PointType::LeftBalance, 1, Specialty::LeftAdjuster);
+  EXPECT_EQ(balance, formation_point(m.stabilizer(), PointType::LeftBalance, TeamSlot{}, 10.0));
+}
+
 TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   // A reorientation's couple crept M 3 px past the goal: the push counts as
   // done, and a push back from there (with its reposition) follows.

@@ -160,3 +160,14 @@ TEST(TargetProvider, TheCollisionCheckIsAnyOtherRobotWithinADiameter) {
   w.positions[8] = w.positions.at(1) + Vec2{10.6, 0};
   EXPECT_FALSE(w.ask(1, query::kCollision).collision);
 }
+
+TEST(TargetProvider, ARobotTouchingMIsNeverToldToSpin) {
+  // M spans x 250..350: robot 1 6 px off its left side, robot 2 10.4 px
+  // behind it. Robot 1 touches M and would drive it like a wheel; robot 2
+  // is 16.4 px out and slips past.
+  World w;
+  w.positions[1] = {244, 300};
+  w.positions[2] = {233.6, 300};
+  EXPECT_FALSE(w.ask(1, query::kCollision).collision);
+  EXPECT_TRUE(w.ask(2, query::kCollision).collision);
+}

@@ -185,6 +185,12 @@ class PathMonitor {
   /// The frame robots keep after the last task.
   void set_done_task();
   bool robots_ready(const std::vector<RobotView>& robots) const;
+  /// `p` moved out along the ray from C to beyond the disk M sweeps turning
+  /// (plus kSweepClearance diameters), if it is inside and the place is free.
+  geom::Vec2 outside_sweep(const geom::Vec2& p) const;
+  /// Diameters beyond M's sweep a robot standing by in a rotation waits at:
+  /// the innermost repositioning lane's clearance.
+  static constexpr double kSweepClearance = 1.4;
   /// How far a robot stands from its own slot of point `t`, px.
   double off_slot(PointType t, const RobotView& r) const;
   /// True while the adjusters turn M by a couple: a rotation, or a
@@ -217,6 +223,7 @@ class PathMonitor {
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   FreePoint free_;
+  double sweep_radius_ = 0.0;  ///< px from C to M's farthest vertex
   std::vector<std::pair<std::uint16_t, double>> timed_out_;
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};

@@ -70,8 +70,11 @@ class TargetProvider {
   /// Its way from the entrance to its rest slot, empty until it is released.
   std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object,
                                     const geom::Pose& pose) const;
-  /// The collision check of Behaviour 4.10: another robot within 1.05 diameters.
-  bool crowded(const Query& q, const RobotPositions& robots) const;
+  /// The collision check of Behaviour 4.10: another robot within 1.05
+  /// diameters, unless the robot touches M (`object`, world px): within
+  /// kTouchingM diameters of it, a spin would drive M like a wheel.
+  bool crowded(const Query& q, const RobotPositions& robots, const geom::Polygon& object) const;
+  static constexpr double kTouchingM = 0.7;  ///< robot diameters from M's boundary to the robot's centre
 
   const Fleet& fleet_;
   const PathMonitor& monitor_;
