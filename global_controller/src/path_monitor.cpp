@@ -86,9 +86,9 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
 
 PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
     : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp), speed_(mp) {
-  // Room for a final re-centre, so appending it never moves the task a
+  // Room for the final re-centres, so appending one never moves the task a
   // reference in update() points at.
-  tasks_.reserve(tasks_.size() + 2);
+  tasks_.reserve(tasks_.size() + 2 * kMaxFinalRecentres);
   for (const Vec2& v : stabilizer_.shape()) sweep_radius_ = std::max(sweep_radius_, v.norm());
   for (const Task& t : tasks_) {
     if (t.type == TaskType::Push) total_length_ += t.length();
@@ -207,7 +207,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
 }
 
 void PathMonitor::append_final_recentre(const Vec2& c) {
-  final_recentre_added_ = true;
+  ++final_recentres_;
   const Task& last = tasks_.back();
   Task push;
   push.type = TaskType::Push;
@@ -437,9 +437,13 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
 
 void PathMonitor::advance(std::uint32_t step, const std::vector<RobotView>& robots, const Vec2& c) {
   const Task& t = tasks_[index_];
-  if (index_ + 1 == tasks_.size() && !final_recentre_added_ && (c - t.to).norm() > params_.final_tolerance) {
+  if (index_ + 1 == tasks_.size() && final_recentres_ < kMaxFinalRecentres &&
+      (c - t.to).norm() > params_.final_tolerance) {
     // The last task left C off the goal: a rotation's couple drifts it, and
     // a push can overrun its end (a reorientation's couple creeps M along).
+    // A re-centre can overrun too (a trapezoid shoved as the team came back
+    // from its last rotation went 67 px past the goal): a few more follow,
+    // each from where C is.
     append_final_recentre(c);
   }
   if (tasks_[index_].type == TaskType::Push) done_length_ += tasks_[index_].length();
@@ -580,12 +584,12 @@ void PathMonitor::replace_rest(std::vector<Task> tasks, std::uint32_t step, cons
   tasks_.erase(tasks_.begin() + static_cast<std::ptrdiff_t>(std::min(index_, tasks_.size())), tasks_.end());
   index_ = tasks_.size();
   tasks_.insert(tasks_.end(), tasks.begin(), tasks.end());
-  tasks_.reserve(tasks_.size() + 2);
+  tasks_.reserve(tasks_.size() + 2 * kMaxFinalRecentres);
   total_length_ = done_length_;
   for (std::size_t i = index_; i < tasks_.size(); ++i) {
     if (tasks_[i].type == TaskType::Push) total_length_ += tasks_[i].length();
   }
-  final_recentre_added_ = false;
+  final_recentres_ = 0;
   set_done_task();
   finished_ = false;
   stall_.restart(step);

@@ -347,6 +347,18 @@ TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   EXPECT_EQ(m.task().type, TaskType::Reposition);
   EXPECT_NEAR(m.frame_task().axis.x(), -1.0, 0.01);
   EXPECT_FALSE(m.settling());
+  // The re-centres overrun in turn, 3.5 px each way: each is followed by
+  // another, up to three in all.
+  std::uint32_t step = 3;
+  geom::Pose at{103, 0.2, 0};
+  for (const double x : {96.5, 103.5, 96.5}) {
+    m.update(step++, at, {0, 0}, robots_at(m.stabilizer()));
+    ASSERT_EQ(m.task().type, TaskType::Push);
+    at = {x, 0, 0};
+    m.update(step++, at, {0, 0}, far);
+  }
+  EXPECT_EQ(m.task_count(), 8u);
+  EXPECT_GE(m.task_index(), m.task_count()) << "no fourth: done, C left where it is";
 }
 
 TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) {

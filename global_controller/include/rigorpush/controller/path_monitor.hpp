@@ -179,6 +179,9 @@ class PathMonitor {
   /// A path whose last task left C off the goal (a rotation's drift, a push
   /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
+  /// At most this many final re-centres per plan: each is a push of its
+  /// own, and one that keeps overrunning is for the stall watch.
+  static constexpr int kMaxFinalRecentres = 3;
   void update_stabilizer();
   /// The stall watch's measures of this step.
   void feed_stall(std::uint32_t step);
@@ -233,7 +236,7 @@ class PathMonitor {
   Task done_task_{};
   double total_length_ = 0.0;
   double done_length_ = 0.0;
-  bool final_recentre_added_ = false;
+  int final_recentres_ = 0;  ///< final re-centring pushes appended since the plan
   StallDetector stall_{StallParams{}};
   std::size_t moves_completed_ = 0;
 };
