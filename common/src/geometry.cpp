@@ -532,6 +532,12 @@ Polygon offset_convex_round(const Polygon& poly, double d, double max_step) {
 
 Polygon square(double h) { return {{-h, -h}, {h, -h}, {h, h}, {-h, h}}; }
 
+double sweep_radius(const Polygon& poly, const Vec2& centre) {
+  double r = 0.0;
+  for (const Vec2& v : poly) r = std::max(r, (v - centre).norm());
+  return r;
+}
+
 Polygon disk_polygon(double radius, int sides) {
   Polygon out;
   const double r = radius / std::cos(kPi / sides);

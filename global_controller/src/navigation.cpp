@@ -11,7 +11,7 @@ NavigationParams NavigationParams::from_scenario(const scenario::Scenario& s) {
   NavigationParams p;
   p.robot_radius = 0.5 * s.robots.diameter;
   p.obstacle_clearance = 0.3 * s.robots.diameter;
-  p.reposition_clearance = 1.4 * s.robots.diameter;
+  p.reposition_clearance = kRepositionClearance * s.robots.diameter;
   p.width = s.workspace.width;
   p.height = s.workspace.height;
   return p;
@@ -55,8 +55,7 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
   // late arrivals shoved it 7 px off p_i in mid-turn). Where its slot lies
   // inside the disk, the taxi ends on the disk and the robot goes on to its
   // slot the way every robot near M does, round M's current lanes.
-  double reach = 0.0;
-  for (const Vec2& v : object) reach = std::max(reach, (v - centre).norm());
+  const double reach = geom::sweep_radius(object, centre);
   const double margin = std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance);
   blocks.push_back(geom::translate(geom::disk_polygon(reach + margin, kSweepSides), centre));
   auto containing = [&](const Vec2& p) {

@@ -50,9 +50,6 @@ TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object,
   return leg;
 }
 
-namespace {
-}  // namespace
-
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
   p.align_epsilon = s.controller.align_epsilon;
@@ -85,11 +82,14 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
 }
 
 PathMonitor::PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp)
-    : tasks_(std::move(tasks)), stabilizer_(std::move(shape), sp), params_(mp), speed_(mp) {
+    : tasks_(std::move(tasks)),
+      stabilizer_(std::move(shape), sp),
+      params_(mp),
+      speed_(mp),
+      sweep_radius_(geom::sweep_radius(stabilizer_.shape())) {
   // Room for the final re-centres, so appending one never moves the task a
   // reference in update() points at.
   tasks_.reserve(tasks_.size() + 2 * kMaxFinalRecentres);
-  for (const Vec2& v : stabilizer_.shape()) sweep_radius_ = std::max(sweep_radius_, v.norm());
   for (const Task& t : tasks_) {
     if (t.type == TaskType::Push) total_length_ += t.length();
   }
@@ -291,8 +291,9 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   const TeamSlot sl = slot(id, s);
   const Vec2 p = formation_point(stabilizer_, t, sl, params_.robot_diameter, free_);
+  if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
-  return standing_by && frame_task().type == TaskType::Rotate ? outside_sweep(p) : p;
+  return standing_by ? outside_sweep(p) : p;
 }
 
 Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
@@ -400,7 +401,7 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     m.deviation = (c - ft.from).norm();
     m.deviation_rotate = ft.type == TaskType::Rotate;
     // A rotation's temporary push is a push of its own, to its leg's end.
-    if (subtask_ == SubTask::TemporaryPush) m.remaining = (temp_target_ - c).dot(temp_axis_world_);
+    if (subtask_ == SubTask::TemporaryPush) m.remaining = temp_leg_remaining(c);
   }
 }
 
@@ -497,8 +498,7 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // p_i (temporary_leg): it ends at its target's foot on its line even if C
   // is not exactly back (a new one starts, along the new direction, if
   // still needed).
-  const bool short_of_target =
-      !pushing_back || (temp_target_ - c).dot(temp_axis_world_) > params_.push_end_tolerance;
+  const bool short_of_target = !pushing_back || temp_leg_remaining(c) > params_.push_end_tolerance;
   const double threshold =
       pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
   // A couple whose two push directions both point along C's drift (edges
@@ -516,7 +516,7 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
       const TemporaryLeg leg = temporary_leg(stabilizer_.shape(), object, t.from, params_.robot_diameter);
       temp_axis_world_ = leg.axis;
       temp_target_ = leg.target;
-      measure_.remaining = (temp_target_ - c).dot(temp_axis_world_);
+      measure_.remaining = temp_leg_remaining(c);
       temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
       stabilizer_.reset_memory();
       update_stabilizer();
@@ -528,6 +528,8 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     update_stabilizer();
   }
 }
+
+double PathMonitor::temp_leg_remaining(const Vec2& c) const { return (temp_target_ - c).dot(temp_axis_world_); }
 
 bool PathMonitor::couple_blocked(const Vec2& drift) const {
   // Blocked once C has drifted as far as a side's stop into the wedge where

@@ -1,5 +1,6 @@
 #include "rigorpush/controller/target_provider.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rp::controller {
@@ -117,14 +118,13 @@ std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, con
 }
 
 bool TargetProvider::crowded(const Query& q, const RobotPositions& robots, const geom::Polygon& object) const {
+  const bool near = std::any_of(robots.begin(), robots.end(), [&](const auto& r) {
+    return r.first != q.robot_id && (r.second - q.position).norm() < 1.05 * robot_diameter_;
+  });
   // A robot touching M never spins out of a crowd: spinning, it drives M
   // along its edge like a wheel through the contact's friction (a 48-robot
   // 8-gon's adjusters standing by shoved it 7 px off p_i in mid-rotation).
-  if (geom::distance_point_convex(q.position, object) < kTouchingM * robot_diameter_) return false;
-  for (const auto& [id, p] : robots) {
-    if (id != q.robot_id && (p - q.position).norm() < 1.05 * robot_diameter_) return true;
-  }
-  return false;
+  return near && geom::distance_point_convex(q.position, object) >= kTouchingM * robot_diameter_;
 }
 
 }  // namespace rp::controller

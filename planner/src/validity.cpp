@@ -39,8 +39,7 @@ void ValidityChecker::classify_layer(const GridLayout& g, double theta, double r
 // ---- rotation sweep ---------------------------------------------------------
 
 std::vector<Polygon> rotation_sweep(const Polygon& shape, double theta, double delta) {
-  double rmax = 0.0;
-  for (const Vec2& v : shape) rmax = std::max(rmax, v.norm());
+  const double rmax = geom::sweep_radius(shape);
   // A vertex at radius r leaves the chord between two copies δ apart by at
   // most r(1 − cos(δ/2)); 2° keeps that under 0.02 px per 100 px of radius.
   const int samples = std::max(1, static_cast<int>(std::ceil(std::abs(delta) / geom::deg_to_rad(2.0) - 1e-9)));

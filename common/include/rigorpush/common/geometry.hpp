@@ -143,6 +143,9 @@ Polygon offset_convex_round(const Polygon& poly, double d, double max_step = 0.3
 
 /// Axis-aligned square of half-size h centred at the origin, CCW.
 Polygon square(double half_size);
+/// Distance from `centre` to the farthest vertex of `poly` (px): the radius of
+/// the disk the polygon sweeps turning about `centre`.
+double sweep_radius(const Polygon& poly, const Vec2& centre = Vec2{0, 0});
 /// Regular n-gon circumscribing a circle of radius r (so it contains the disk).
 Polygon disk_polygon(double radius, int sides);
 

@@ -13,6 +13,9 @@
 
 namespace rp::controller {
 
+/// Robot diameters from M's boundary to its innermost repositioning lane.
+inline constexpr double kRepositionClearance = 1.4;
+
 struct NavigationParams {
   double robot_radius = 5.0;           ///< px
   double obstacle_clearance = 3.0;     ///< px kept between a taxiing robot and obstacles

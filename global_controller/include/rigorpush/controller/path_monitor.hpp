@@ -12,6 +12,7 @@
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/controller/formation.hpp"
 #include "rigorpush/controller/monitor_params.hpp"
+#include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/speed_policy.hpp"
 #include "rigorpush/controller/stabilizer.hpp"
 #include "rigorpush/controller/stall.hpp"
@@ -168,6 +169,8 @@ class PathMonitor {
   /// True when C's drift (px, from p_i) points along both couple sides'
   /// push directions by more than the couple's stop distance.
   bool couple_blocked(const geom::Vec2& drift) const;
+  /// Px left along the temporary push's axis to its target's foot, C at `c`.
+  double temp_leg_remaining(const geom::Vec2& c) const;
   /// After the last task: M settles to rest.
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// True while a realignment's push has a component back along the push.
@@ -193,7 +196,7 @@ class PathMonitor {
   geom::Vec2 outside_sweep(const geom::Vec2& p) const;
   /// Diameters beyond M's sweep a robot standing by in a rotation waits at:
   /// the innermost repositioning lane's clearance.
-  static constexpr double kSweepClearance = 1.4;
+  static constexpr double kSweepClearance = kRepositionClearance;
   /// How far a robot stands from its own slot of point `t`, px.
   double off_slot(PointType t, const RobotView& r) const;
   /// True while the adjusters turn M by a couple: a rotation, or a
