@@ -29,7 +29,7 @@ std::vector<Vec2> square_pushes(const geom::Polygon& shape, double theta, double
 }  // namespace
 
 TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object, const Vec2& target,
-                           double robot_diameter) {
+                           double robot_diameter, double min_gain) {
   const Vec2 w = target - object.position();
   const Vec2 wanted = w / std::max(w.norm(), 1e-12);
   // The square push nearest the way, to p_i's foot on it: along it C only
@@ -37,14 +37,18 @@ TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object,
   // more apart) the next leg, from the foot, is along another edge's normal:
   // alternating, the legs close in on p_i. Two legs summing to the way
   // would take C further off than it is whenever no normal lies within 60°
-  // of the way. Only if no square push gains at all, along the way itself
-  // (an arbitrary edge meets it, and that edge's normal carries M off it).
+  // of the way. Only if no square push gains more than min_gain, along the
+  // way itself (an arbitrary edge meets it, and that edge's normal carries M
+  // off it): a leg gaining less ends the step it starts, and the next one
+  // is the same (an obtuse triangle at 12 robots 0.70 px off p_i at its
+  // target heading flipped sub-task every step, 4261 times).
   TemporaryLeg leg{wanted, target};
-  double best_cos = 0.0;
+  double best_cos = std::min(1.0, min_gain / std::max(w.norm(), 1e-12));
   for (const Vec2& n : square_pushes(shape, object.theta, robot_diameter)) {
     if (n.dot(wanted) > best_cos) {
       best_cos = n.dot(wanted);
       leg.axis = n;
+      leg.square = true;
     }
   }
   return leg;
@@ -420,7 +424,7 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
       // not done, however the wrapped angle reads.
       return measure_.rotation_remaining <= params_.angle_tolerance &&
              measure_.rotation_remaining > -0.5 * geom::kPi && subtask_ != SubTask::TemporaryPush &&
-             (object_.position() - tasks_[index_].from).norm() <= params_.rotation_end_offset;
+             rotation_centred(object_);
     case TaskType::Reposition:
       if (robots_ready(robots)) return true;
       if (step - task_started_ < static_cast<std::uint32_t>(params_.ready_timeout_steps)) return false;
@@ -507,13 +511,14 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // only the temporary push can, however small the drift.
   // At the target heading only C's offset is left to take back.
   const bool at_angle = measure_.rotation_remaining <= params_.angle_tolerance;
-  const bool blocked =
-      !pushing_back && (couple_blocked(c - t.from) || (at_angle && off > params_.rotation_end_offset));
+  const bool off_end = at_angle && off > params_.rotation_end_offset && recentrable(object);
+  const bool blocked = !pushing_back && (couple_blocked(c - t.from) || off_end);
   if (short_of_target && (off > threshold || blocked || (pushing_back && temp_for_block_))) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;
       temp_for_block_ = blocked && off <= threshold;
-      const TemporaryLeg leg = temporary_leg(stabilizer_.shape(), object, t.from, params_.robot_diameter);
+      const TemporaryLeg leg = temporary_leg(stabilizer_.shape(), object, t.from, params_.robot_diameter,
+                                                 params_.push_end_tolerance);
       temp_axis_world_ = leg.axis;
       temp_target_ = leg.target;
       measure_.remaining = temp_leg_remaining(c);
@@ -527,6 +532,21 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
     stabilizer_.reset_memory();
     update_stabilizer();
   }
+}
+
+bool PathMonitor::recentrable(const geom::Pose& object) const {
+  // Along the way itself (no square push gains) a push meets an edge
+  // obliquely and its normal carries M off: an acute triangle at its target
+  // heading went 1.16 -> 21.7 px off p_i. An offset no square push can take
+  // back is the next push's to realign.
+  return temporary_leg(stabilizer_.shape(), object, tasks_[index_].from, params_.robot_diameter,
+                       params_.push_end_tolerance)
+      .square;
+}
+
+bool PathMonitor::rotation_centred(const geom::Pose& object) const {
+  const double off = (object.position() - tasks_[index_].from).norm();
+  return off <= params_.rotation_end_offset || (off <= params_.rotation_recentre && !recentrable(object));
 }
 
 double PathMonitor::temp_leg_remaining(const Vec2& c) const { return (temp_target_ - c).dot(temp_axis_world_); }

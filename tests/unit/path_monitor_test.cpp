@@ -429,6 +429,51 @@ TEST(PathMonitor, ATemporaryPushIsSquareToTheEdgeNearestTheWayAndOnlyNearsPi) {
   EXPECT_LT(off, 0.6 * 8.33);  // slowly: 8.33 -> 4.22 px in six legs
 }
 
+TEST(PathMonitor, ATemporaryLegThatWouldEndAsItStartsGoesAlongTheWay) {
+  // A square's inward normals lie 40° and 50° off a way to p_i at 40°.
+  const Polygon square{{-50, -50}, {50, -50}, {50, 50}, {-50, 50}};
+  const Vec2 dir{std::cos(geom::deg_to_rad(40.0)), std::sin(geom::deg_to_rad(40.0))};
+  const Vec2 p_i{500, 500};
+  // 10 px off: the square push nearest the way gains 7.7 px.
+  const TemporaryLeg far = temporary_leg(square, {500 - 10 * dir.x(), 500 - 10 * dir.y(), 0.0}, p_i, 10.0, 0.5);
+  EXPECT_NEAR(far.axis.x(), 1.0, 1e-9);
+  // 0.6 px off it would gain 0.46 px, less than the push's end tolerance.
+  const TemporaryLeg near = temporary_leg(square, {500 - 0.6 * dir.x(), 500 - 0.6 * dir.y(), 0.0}, p_i, 10.0, 0.5);
+  EXPECT_NEAR(near.axis.dot(dir), 1.0, 1e-9);
+  EXPECT_EQ(near.target, p_i);
+  EXPECT_TRUE(far.square);
+  EXPECT_FALSE(near.square);
+}
+
+TEST(PathMonitor, ARotationAtItsHeadingEndsOffCentreOnlyWhereNoSquarePushCouldGain) {
+  // kRect at its target heading, C 0.6 px off p_i, beyond an end offset of
+  // 0.4 px: along its long axis a square push takes it back; 40° off both
+  // normals none gains the 0.5 px a push needs, and pushing along the way
+  // meets an edge obliquely. The next push's realignment is left with it.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 100, 0.5}};
+  MonitorParams mp = monitor_params();
+  mp.rotation_end_offset = 0.4;
+  for (const double deg : {0.0, 40.0}) {
+    SCOPED_TRACE(deg);
+    PathMonitor m(build_tasks(path), kRect, params(), mp);
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {100, 0, 0}, {0, 0}, {});
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    const std::size_t rotation = m.task_index();
+    const double a = geom::deg_to_rad(deg) + 0.5 + geom::kPi;
+    const Vec2 c = Vec2{100, 0} + 0.6 * Vec2{std::cos(a), std::sin(a)};
+    m.update(3, {c.x(), c.y(), 0.5}, {0, 0}, {});
+    m.update(4, {c.x(), c.y(), 0.5}, {0, 0}, {});
+    if (deg == 0.0) {
+      EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+      EXPECT_EQ(m.task_index(), rotation);
+    } else {
+      EXPECT_NE(m.task_index(), rotation);
+    }
+  }
+}
+
 TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
   // C 1.8 px back and 0.3 px to the right: the right side's push carries it
   // 1.07 px further (that side stops), the left side's 0.17 px (it slows).

@@ -52,15 +52,17 @@ struct CoupleState {
 struct TemporaryLeg {
   geom::Vec2 axis{1, 0};
   geom::Vec2 target{0, 0};
+  bool square = false;  ///< along an edge's normal through C, not along the way itself
 };
 
 /// The temporary push that takes C from `object`'s position towards
 /// `target` (p_i), px: along the square push (an inward edge normal a
 /// pusher can push along through C) nearest the way, to p_i's foot on it,
-/// or along the way itself if no square push gains. `shape` is M in its
-/// body frame.
+/// or along the way itself if no square push gains more than `min_gain`
+/// px (a leg that short would end as it starts). `shape` is M in its body
+/// frame.
 TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object, const geom::Vec2& target,
-                           double robot_diameter);
+                           double robot_diameter, double min_gain = 0.0);
 
 /// What the monitor saw of one robot this step.
 struct RobotView {
@@ -169,6 +171,11 @@ class PathMonitor {
   /// True when C's drift (px, from p_i) points along both couple sides'
   /// push directions by more than the couple's stop distance.
   bool couple_blocked(const geom::Vec2& drift) const;
+  /// True when a square temporary push can take C towards p_i from `object`.
+  bool recentrable(const geom::Pose& object) const;
+  /// A rotation's C close enough to p_i to end it: within the end offset,
+  /// or within the recentre threshold where no square push would gain.
+  bool rotation_centred(const geom::Pose& object) const;
   /// Px left along the temporary push's axis to its target's foot, C at `c`.
   double temp_leg_remaining(const geom::Vec2& c) const;
   /// After the last task: M settles to rest.
