@@ -33,6 +33,10 @@ CoupleQuality couple_quality(const geom::Polygon& shape, const StabilizerParams&
     net += push;
   }
   q.net_force = net.norm();
+  // Holders only where the couple's unbalanced push is at least half of
+  // one side's: below that the couple's own easing keeps C in place.
+  const Vec2 pushers = -st.world_normal(PointType::PushBalance);
+  q.pushers_hold = q.net_force >= 0.5 && pushers.dot(net) < -0.5 * q.net_force;
   return q;
 }
 
@@ -51,8 +55,11 @@ Vec2 best_couple_axis(const geom::Polygon& shape, const StabilizerParams& p, boo
     const CoupleQuality q = couple_quality(shape, p, candidates[i], ccw);
     const double r = q.drift_ratio();
     const double rb = best_q.drift_ratio();
-    const bool better = std::isfinite(r) && (!std::isfinite(rb) || r < rb - kTie ||
-                                             (std::abs(r - rb) <= kTie && q.torque > best_q.torque + kTie));
+    const bool tie = std::abs(r - rb) <= kTie;
+    const bool torque_tie = tie && std::abs(q.torque - best_q.torque) <= kTie;
+    const bool better =
+        std::isfinite(r) && (!std::isfinite(rb) || r < rb - kTie || (tie && q.torque > best_q.torque + kTie) ||
+                             (torque_tie && q.pushers_hold && !best_q.pushers_hold));
     if (better) {
       best = candidates[i];
       best_q = q;
@@ -66,8 +73,10 @@ std::vector<Task> with_couple_axes(std::vector<Task> tasks, const geom::Polygon&
     Task& t = tasks[k];
     if (t.type != TaskType::Rotate) continue;
     const Vec2 preferred = geom::rotate(t.axis, -t.theta);
-    const Vec2 world = geom::rotate(best_couple_axis(shape, p, t.rotation_dir > 0, preferred), t.theta);
+    const Vec2 body = best_couple_axis(shape, p, t.rotation_dir > 0, preferred);
+    const Vec2 world = geom::rotate(body, t.theta);
     t.axis = world;
+    t.can_hold = couple_quality(shape, p, body, t.rotation_dir > 0).pushers_hold;
     if (k > 0 && tasks[k - 1].type == TaskType::Reposition && tasks[k - 1].rotation_dir != 0) tasks[k - 1].axis = world;
   }
   return tasks;

@@ -149,7 +149,7 @@ double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& ro
   // the two adjusters push at opposite ends of M (the pushers stand back).
   // The thesis reorients with the left adjuster alone, which shoves M
   // sideways as much as it turns it, and a team of them much more.
-  if (s == Specialty::Pusher) return 1.0;
+  if (s == Specialty::Pusher) return subtask_ == SubTask::Holding ? holder_speed(robot) : 1.0;
   if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
     return speed_.standby(off_slot(couple_point(s), *robot));
   }
@@ -204,7 +204,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
       for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[team[i].second] = static_cast<int>(i);
     }
   }
-  subtask_ = SubTask::None;
+  subtask_ = couple_subtask();
   couple_.restart(step);
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
@@ -249,9 +249,14 @@ std::int64_t PathMonitor::steps_since_turn(std::uint16_t id, std::uint32_t step)
          static_cast<std::int64_t>(it->second) * params_.reposition_interval_steps;
 }
 
+SubTask PathMonitor::couple_subtask() const {
+  return index_ < tasks_.size() && tasks_[index_].type == TaskType::Rotate && tasks_[index_].hold ? SubTask::Holding
+                                                                                                   : SubTask::None;
+}
+
 bool PathMonitor::couple_active() const {
   const Task& t = task();
-  if (t.type == TaskType::Rotate) return subtask_ == SubTask::None;
+  if (t.type == TaskType::Rotate) return subtask_ == SubTask::None || subtask_ == SubTask::Holding;
   return t.type == TaskType::Push && (subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw);
 }
 
@@ -262,6 +267,18 @@ bool PathMonitor::side_turns(Specialty s) const {
   const PointType t = couple_point(s);
   const double sense = t == couple_point_of(s, true) ? 1.0 : -1.0;
   return sense * geom::cross(stabilizer_.point(t) - object_.position(), -stabilizer_.world_normal(t)) > 0.0;
+}
+
+double PathMonitor::holder_speed(const std::optional<RobotView>& robot) const {
+  // On its way in it slows down to touch M (a robot touching its point is
+  // half a diameter from it); a holder standing short of M holds nothing.
+  const double d = params_.robot_diameter;
+  if (robot && off_slot(PointType::PushBalance, *robot) > 0.8 * d) {
+    return speed_.approach(off_slot(PointType::PushBalance, *robot) - 0.5 * d, 2.0 * d);
+  }
+  // C's drift against the pushers' push direction, px: they push it back.
+  const Vec2 push_dir = -stabilizer_.world_normal(PointType::PushBalance);
+  return speed_.hold(-(object_.position() - task().from).dot(push_dir));
 }
 
 bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
@@ -498,6 +515,13 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   const Vec2 c = object.position();
   const double off = (c - t.from).norm();
   const bool pushing_back = subtask_ == SubTask::TemporaryPush;
+  // At the target heading the hold ends: the holders pushing back what the
+  // couple no longer drives pushed C out again as fast as the temporary
+  // legs brought it in (an acute triangle at 12 robots, 2.7 -> 1.6 -> 2.7
+  // px for 1893 steps).
+  const bool at_angle = measure_.rotation_remaining <= params_.angle_tolerance;
+  if (subtask_ == SubTask::Holding && at_angle) subtask_ = SubTask::None;
+  const bool holding = subtask_ == SubTask::Holding;
   // The temporary push is a push task of its own from where C was towards
   // p_i (temporary_leg): it ends at its target's foot on its line even if C
   // is not exactly back (a new one starts, along the new direction, if
@@ -510,10 +534,15 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // sides to a stop (SpeedPolicy::couple) and can never take the drift back:
   // only the temporary push can, however small the drift.
   // At the target heading only C's offset is left to take back.
-  const bool at_angle = measure_.rotation_remaining <= params_.angle_tolerance;
-  const bool off_end = at_angle && off > params_.rotation_end_offset && recentrable(object);
-  const bool blocked = !pushing_back && (couple_blocked(c - t.from) || off_end);
-  if (short_of_target && (off > threshold || blocked || (pushing_back && temp_for_block_))) {
+  // Holders stand in the wedge's way and push back what comes their way
+  // themselves: only what they cannot take back counts, up to the whole
+  // bound (2 × threshold).
+  const double unheld = holding ? unheld_offset(c - t.from) : off;
+  const bool wedged = !holding && couple_blocked(c - t.from);
+  const bool off_end = at_angle && unheld > params_.rotation_end_offset && recentrable(object);
+  const bool blocked = !pushing_back && (wedged || off_end);
+  const bool too_far = unheld > threshold || off > 2.0 * threshold;
+  if (short_of_target && (too_far || blocked || (pushing_back && temp_for_block_))) {
     if (!pushing_back) {
       subtask_ = SubTask::TemporaryPush;
       temp_for_block_ = blocked && off <= threshold;
@@ -527,7 +556,7 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
       update_stabilizer();
     }
   } else if (pushing_back) {
-    subtask_ = SubTask::None;
+    subtask_ = at_angle ? SubTask::None : couple_subtask();
     couple_.restart(step);
     stabilizer_.reset_memory();
     update_stabilizer();
@@ -547,6 +576,14 @@ bool PathMonitor::recentrable(const geom::Pose& object) const {
 bool PathMonitor::rotation_centred(const geom::Pose& object) const {
   const double off = (object.position() - tasks_[index_].from).norm();
   return off <= params_.rotation_end_offset || (off <= params_.rotation_recentre && !recentrable(object));
+}
+
+double PathMonitor::unheld_offset(const Vec2& drift) const {
+  // A temporary push moves the holders across M's far side to another edge
+  // and the adjusters off their points while M still turns: a hull at 12
+  // robots turning 0.5° a step was shoved 2.5 -> 9.9 px off p_i by them.
+  const Vec2 push_dir = -stabilizer_.world_normal(PointType::PushBalance);
+  return std::hypot(geom::cross(push_dir, drift), std::max(0.0, drift.dot(push_dir)));
 }
 
 double PathMonitor::temp_leg_remaining(const Vec2& c) const { return (temp_target_ - c).dot(temp_axis_world_); }
@@ -593,7 +630,13 @@ std::string PathMonitor::stall_report(std::uint32_t step) const {
 
 void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {
   if (index_ >= tasks_.size()) return;
-  Task r = tasks_[index_];
+  // A rotation that stalled with its couple alone: an unbalanced couple
+  // slides M before it turns it (the floor's friction torque and force are
+  // separate limits), and each temporary push gains back a degree or so. It
+  // goes on with the pushers holding C, where they can.
+  Task& stalled = tasks_[index_];
+  if (stalled.type == TaskType::Rotate) stalled.hold = stalled.can_hold;
+  Task r = stalled;
   r.type = TaskType::Reposition;
   r.to = r.from;
   tasks_.insert(tasks_.begin() + static_cast<std::ptrdiff_t>(index_), r);

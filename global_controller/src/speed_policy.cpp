@@ -34,6 +34,15 @@ double SpeedPolicy::temporary_push(Specialty s, const Measure& m) const {
   return std::min(p_.correcting_speed_scale, ramp(std::max(0.0, m.remaining), 2.0 * p_.rotation_recentre));
 }
 
+double SpeedPolicy::hold(double back) const {
+  if (back <= 0.0) return 0.0;
+  return std::min(p_.correcting_speed_scale, ramp(back, 4.0 * p_.align_epsilon));
+}
+
+double SpeedPolicy::approach(double gap, double slow) const {
+  return std::min(p_.correcting_speed_scale, ramp(gap, slow));
+}
+
 double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   const bool realigning = sub == SubTask::DriftedLeft || sub == SubTask::DriftedRight;
   if (realigning && s != Specialty::Pusher) return ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);

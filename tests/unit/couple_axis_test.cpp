@@ -61,6 +61,24 @@ TEST(CoupleAxis, TriangleBestIsNoWorseThanAnyEdgeFrame) {
   }
 }
 
+TEST(CoupleAxis, PushersHoldWhereTheCouplePushesCOffAndNotWhereItsEdgesAreParallel) {
+  // The generated acute triangle whose rotations crawled 0.5° a cycle at 12
+  // robots: each couple leaves 0.8 of a push unbalanced.
+  const Polygon acute{{-45.65, -28.39}, {33.24, -28.39}, {12.41, 56.79}};
+  for (bool ccw : {true, false}) {
+    const Vec2 axis = best_couple_axis(acute, params(), ccw, Vec2{1, 0});
+    const CoupleQuality q = couple_quality(acute, params(), axis, ccw);
+    EXPECT_GE(q.net_force, 0.5) << "ccw " << ccw;
+    EXPECT_TRUE(q.pushers_hold) << "ccw " << ccw;
+    EXPECT_FALSE(couple_quality(kBar, params(), best_couple_axis(kBar, params(), ccw, Vec2{0, 1}), ccw).pushers_hold);
+  }
+  const std::vector<geom::Pose> path{{0, 0, 0}, {0, 0, 0.5236}};
+  for (const Task& t : with_couple_axes(build_tasks(path), acute, params())) {
+    EXPECT_EQ(t.can_hold, t.type == TaskType::Rotate) << to_string(t.type);
+  }
+  for (const Task& t : with_couple_axes(build_tasks(path), kBar, params())) EXPECT_FALSE(t.can_hold || t.hold);
+}
+
 TEST(CoupleAxis, KeepsThePreferredFrameOnATie) {
   const Polygon square{{-50, -50}, {50, -50}, {50, 50}, {-50, 50}};
   const Vec2 axis = best_couple_axis(square, params(), true, Vec2{0, -1});

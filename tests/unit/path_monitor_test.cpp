@@ -489,6 +489,35 @@ TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
   EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
 }
 
+TEST(PathMonitor, HoldersPushBackWhatComesTheirWayAndOnlyTheRestStartsATemporaryPush) {
+  // The triangle whose couple both lean back (-x): held, its pushers stand
+  // at the back edge and push +x.
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  std::vector<Task> tasks = build_tasks({{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}});
+  for (Task& t : tasks) t.hold = t.type == TaskType::Rotate;
+  PathMonitor m(tasks, tri, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  EXPECT_EQ(m.subtask(), SubTask::Holding);
+  const RobotView holder{1, Specialty::Pusher, m.point_for(PointType::PushBalance, 1, Specialty::Pusher), false};
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher, holder), 0.0) << "a wall while C stays put";
+  // 5 px back, the wedge that blocks an unheld couple: the holders push it back.
+  m.update(3, {95, 0, 0.1}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::Holding);
+  const RobotView held{1, Specialty::Pusher, m.point_for(PointType::PushBalance, 1, Specialty::Pusher), false};
+  EXPECT_GT(m.speed_scale(Specialty::Pusher, held), 0.0);
+  // 11 px across their push is beyond the 10 px threshold: theirs to leave.
+  m.update(4, {99, 11, 0.1}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+  m.update(5, {100, 0.1, 0.1}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::Holding) << "back to holding after the temporary push";
+  // More than the whole bound (twice the threshold) back: pushed back in any case.
+  m.update(6, {79, 0, 0.1}, {0, 0}, {});
+  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
+}
+
 TEST(PathMonitor, ARotationAtItsHeadingButOffCentreTakesTheOffsetBackFirst) {
   // The next push would start as far off its line as C is off p_i.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 100, 0.5}};
@@ -528,6 +557,28 @@ TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {
   EXPECT_EQ(m.task().type, TaskType::Reposition);
   EXPECT_NEAR(m.frame_task().axis.y(), 1.0, 1e-12) << "the new plan's first push, north";
   EXPECT_FALSE(m.stalled());
+}
+
+TEST(PathMonitor, ARotationReissuedAfterAStallIsHeldWhereItsPushersCanHold) {
+  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
+  for (const bool can_hold : {true, false}) {
+    SCOPED_TRACE(can_hold);
+    std::vector<Task> tasks = build_tasks(path);
+    for (Task& t : tasks) t.can_hold = can_hold && t.type == TaskType::Rotate;
+    PathMonitor m(tasks, tri, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {100, 0, 0}, {0, 0}, {});
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    EXPECT_EQ(m.subtask(), SubTask::None) << "the couple alone first";
+    m.reissue_task(3, {});
+    std::vector<RobotView> ready = robots_at(m.stabilizer());
+    for (RobotView& r : ready) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
+    m.update(4, {100, 0, 0.1}, {0, 0}, ready);
+    ASSERT_EQ(m.task().type, TaskType::Rotate);
+    EXPECT_EQ(m.subtask(), can_hold ? SubTask::Holding : SubTask::None);
+  }
 }
 
 TEST(PathMonitor, ARotationThatWentTheWrongWayIsNotDone) {

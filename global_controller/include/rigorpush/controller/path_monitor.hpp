@@ -209,6 +209,15 @@ class PathMonitor {
   /// True while the adjusters turn M by a couple: a rotation, or a
   /// reorientation during a push.
   bool couple_active() const;
+  /// The sub-task a rotation's couple turns M in: Holding when its pushers
+  /// hold C (Task::hold), else None.
+  SubTask couple_subtask() const;
+  /// A holding pusher's share of MAX_SPEED: in to its slot, then against C's
+  /// drift towards it.
+  double holder_speed(const std::optional<RobotView>& robot) const;
+  /// C's drift from p_i, px, less what the holders push back (the part
+  /// towards them, along their push).
+  double unheld_offset(const geom::Vec2& drift) const;
   /// The rotation point an adjuster of `s` pushes at in the current couple.
   PointType couple_point(Specialty s) const;
   /// True if side `s`'s push at its couple point turns M the couple's way.

@@ -34,9 +34,17 @@ class SpeedPolicy {
   /// A couple's member standing by at its rest slot, `off_slot` px from it:
   /// it parks there.
   double standby(double off_slot) const;
-  /// The temporary push of Algorithm 4.6: the pushers push C back onto p_i,
-  /// slowing as it nears; the adjusters stand by.
+  /// The temporary push of Algorithm 4.6: the pushers push C back towards
+  /// p_i, slowing as the rest of their leg (m.remaining, px) shrinks; the
+  /// adjusters stand by.
   double temporary_push(Specialty s, const Measure& m) const;
+  /// A pusher holding C during a rotation, C `back` px towards it from p_i:
+  /// it stands (a wall the couple's net push meets) until C comes its way,
+  /// then pushes it back, full correcting speed at 4ε.
+  double hold(double back) const;
+  /// A robot `gap` px short of touching M: slowing over the last `slow` px,
+  /// from the correcting speed to the slowest push.
+  double approach(double gap, double slow) const;
   /// A push, with its realignment sub-task.
   double push(Specialty s, SubTask sub, const Measure& m) const;
 
