@@ -532,29 +532,17 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   // A couple whose two push directions both point along C's drift (edges
   // whose normals are not opposite: a triangle's, a trapezoid's) eases both
   // sides to a stop (SpeedPolicy::couple) and can never take the drift back:
-  // only the temporary push can, however small the drift.
-  // At the target heading only C's offset is left to take back.
-  // Holders stand in the wedge's way and push back what comes their way
-  // themselves: only what they cannot take back counts, up to the whole
-  // bound (2 × threshold).
+  // only the temporary push can, however small the drift. At the target
+  // heading only C's offset is left to take back. Holders stand in the
+  // wedge's way and push back what comes their way themselves: only what
+  // they cannot take back counts, up to the whole bound (2 × threshold).
   const double unheld = holding ? unheld_offset(c - t.from) : off;
   const bool wedged = !holding && couple_blocked(c - t.from);
   const bool off_end = at_angle && unheld > params_.rotation_end_offset && recentrable(object);
   const bool blocked = !pushing_back && (wedged || off_end);
   const bool too_far = unheld > threshold || off > 2.0 * threshold;
   if (short_of_target && (too_far || blocked || (pushing_back && temp_for_block_))) {
-    if (!pushing_back) {
-      subtask_ = SubTask::TemporaryPush;
-      temp_for_block_ = blocked && off <= threshold;
-      const TemporaryLeg leg = temporary_leg(stabilizer_.shape(), object, t.from, params_.robot_diameter,
-                                                 params_.push_end_tolerance);
-      temp_axis_world_ = leg.axis;
-      temp_target_ = leg.target;
-      measure_.remaining = temp_leg_remaining(c);
-      temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
-      stabilizer_.reset_memory();
-      update_stabilizer();
-    }
+    if (!pushing_back) start_temporary_push(object, blocked && off <= threshold);
   } else if (pushing_back) {
     subtask_ = at_angle ? SubTask::None : couple_subtask();
     couple_.restart(step);
@@ -563,14 +551,29 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   }
 }
 
+void PathMonitor::start_temporary_push(const geom::Pose& object, bool for_block) {
+  subtask_ = SubTask::TemporaryPush;
+  temp_for_block_ = for_block;
+  const TemporaryLeg leg = leg_from(object);
+  temp_axis_world_ = leg.axis;
+  temp_target_ = leg.target;
+  measure_.remaining = temp_leg_remaining(object.position());
+  temp_axis_body_ = geom::rotate(temp_axis_world_, -object.theta);
+  stabilizer_.reset_memory();
+  update_stabilizer();
+}
+
 bool PathMonitor::recentrable(const geom::Pose& object) const {
   // Along the way itself (no square push gains) a push meets an edge
   // obliquely and its normal carries M off: an acute triangle at its target
   // heading went 1.16 -> 21.7 px off p_i. An offset no square push can take
   // back is the next push's to realign.
+  return leg_from(object).square;
+}
+
+TemporaryLeg PathMonitor::leg_from(const geom::Pose& object) const {
   return temporary_leg(stabilizer_.shape(), object, tasks_[index_].from, params_.robot_diameter,
-                       params_.push_end_tolerance)
-      .square;
+                       params_.push_end_tolerance);
 }
 
 bool PathMonitor::rotation_centred(const geom::Pose& object) const {

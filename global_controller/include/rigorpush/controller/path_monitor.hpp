@@ -168,11 +168,16 @@ class PathMonitor {
   void push_subtask(std::uint32_t step);
   /// The temporary push of a rotation (Algorithm 4.6).
   void rotate_subtask(std::uint32_t step, const geom::Pose& object);
+  /// Begins a temporary push from `object` towards p_i; `for_block` when
+  /// a blocked couple, not the threshold, called it (it then runs to its end).
+  void start_temporary_push(const geom::Pose& object, bool for_block);
   /// True when C's drift (px, from p_i) points along both couple sides'
   /// push directions by more than the couple's stop distance.
   bool couple_blocked(const geom::Vec2& drift) const;
   /// True when a square temporary push can take C towards p_i from `object`.
   bool recentrable(const geom::Pose& object) const;
+  /// The current rotation's temporary leg from `object` (temporary_leg).
+  TemporaryLeg leg_from(const geom::Pose& object) const;
   /// A rotation's C close enough to p_i to end it: within the end offset,
   /// or within the recentre threshold where no square push would gain.
   bool rotation_centred(const geom::Pose& object) const;
