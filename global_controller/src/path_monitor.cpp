@@ -273,12 +273,10 @@ double PathMonitor::holder_speed(const std::optional<RobotView>& robot) const {
   // On its way in it slows down to touch M (a robot touching its point is
   // half a diameter from it); a holder standing short of M holds nothing.
   const double d = params_.robot_diameter;
-  if (robot && off_slot(PointType::PushBalance, *robot) > 0.8 * d) {
-    return speed_.approach(off_slot(PointType::PushBalance, *robot) - 0.5 * d, 2.0 * d);
-  }
+  const double off = robot ? off_slot(PointType::PushBalance, *robot) : 0.0;
+  if (off > 0.8 * d) return speed_.approach(off - 0.5 * d, 2.0 * d);
   // C's drift against the pushers' push direction, px: they push it back.
-  const Vec2 push_dir = -stabilizer_.world_normal(PointType::PushBalance);
-  return speed_.hold(-(object_.position() - task().from).dot(push_dir));
+  return speed_.hold(-(object_.position() - task().from).dot(holders_push()));
 }
 
 bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
@@ -585,9 +583,11 @@ double PathMonitor::unheld_offset(const Vec2& drift) const {
   // A temporary push moves the holders across M's far side to another edge
   // and the adjusters off their points while M still turns: a hull at 12
   // robots turning 0.5° a step was shoved 2.5 -> 9.9 px off p_i by them.
-  const Vec2 push_dir = -stabilizer_.world_normal(PointType::PushBalance);
+  const Vec2 push_dir = holders_push();
   return std::hypot(geom::cross(push_dir, drift), std::max(0.0, drift.dot(push_dir)));
 }
+
+Vec2 PathMonitor::holders_push() const { return -stabilizer_.world_normal(PointType::PushBalance); }
 
 double PathMonitor::temp_leg_remaining(const Vec2& c) const { return (temp_target_ - c).dot(temp_axis_world_); }
 

@@ -7,6 +7,10 @@ namespace rp::controller {
 
 double SpeedPolicy::ramp(double err, double full) const { return std::clamp(err / full, p_.min_speed_scale, 1.0); }
 
+double SpeedPolicy::correcting_ramp(double err, double full) const {
+  return std::min(p_.correcting_speed_scale, ramp(err, full));
+}
+
 double SpeedPolicy::couple(bool rotation, const Measure& m, double drift_along) const {
   // Slowing the turn as the target heading nears lets the 0.5° window
   // catch it (at full speed M turns more than a degree per step).
@@ -31,17 +35,14 @@ double SpeedPolicy::temporary_push(Specialty s, const Measure& m) const {
   // the wrong way (a pusher on an edge whose normal leads off the leg),
   // the deviation grows and a ramp on it never slowed them (an obtuse
   // triangle at 48 robots: 7.6 -> 27 px in 100 steps).
-  return std::min(p_.correcting_speed_scale, ramp(std::max(0.0, m.remaining), 2.0 * p_.rotation_recentre));
+  return correcting_ramp(std::max(0.0, m.remaining), 2.0 * p_.rotation_recentre);
 }
 
 double SpeedPolicy::hold(double back) const {
-  if (back <= 0.0) return 0.0;
-  return std::min(p_.correcting_speed_scale, ramp(back, 4.0 * p_.align_epsilon));
+  return back <= 0.0 ? 0.0 : correcting_ramp(back, 4.0 * p_.align_epsilon);
 }
 
-double SpeedPolicy::approach(double gap, double slow) const {
-  return std::min(p_.correcting_speed_scale, ramp(gap, slow));
-}
+double SpeedPolicy::approach(double gap, double slow) const { return correcting_ramp(gap, slow); }
 
 double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   const bool realigning = sub == SubTask::DriftedLeft || sub == SubTask::DriftedRight;

@@ -6,9 +6,8 @@ std::optional<Want> pushing_want(Specialty s, TaskType task, SubTask sub) {
   if (s != Specialty::Pusher) return std::nullopt;  // the adjusters stand by at their rest points
   const bool push = task == TaskType::Push && sub != SubTask::TurnedCw && sub != SubTask::TurnedCcw &&
                     sub != SubTask::DriftedLeft && sub != SubTask::DriftedRight;
-  const bool temporary_push =
-      task == TaskType::Rotate && (sub == SubTask::TemporaryPush || sub == SubTask::Holding);
-  if (!push && !temporary_push) return std::nullopt;
+  const bool rotation_push = task == TaskType::Rotate && (sub == SubTask::TemporaryPush || sub == SubTask::Holding);
+  if (!push && !rotation_push) return std::nullopt;
   return Want{PointType::PushBalance, Behavior::Pushing, true};
 }
 

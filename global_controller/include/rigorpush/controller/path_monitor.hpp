@@ -223,6 +223,8 @@ class PathMonitor {
   /// C's drift from p_i, px, less what the holders push back (the part
   /// towards them, along their push).
   double unheld_offset(const geom::Vec2& drift) const;
+  /// The holders' push direction (unit, world): into M at their balance point.
+  geom::Vec2 holders_push() const;
   /// The rotation point an adjuster of `s` pushes at in the current couple.
   PointType couple_point(Specialty s) const;
   /// True if side `s`'s push at its couple point turns M the couple's way.

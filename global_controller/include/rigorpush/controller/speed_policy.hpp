@@ -51,6 +51,9 @@ class SpeedPolicy {
  private:
   /// err / full, within [min_speed_scale, 1].
   double ramp(double err, double full) const;
+  /// ramp, at most the correcting speed: the pace of every push that
+  /// corrects (temporary push, hold, approach).
+  double correcting_ramp(double err, double full) const;
   MonitorParams p_;
 };
 
