@@ -16,11 +16,12 @@ jobs=""
 domain=60
 families=()
 timeout=1800
+resume=""
 
 usage() {
   cat <<EOF2
 usage: $(basename "$0") [--count N] [--seed S] [--robots "3 12 48"] [--out DIR] [--jobs J]
-                        [--domain D] [--family NAME]... [--timeout SECONDS]
+                        [--domain D] [--family NAME]... [--timeout SECONDS] [--resume CSV]
 
   --count N        generated scenarios (default 24; every family in turn)
   --seed S         generator seed (default 1); the runs use seed 1
@@ -30,6 +31,9 @@ usage: $(basename "$0") [--count N] [--seed S] [--robots "3 12 48"] [--out DIR] 
   --domain D       first DDS domain; the J runs at a time use D .. D+J-1 (default 60)
   --family NAME    only this family (repeatable; see rp_scenario_gen --help)
   --timeout S      wall-clock limit of one run (default 1800)
+  --resume CSV     the campaign.csv of this campaign stopped part-way (same seed,
+                   count and binaries' behaviour): its runs are not run again,
+                   its rows join the table
 
 Writes OUT/scenarios/*.yaml, OUT/runs/<scenario>_<N>r/, OUT/campaign.md and
 OUT/campaign.csv. Exits non-zero if the generator or the table fails (a run
@@ -47,6 +51,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="$2"; shift 2 ;;
     --family) families+=(--family "$2"); shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
+    --resume) resume="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "campaign: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -57,6 +62,11 @@ if [ -z "$jobs" ]; then
   [ "$jobs" -ge 1 ] || jobs=1
 fi
 
+if [ -n "$resume" ]; then
+  [ -r "$resume" ] || { echo "campaign: --resume: cannot read '$resume'" >&2; exit 2; }
+  resume="$(cd "$(dirname "$resume")" && pwd)/$(basename "$resume")"
+  head -1 "$resume" | grep -q '^run,' || { echo "campaign: --resume: $resume: not a campaign.csv (no 'run' column)" >&2; exit 2; }
+fi
 mkdir -p "$out/scenarios" "$out/runs" "$out/bin"
 # The runs use a copy of the binaries: a rebuild during a long campaign must
 # not change (or crash) the runs still to come.
@@ -69,13 +79,21 @@ mapfile -t files < <(awk '{print $1}' "$out/generator.log")
 
 # One line per run: "file robots"; the largest teams first so the long runs
 # overlap with the short ones instead of ending the campaign alone.
+declare -A done_runs=()
+if [ -n "$resume" ]; then
+  while IFS=, read -r run _; do done_runs[$run]=1; done < <(tail -n +2 "$resume")
+fi
 plan=()
 for n in $(echo "$counts" | tr ' ' '\n' | sort -rn); do
-  for f in "${files[@]}"; do plan+=("$f $n"); done
+  for f in "${files[@]}"; do
+    [ -n "${done_runs[$(basename "$f" .yaml)_${n}r]:-}" ] || plan+=("$f $n")
+  done
 done
 total=${#plan[@]}
 start=$(date +%s)
-echo "campaign: $count scenarios x robots {$counts} = $total runs, $jobs at a time, in $out" >&2
+kept=""
+[ -z "$resume" ] || kept=" (${#done_runs[@]} more from $resume)"
+echo "campaign: $count scenarios x robots {$counts} = $total runs$kept, $jobs at a time, in $out" >&2
 
 run_one() {  # index slot "file robots"
   local k="$1" slot="$2" f="${3% *}" n="${3#* }"
@@ -111,5 +129,7 @@ for k in "${!plan[@]}"; do
 done
 wait
 wall=$(( $(date +%s) - start ))
+shopt -s nullglob
+dirs=("$out"/runs/*/)
 python3 "$here/campaign_table.py" --wall "$wall" --seed "$seed" --out "$out/campaign.md" --csv "$out/campaign.csv" \
-  "$out"/runs/*/
+  ${resume:+--resume "$resume"} "${dirs[@]}"

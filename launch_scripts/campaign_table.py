@@ -4,6 +4,9 @@ completed, time-steps, push and rotate max deviation %, final error, failure
 reason — and the completion rate within the bounds per family and team size.
 
 --verdict DIR prints one run's one-line verdict (the campaign's progress).
+--resume CSV takes the rows of an earlier campaign.csv (a campaign stopped
+part-way and resumed later, perhaps on another machine); a run directory
+given as well replaces the row of the same name.
 """
 import argparse
 import csv
@@ -54,6 +57,24 @@ def row(d):
                 steps=s["time_steps"], push=push, rot=rot, fpos=fpos, fpct=fpct, fang=fang, reason=reason)
 
 
+def csv_rows(path):
+    """The rows of a campaign.csv this script wrote, typed as row() makes them."""
+    def num(v, kind):
+        return None if v in ("", None) else kind(v)
+    out = []
+    with open(path, newline="") as f:
+        for i, r in enumerate(csv.DictReader(f), start=2):
+            try:
+                out.append(dict(run=r["run"], family=r["family"], robots=int(r["robots"]),
+                                completed=r["completed"] == "True", good=r["good"] == "True",
+                                steps=num(r["steps"], int), push=num(r["push"], float), rot=num(r["rot"], float),
+                                fpos=num(r["fpos"], float), fpct=num(r["fpct"], float), fang=num(r["fang"], float),
+                                reason=r["reason"]))
+            except (KeyError, ValueError) as e:
+                sys.exit(f"campaign_table: {path}:{i}: bad row ({type(e).__name__}: {e})")
+    return out
+
+
 def verdict(r):
     if r["good"]:
         return f"ok in {r['steps']} steps (push {fmt(r['push'])}%, rotate {fmt(r['rot'])}%)"
@@ -70,12 +91,16 @@ def main():
     ap.add_argument("--seed", default="?")
     ap.add_argument("--out")
     ap.add_argument("--csv")
+    ap.add_argument("--resume", help="an earlier campaign.csv whose rows this table keeps")
     ap.add_argument("runs", nargs="*")
     a = ap.parse_args()
     if a.verdict:
         print(verdict(row(a.verdict)))
         return 0
-    rows = sorted((row(d) for d in a.runs), key=lambda r: (r["robots"], r["run"]))
+    fresh = [row(d) for d in a.runs]
+    names = {r["run"] for r in fresh}
+    kept = [r for r in csv_rows(a.resume) if r["run"] not in names] if a.resume else []
+    rows = sorted(fresh + kept, key=lambda r: (r["robots"], r["run"]))
     lines = ["| run | family | robots | completed | time-steps | push max % | rotate max % | final error px (%) / ° "
              "| failure reason |", "|---|---|---:|---|---:|---:|---:|---|---|"]
     for r in rows:
@@ -98,7 +123,8 @@ def main():
             cells.append(f"{g}/{t} ({100.0 * g / t:.0f}%)" if t else "–")
         rl.append(f"| {f} | " + " | ".join(cells) + " |")
     silent = sum(1 for r in rows if not r["completed"] and not r["reason"])
-    text = (f"Campaign of {len(rows)} runs (generator seed {a.seed}), wall time {a.wall} s ({a.wall / 60:.1f} min). "
+    resumed = f" ({len(kept)} of them from {os.path.basename(a.resume)}; the wall time is the rest's)" if kept else ""
+    text = (f"Campaign of {len(rows)} runs{resumed} (generator seed {a.seed}), wall time {a.wall} s ({a.wall / 60:.1f} min). "
             f"Runs that failed without a stated reason: {silent}.\n\n"
             "Completion within the bounds (push <= 2%, rotate <= 5% of M's diameter, final error <= 1% and <= 1°):\n\n"
             + "\n".join(rl) + "\n\n" + "\n".join(lines) + "\n")
