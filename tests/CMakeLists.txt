@@ -56,3 +56,9 @@ add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_sce
 gtest_discover_tests(system_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
+
+# The campaign's table tool (Python): resuming from a campaign.csv.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME campaign_table_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/campaign_table_test.py
+          ${PROJECT_SOURCE_DIR}/launch_scripts/campaign_table.py)
