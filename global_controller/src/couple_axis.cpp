@@ -19,24 +19,23 @@ double CoupleQuality::drift_ratio() const {
 
 CoupleQuality couple_quality(const geom::Polygon& shape, const StabilizerParams& p, const Vec2& axis_body, bool ccw) {
   Stabilizer st(shape, p);
-  st.update(geom::Pose{0, 0, 0}, axis_body);
+  st.update(geom::Pose{0, 0, 0}, axis_body, true);
   const double sign = ccw ? 1.0 : -1.0;
   CoupleQuality q;
   Vec2 net{0, 0};
-  q.turns = true;
+  bool each_turns = true;
   for (Specialty s : {Specialty::LeftAdjuster, Specialty::RightAdjuster}) {
     const PointType t = couple_point_of(s, ccw);
     const Vec2 push = -st.world_normal(t);  // pose 0: world == body
     const double lever = sign * cross(st.body_point(t), push);
-    q.turns = q.turns && lever > 0.0;
+    each_turns = each_turns && lever > 0.0;
     q.torque += lever;
     net += push;
   }
+  // A vertex couple's two pushes cancel: only their sum's torque matters
+  // (the vertex side may lean against the turn on its own).
+  q.turns = st.vertex_couple() ? q.torque > 0.0 : each_turns;
   q.net_force = net.norm();
-  // Holders only where the couple's unbalanced push is at least half of
-  // one side's: below that the couple's own easing keeps C in place.
-  const Vec2 pushers = -st.world_normal(PointType::PushBalance);
-  q.pushers_hold = q.net_force >= 0.5 && pushers.dot(net) < -0.5 * q.net_force;
   return q;
 }
 
@@ -56,10 +55,8 @@ Vec2 best_couple_axis(const geom::Polygon& shape, const StabilizerParams& p, boo
     const double r = q.drift_ratio();
     const double rb = best_q.drift_ratio();
     const bool tie = std::abs(r - rb) <= kTie;
-    const bool torque_tie = tie && std::abs(q.torque - best_q.torque) <= kTie;
     const bool better =
-        std::isfinite(r) && (!std::isfinite(rb) || r < rb - kTie || (tie && q.torque > best_q.torque + kTie) ||
-                             (torque_tie && q.pushers_hold && !best_q.pushers_hold));
+        std::isfinite(r) && (!std::isfinite(rb) || r < rb - kTie || (tie && q.torque > best_q.torque + kTie));
     if (better) {
       best = candidates[i];
       best_q = q;
@@ -76,7 +73,6 @@ std::vector<Task> with_couple_axes(std::vector<Task> tasks, const geom::Polygon&
     const Vec2 body = best_couple_axis(shape, p, t.rotation_dir > 0, preferred);
     const Vec2 world = geom::rotate(body, t.theta);
     t.axis = world;
-    t.can_hold = couple_quality(shape, p, body, t.rotation_dir > 0).pushers_hold;
     if (k > 0 && tasks[k - 1].type == TaskType::Reposition && tasks[k - 1].rotation_dir != 0) tasks[k - 1].axis = world;
   }
   return tasks;

@@ -180,6 +180,11 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     }
     return p;
   }
+  if (kind == Kind::Rotation && st.vertex_couple()) {
+    // One robot a side: a vertex has room for one, and a second on the
+    // edge side alone would unbalance the pushes that cancel.
+    return slot.rank == 0 ? p : formation_point(st, rest_of_side(t), slot, d, free);
+  }
   const auto c = edge_columns(st, t, slot.size, d);
   if (!c) return p;
   const int row = slot.rank / c->columns;
@@ -200,6 +205,7 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
 
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
   if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
+  if (st.vertex_couple()) return slot.rank >= 1;
   const auto c = edge_columns(st, t, slot.size, d);
   return c && slot.rank >= c->columns;
 }

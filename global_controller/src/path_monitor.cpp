@@ -149,7 +149,7 @@ double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& ro
   // the two adjusters push at opposite ends of M (the pushers stand back).
   // The thesis reorients with the left adjuster alone, which shoves M
   // sideways as much as it turns it, and a team of them much more.
-  if (s == Specialty::Pusher) return subtask_ == SubTask::Holding ? holder_speed(robot) : 1.0;
+  if (s == Specialty::Pusher) return 1.0;
   if (robot && formation_standby(stabilizer_, couple_point(s), slot(robot->id, s), params_.robot_diameter)) {
     return speed_.standby(off_slot(couple_point(s), *robot));
   }
@@ -204,7 +204,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
       for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[team[i].second] = static_cast<int>(i);
     }
   }
-  subtask_ = couple_subtask();
+  subtask_ = SubTask::None;
   couple_.restart(step);
   stabilizer_.reset_memory();
   if (index_ >= tasks_.size()) settle_started_ = step;
@@ -237,7 +237,7 @@ void PathMonitor::update_stabilizer() {
     return;
   }
   const Task& ft = frame_task();
-  stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta));
+  stabilizer_.update(object_, geom::rotate(ft.axis, -ft.theta), ft.type == TaskType::Rotate);
 }
 
 std::int64_t PathMonitor::steps_since_turn(std::uint16_t id, std::uint32_t step) const {
@@ -249,14 +249,9 @@ std::int64_t PathMonitor::steps_since_turn(std::uint16_t id, std::uint32_t step)
          static_cast<std::int64_t>(it->second) * params_.reposition_interval_steps;
 }
 
-SubTask PathMonitor::couple_subtask() const {
-  return index_ < tasks_.size() && tasks_[index_].type == TaskType::Rotate && tasks_[index_].hold ? SubTask::Holding
-                                                                                                   : SubTask::None;
-}
-
 bool PathMonitor::couple_active() const {
   const Task& t = task();
-  if (t.type == TaskType::Rotate) return subtask_ == SubTask::None || subtask_ == SubTask::Holding;
+  if (t.type == TaskType::Rotate) return subtask_ == SubTask::None;
   return t.type == TaskType::Push && (subtask_ == SubTask::TurnedCw || subtask_ == SubTask::TurnedCcw);
 }
 
@@ -266,17 +261,15 @@ bool PathMonitor::side_turns(Specialty s) const {
   // (a hull's final re-centre reoriented it 9° further off). It stands.
   const PointType t = couple_point(s);
   const double sense = t == couple_point_of(s, true) ? 1.0 : -1.0;
-  return sense * geom::cross(stabilizer_.point(t) - object_.position(), -stabilizer_.world_normal(t)) > 0.0;
-}
-
-double PathMonitor::holder_speed(const std::optional<RobotView>& robot) const {
-  // On its way in it slows down to touch M (a robot touching its point is
-  // half a diameter from it); a holder standing short of M holds nothing.
-  const double d = params_.robot_diameter;
-  const double off = robot ? off_slot(PointType::PushBalance, *robot) : 0.0;
-  if (off > 0.8 * d) return speed_.approach(off - 0.5 * d, 2.0 * d);
-  // C's drift against the pushers' push direction, px: they push it back.
-  return speed_.hold(-(object_.position() - task().from).dot(holders_push()));
+  auto lever = [&](PointType p) {
+    return sense * geom::cross(stabilizer_.point(p) - object_.position(), -stabilizer_.world_normal(p));
+  };
+  // A vertex couple's pushes cancel: their sum turns M, each alone need not.
+  if (stabilizer_.vertex_couple()) {
+    const Specialty other = s == Specialty::LeftAdjuster ? Specialty::RightAdjuster : Specialty::LeftAdjuster;
+    return lever(t) + lever(couple_point_of(other, sense > 0)) > 0.0;
+  }
+  return lever(t) > 0.0;
 }
 
 bool PathMonitor::couple_manned(const std::vector<RobotView>& robots) const {
@@ -513,13 +506,7 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   const Vec2 c = object.position();
   const double off = (c - t.from).norm();
   const bool pushing_back = subtask_ == SubTask::TemporaryPush;
-  // At the target heading the hold ends: the holders pushing back what the
-  // couple no longer drives pushed C out again as fast as the temporary
-  // legs brought it in (an acute triangle at 12 robots, 2.7 -> 1.6 -> 2.7
-  // px for 1893 steps).
   const bool at_angle = measure_.rotation_remaining <= params_.angle_tolerance;
-  if (subtask_ == SubTask::Holding && at_angle) subtask_ = SubTask::None;
-  const bool holding = subtask_ == SubTask::Holding;
   // The temporary push is a push task of its own from where C was towards
   // p_i (temporary_leg): it ends at its target's foot on its line even if C
   // is not exactly back (a new one starts, along the new direction, if
@@ -527,22 +514,14 @@ void PathMonitor::rotate_subtask(std::uint32_t step, const geom::Pose& object) {
   const bool short_of_target = !pushing_back || temp_leg_remaining(c) > params_.push_end_tolerance;
   const double threshold =
       pushing_back ? params_.release_fraction * params_.rotation_recentre : params_.rotation_recentre;
-  // A couple whose two push directions both point along C's drift (edges
-  // whose normals are not opposite: a triangle's, a trapezoid's) eases both
-  // sides to a stop (SpeedPolicy::couple) and can never take the drift back:
-  // only the temporary push can, however small the drift. At the target
-  // heading only C's offset is left to take back. Holders stand in the
-  // wedge's way and push back what comes their way themselves: only what
-  // they cannot take back counts, up to the whole bound (2 × threshold).
-  const double unheld = holding ? unheld_offset(c - t.from) : off;
-  const bool wedged = !holding && couple_blocked(c - t.from);
-  const bool off_end = at_angle && unheld > params_.rotation_end_offset && recentrable(object);
-  const bool blocked = !pushing_back && (wedged || off_end);
-  const bool too_far = unheld > threshold || off > 2.0 * threshold;
-  if (short_of_target && (too_far || blocked || (pushing_back && temp_for_block_))) {
-    if (!pushing_back) start_temporary_push(object, blocked && off <= threshold);
+  // At the target heading only C's offset is left to take back: beyond the
+  // end offset a square push that gains takes it (and runs to its end).
+  const bool off_end = !pushing_back && at_angle && off > params_.rotation_end_offset && recentrable(object);
+  const bool too_far = off > threshold;
+  if (short_of_target && (too_far || off_end || (pushing_back && temp_for_block_))) {
+    if (!pushing_back) start_temporary_push(object, off_end && off <= threshold);
   } else if (pushing_back) {
-    subtask_ = at_angle ? SubTask::None : couple_subtask();
+    subtask_ = SubTask::None;
     couple_.restart(step);
     stabilizer_.reset_memory();
     update_stabilizer();
@@ -579,31 +558,7 @@ bool PathMonitor::rotation_centred(const geom::Pose& object) const {
   return off <= params_.rotation_end_offset || (off <= params_.rotation_recentre && !recentrable(object));
 }
 
-double PathMonitor::unheld_offset(const Vec2& drift) const {
-  // A temporary push moves the holders across M's far side to another edge
-  // and the adjusters off their points while M still turns: a hull at 12
-  // robots turning 0.5° a step was shoved 2.5 -> 9.9 px off p_i by them.
-  const Vec2 push_dir = holders_push();
-  return std::hypot(geom::cross(push_dir, drift), std::max(0.0, drift.dot(push_dir)));
-}
-
-Vec2 PathMonitor::holders_push() const { return -stabilizer_.world_normal(PointType::PushBalance); }
-
 double PathMonitor::temp_leg_remaining(const Vec2& c) const { return (temp_target_ - c).dot(temp_axis_world_); }
-
-bool PathMonitor::couple_blocked(const Vec2& drift) const {
-  // Blocked once C has drifted as far as a side's stop into the wedge where
-  // both pushes carry it further. Waiting until both sides stand still is
-  // too late: each slows the other towards a standstill it only approaches
-  // (a generated acute triangle froze 2.09 px off with one side stopped and
-  // the other at a crawl too weak for the floor).
-  const double stop = 2.0 * params_.align_epsilon;  // where SpeedPolicy::couple stops a side
-  if (drift.norm() < stop) return false;
-  for (Specialty s : {Specialty::LeftAdjuster, Specialty::RightAdjuster}) {
-    if (drift.dot(-stabilizer_.world_normal(couple_point(s))) <= 0.0) return false;
-  }
-  return true;
-}
 
 void PathMonitor::feed_stall(std::uint32_t step) {
   TaskProgress p;
@@ -633,13 +588,7 @@ std::string PathMonitor::stall_report(std::uint32_t step) const {
 
 void PathMonitor::reissue_task(std::uint32_t step, const std::vector<RobotView>& robots) {
   if (index_ >= tasks_.size()) return;
-  // A rotation that stalled with its couple alone: an unbalanced couple
-  // slides M before it turns it (the floor's friction torque and force are
-  // separate limits), and each temporary push gains back a degree or so. It
-  // goes on with the pushers holding C, where they can.
-  Task& stalled = tasks_[index_];
-  if (stalled.type == TaskType::Rotate) stalled.hold = stalled.can_hold;
-  Task r = stalled;
+  Task r = tasks_[index_];
   r.type = TaskType::Reposition;
   r.to = r.from;
   tasks_.insert(tasks_.begin() + static_cast<std::ptrdiff_t>(index_), r);

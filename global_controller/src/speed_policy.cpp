@@ -38,12 +38,6 @@ double SpeedPolicy::temporary_push(Specialty s, const Measure& m) const {
   return correcting_ramp(std::max(0.0, m.remaining), 2.0 * p_.rotation_recentre);
 }
 
-double SpeedPolicy::hold(double back) const {
-  return back <= 0.0 ? 0.0 : correcting_ramp(back, 4.0 * p_.align_epsilon);
-}
-
-double SpeedPolicy::approach(double gap, double slow) const { return correcting_ramp(gap, slow); }
-
 double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   const bool realigning = sub == SubTask::DriftedLeft || sub == SubTask::DriftedRight;
   if (realigning && s != Specialty::Pusher) return ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rp::controller {
 
@@ -108,7 +109,7 @@ std::pair<Vec2, std::size_t> Stabilizer::rotation_point(int side, double sign, c
   return {Vec2(a + t * along), e};
 }
 
-void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
+void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in, bool vertex_couples) {
   const Vec2 axis = axis_in.normalized();
   const Vec2 left{-axis.y(), axis.x()};
   const Rays dirs{axis, -axis, left, -left};  // L1..L4
@@ -116,8 +117,11 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
   for (int i = 0; i < 4; ++i) edges[static_cast<std::size_t>(i)] = choose_edge(i, dirs[static_cast<std::size_t>(i)]);
 
   auto set = [&](PointType t, const Vec2& p, std::size_t e) {
-    body_[static_cast<std::size_t>(t)] = p;
-    edge_[static_cast<std::size_t>(t)] = e;
+    const auto i = static_cast<std::size_t>(t);
+    body_[i] = p;
+    edge_[i] = e;
+    normal_[i] = body_normal(e);
+    at_vertex_[i] = false;
   };
   const Vec2 pu = balance_on_edge(edges[1]);
   const Vec2 la = balance_on_edge(edges[2]);
@@ -149,6 +153,8 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
   set(PointType::LeftRotCw, ll, ell);
   set(PointType::RightRotCcw, rr, err);
   set(PointType::RightRotCw, rl, erl);
+  vertex_couple_ = false;
+  if (vertex_couples) couple_at_vertex(dirs, edges);
 
   for (std::size_t i = 0; i < body_.size(); ++i) {
     world_[i] = geom::rotate(body_[i], pose.theta) + pose.position();
@@ -157,10 +163,78 @@ void Stabilizer::update(const geom::Pose& pose, const Vec2& axis_in) {
   pose_ = pose;
 }
 
-Vec2 Stabilizer::world_normal(PointType t) const {
-  const std::size_t e = edge_of(t);
+void Stabilizer::couple_at_vertex(const Rays& dirs, const Edges& edges) {
+  // A couple on two edges whose normals are not opposite (a triangle's, an
+  // odd polygon's) pushes C along their sum nearly as hard as it turns M;
+  // the floor's friction force gives way before its torque does, and M
+  // slides more than it turns (an acute triangle at 12 robots: 1 px off p_i
+  // per 4° turned, then a temporary push, for 1893 steps). Push instead at
+  // the vertex V of M farthest from one side's edge, along that edge's
+  // outward normal n: with the edge side pushing along -n the net force is
+  // zero, whatever the shape, and the torque per unit push is the edge
+  // point's distance from V along the edge. Shapes with opposite edges
+  // (rectangles, bars, even polygons) keep the thesis's couple.
+  constexpr double kOpposite = 1.0 - 1e-9;
+  const Vec2 nl = body_normal(edges[2]);
+  const Vec2 nr = body_normal(edges[3]);
+  vertex_couple_ = nl.dot(nr) > -kOpposite;
+  if (!vertex_couple_) return;
+  // The side whose edge faces its ray squarely keeps it: the candidate
+  // frames of best_couple_axis put L3 or L4 along an edge's normal.
+  const bool left_edge = nl.dot(dirs[2]) >= nr.dot(dirs[3]);
+  const std::size_t e = edges[left_edge ? 2 : 3];
+  const Vec2& a = shape_[e];
+  const Vec2& b = shape_[(e + 1) % shape_.size()];
+  const double len = (b - a).norm();
+  const Vec2 t = (b - a) / len;
+  const Vec2 n = body_normal(e);
+  const double margin = std::min(params_.robot_diameter, 0.25 * len);
+  double far = -std::numeric_limits<double>::infinity();
+  for (const Vec2& v : shape_) far = std::max(far, -v.dot(n));
+  Vec2 vertices{0, 0};
+  for (const double sign : {1.0, -1.0}) {
+    // Along the edge towards the end that turns M the wanted way (torque
+    // sign·(p - V)·t), as far as a robot can touch the edge; of the vertices
+    // farthest from it (two where an edge parallel to it lies opposite) the
+    // one with the longer lever.
+    const Vec2 p = a + t * (sign > 0 ? len - margin : margin);
+    std::size_t vi = 0;
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < shape_.size(); ++i) {
+      const double lever = sign * (p - shape_[i]).dot(t);
+      if (-shape_[i].dot(n) >= far - 1e-6 * len && lever > best) {
+        best = lever;
+        vi = i;
+      }
+    }
+    const bool ccw = sign > 0;
+    const PointType edge_point = couple_point_of(left_edge ? Specialty::LeftAdjuster : Specialty::RightAdjuster, ccw);
+    const PointType vertex_point = couple_point_of(left_edge ? Specialty::RightAdjuster : Specialty::LeftAdjuster, ccw);
+    body_[static_cast<std::size_t>(edge_point)] = p;
+    edge_[static_cast<std::size_t>(edge_point)] = e;
+    normal_[static_cast<std::size_t>(edge_point)] = n;
+    body_[static_cast<std::size_t>(vertex_point)] = shape_[vi];
+    edge_[static_cast<std::size_t>(vertex_point)] = vi;
+    normal_[static_cast<std::size_t>(vertex_point)] = -n;
+    at_vertex_[static_cast<std::size_t>(vertex_point)] = true;
+    vertices += 0.5 * shape_[vi];
+  }
+  // The vertex side waits straight out from its vertex, so it comes in
+  // along its push: from the side it would rub the adjacent edge and never
+  // see its point (an acute triangle's apex, approached along an edge).
+  const auto rest = static_cast<std::size_t>(left_edge ? PointType::RightRest : PointType::LeftRest);
+  body_[rest] = vertices - n * params_.rest_distance;
+  edge_[rest] = e;
+  normal_[rest] = -n;
+}
+
+Vec2 Stabilizer::body_normal(std::size_t e) const {
   const Vec2 edge = shape_[(e + 1) % shape_.size()] - shape_[e];
-  return geom::rotate(Vec2{edge.y(), -edge.x()}.normalized(), pose_.theta);
+  return Vec2{edge.y(), -edge.x()}.normalized();
+}
+
+Vec2 Stabilizer::world_normal(PointType t) const {
+  return geom::rotate(normal_[static_cast<std::size_t>(t)], pose_.theta);
 }
 
 }  // namespace rp::controller

@@ -63,7 +63,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
     a.visible =
         nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target), object);
   }
-  if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, robots);
+  if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, pose.position(), robots);
   if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose);
   if (q.queries & query::kCollision) a.collision = crowded(q, robots, object);
   return a;
@@ -75,6 +75,7 @@ Vec2 TargetProvider::point_for(const Query& q, Specialty s, PointType t) const {
 }
 
 std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, const geom::Polygon& object,
+                                                  const Vec2& centre,
                                                   const RobotPositions& robots) const {
   // An empty repositioning path means: wait your turn (the team goes round
   // M one by one).
@@ -82,7 +83,17 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
                                  ? PathMonitor::kLongSince
                                  : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
   if (since < 0) return {};
-  std::vector<Vec2> path = nav_.reposition_path(q.position, point_for(q, s, q.visibility_target), object);
+  const Vec2 target = point_for(q, s, q.visibility_target);
+  // While M turns, its corners sweep the lanes round its sides: a robot
+  // going to a place outside that disk (standing by) goes round the disk,
+  // as a taxi does. Right adjusters following their standby slots round a
+  // hull turning 0.37° a step were struck in its lanes and threw C 15 px
+  // off p_i.
+  const bool turning = monitor_.task().type == TaskType::Rotate && monitor_.subtask() != SubTask::TemporaryPush;
+  if (turning && (target - centre).norm() > geom::sweep_radius(object, centre)) {
+    return nav_.taxi_path(q.position, target, object, centre);
+  }
+  std::vector<Vec2> path = nav_.reposition_path(q.position, target, object);
   // Its turn come, it still waits while someone stands in its way: going
   // through would squeeze one of the two into M. Not for ever (two may
   // stand in each other's way).

@@ -188,23 +188,6 @@ TEST(Pushing, PushersPushAtTheBalancePointAlsoInTheTemporaryPush) {
   EXPECT_EQ(p.motion.force_limit, 0.0) << "no boost for a pusher";
 }
 
-TEST(Pushing, AHolderStandingStillIsAWallNotAYieldingStand) {
-  // Holding a rotation's C, the pushers at their balance point are what the
-  // couple's net push meets: at share 0 they keep all of MAX_FORCE.
-  Fixture f;
-  f.see(PointType::PushBalance, {-5, 0});
-  f.info.task = TaskType::Rotate;
-  f.info.subtask = SubTask::Holding;
-  f.info.speed_scale = 0.0;
-  const Want w = *pushing_want(Specialty::Pusher, TaskType::Rotate, SubTask::Holding);
-  EXPECT_EQ(w.point, PointType::PushBalance);
-  const Proposal p = proposal(pushing(f.situation(), w));
-  EXPECT_EQ(p.motion.speed, 0.0);
-  EXPECT_EQ(p.motion.force_limit, 0.0) << "all of MAX_FORCE";
-  EXPECT_EQ(wanted_point(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::Holding, +1).point, PointType::LeftRotCcw)
-      << "the couple turns M meanwhile";
-}
-
 TEST(Rotating, AdjustersTurnMByACoupleInTheRotationsDirection) {
   EXPECT_EQ(rotating_want(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, +1)->point, PointType::LeftRotCcw);
   EXPECT_EQ(rotating_want(Specialty::LeftAdjuster, TaskType::Rotate, SubTask::None, -1)->point, PointType::LeftRotCw);

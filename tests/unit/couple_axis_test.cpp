@@ -37,8 +37,9 @@ TEST(CoupleAxis, BarTurnsOnItsLongSides) {
 }
 
 TEST(CoupleAxis, ThinTrapezoidLeavesItsSlantedEnds) {
+  // On its slanted ends (not parallel) the couple is a vertex couple, one
+  // side on a short end and the other at the far corner: levers of a few px.
   const CoupleQuality ends = couple_quality(kTrapezoid, params(), Vec2{0, 1}, false);
-  EXPECT_GT(ends.net_force, 0.2) << "the slanted ends are not parallel";
   const Vec2 axis = best_couple_axis(kTrapezoid, params(), false, Vec2{0, 1});
   const CoupleQuality best = couple_quality(kTrapezoid, params(), axis, false);
   EXPECT_NEAR(best.net_force, 0.0, 1e-9) << "the long sides are parallel";
@@ -61,22 +62,21 @@ TEST(CoupleAxis, TriangleBestIsNoWorseThanAnyEdgeFrame) {
   }
 }
 
-TEST(CoupleAxis, PushersHoldWhereTheCouplePushesCOffAndNotWhereItsEdgesAreParallel) {
+TEST(CoupleAxis, TrianglesTurnOnAVertexCoupleThatPushesCNowhere) {
   // The generated acute triangle whose rotations crawled 0.5° a cycle at 12
-  // robots: each couple leaves 0.8 of a push unbalanced.
+  // robots: on two of its edges every couple left 0.8 of a push unbalanced.
+  // The vertex couple cancels.
   const Polygon acute{{-45.65, -28.39}, {33.24, -28.39}, {12.41, 56.79}};
-  for (bool ccw : {true, false}) {
-    const Vec2 axis = best_couple_axis(acute, params(), ccw, Vec2{1, 0});
-    const CoupleQuality q = couple_quality(acute, params(), axis, ccw);
-    EXPECT_GE(q.net_force, 0.5) << "ccw " << ccw;
-    EXPECT_TRUE(q.pushers_hold) << "ccw " << ccw;
-    EXPECT_FALSE(couple_quality(kBar, params(), best_couple_axis(kBar, params(), ccw, Vec2{0, 1}), ccw).pushers_hold);
+  const Polygon obtuse{{-8, -17.97}, {44.07, -17.97}, {-36.07, 35.94}};
+  for (const Polygon& tri : {acute, obtuse}) {
+    for (bool ccw : {true, false}) {
+      const Vec2 axis = best_couple_axis(tri, params(), ccw, Vec2{1, 0});
+      const CoupleQuality q = couple_quality(tri, params(), axis, ccw);
+      EXPECT_TRUE(q.turns) << "ccw " << ccw;
+      EXPECT_LT(q.net_force, 1e-9) << "ccw " << ccw;
+      EXPECT_GT(q.torque, 2.0 * params().robot_diameter) << "ccw " << ccw;
+    }
   }
-  const std::vector<geom::Pose> path{{0, 0, 0}, {0, 0, 0.5236}};
-  for (const Task& t : with_couple_axes(build_tasks(path), acute, params())) {
-    EXPECT_EQ(t.can_hold, t.type == TaskType::Rotate) << to_string(t.type);
-  }
-  for (const Task& t : with_couple_axes(build_tasks(path), kBar, params())) EXPECT_FALSE(t.can_hold || t.hold);
 }
 
 TEST(CoupleAxis, KeepsThePreferredFrameOnATie) {

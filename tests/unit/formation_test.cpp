@@ -124,3 +124,21 @@ TEST(Formation, WalledInRestRowsWidenAlongTheEdge) {
     for (std::size_t j = i + 1; j < slots.size(); ++j) EXPECT_GE((slots[i] - slots[j]).norm(), 16 - 1e-9);
   }
 }
+
+TEST(Formation, AVertexCoupleTakesOneRobotASide) {
+  const Polygon acute{{-48.6, -26.05}, {46.87, -26.05}, {1.73, 52.1}};
+  Stabilizer st(acute, StabilizerParams{});
+  st.update({0, 0, 0}, {1, 0}, true);
+  ASSERT_TRUE(st.vertex_couple());
+  for (const PointType t : {PointType::LeftRotCcw, PointType::RightRotCcw}) {
+    const Vec2 first = formation_point(st, t, team_slot(1, {1, 2, 3}), 10.0);
+    EXPECT_LT((first - st.point(t)).norm(), 1e-9) << to_string(t);
+    EXPECT_FALSE(formation_standby(st, t, team_slot(1, {1, 2, 3}), 10.0));
+    for (const std::uint16_t id : {2, 3}) {
+      EXPECT_TRUE(formation_standby(st, t, team_slot(id, {1, 2, 3}), 10.0)) << to_string(t) << " " << id;
+      const PointType rest = t == PointType::LeftRotCcw ? PointType::LeftRest : PointType::RightRest;
+      const Vec2 at = formation_point(st, t, team_slot(id, {1, 2, 3}), 10.0);
+      EXPECT_LT((at - formation_point(st, rest, team_slot(id, {1, 2, 3}), 10.0)).norm(), 1e-9);
+    }
+  }
+}

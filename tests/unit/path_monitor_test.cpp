@@ -361,39 +361,39 @@ TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   EXPECT_GE(m.task_index(), m.task_count()) << "no fourth: done, C left where it is";
 }
 
-TEST(PathMonitor, ACoupleBlockedByADriftAlongBothItsPushesGetsTheTemporaryPush) {
+TEST(PathMonitor, ATriangleTurnsOnAVertexCoupleThatTakesADriftBackItself) {
   // A triangle pointing along the frame: its left and right edges' inward
-  // normals both lean back (-x), so C drifted 5 px back eases both sides of
-  // the couple to a stop. Far below the 10 px of Algorithm 4.6, the
-  // temporary push must take the drift back; a rectangle's couple (opposite
-  // pushes) is not blocked by the same drift.
+  // normals both lean back (-x), and on them a couple could not take back a
+  // drift that way (both its pushes carry C further). Its vertex couple
+  // pushes along one normal and its opposite: C drifted 5 px back (half the
+  // recentre threshold) is the couple's own to take back; the side whose
+  // push carries C further eases off, the other pushes on.
   const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
-  for (const bool triangle : {true, false}) {
-    SCOPED_TRACE(triangle ? "triangle" : "rectangle");
-    PathMonitor m(build_tasks(path), triangle ? tri : kRect, params(), monitor_params());
-    m.update(0, {0, 0, 0}, {0, 0}, {});
-    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-    m.update(2, {100, 0, 0}, {0, 0}, {});
-    ASSERT_EQ(m.task().type, TaskType::Rotate);
-    m.update(3, {95, 0, 0.1}, {0, 0}, {});
-    EXPECT_EQ(m.subtask(), triangle ? SubTask::TemporaryPush : SubTask::None);
-    if (triangle) {
-      // Pushed square to the back edge (turned 0.1 rad with M), not along
-      // C -> p_i (0 rad), which would meet the edge obliquely.
-      EXPECT_NEAR(m.stabilizer().axis_angle(), 0.1, 1e-9);
-    }
-    if (!triangle) {
-      m.update(4, {98.2, 0.3, 0.1}, {0, 0}, {});
-      EXPECT_EQ(m.subtask(), SubTask::None) << "a drift against one of the pushes is the couple's to take back";
-      continue;
-    }
-    // It runs until C is back on p_i's foot, not just inside the 3 px release.
-    m.update(4, {98, 0, 0.1}, {0, 0}, {});
-    EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
-    m.update(5, {99.8, 0, 0.1}, {0, 0}, {});
-    EXPECT_EQ(m.subtask(), SubTask::None);
-  }
+  PathMonitor m(build_tasks(path), tri, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  m.update(3, {95, 0, 0.1}, {0, 0}, {});
+  ASSERT_TRUE(m.stabilizer().vertex_couple());
+  EXPECT_EQ(m.subtask(), SubTask::None);
+  const PointType l = couple_point_of(Specialty::LeftAdjuster, true);
+  const PointType r = couple_point_of(Specialty::RightAdjuster, true);
+  const std::vector<RobotView> couple{{2, Specialty::LeftAdjuster, m.point_for(l, 2, Specialty::LeftAdjuster), false},
+                                      {3, Specialty::RightAdjuster, m.point_for(r, 3, Specialty::RightAdjuster), false}};
+  m.update(4, {95, 0, 0.1}, {0, 0}, couple);
+  const Vec2 back{-1, 0};
+  const bool left_carries = back.dot(-m.stabilizer().world_normal(l)) > 0.0;
+  const double carrier = m.speed_scale(left_carries ? Specialty::LeftAdjuster : Specialty::RightAdjuster,
+                                       couple[left_carries ? 0 : 1]);
+  const double other = m.speed_scale(left_carries ? Specialty::RightAdjuster : Specialty::LeftAdjuster,
+                                     couple[left_carries ? 1 : 0]);
+  EXPECT_LT(carrier, other);
+  EXPECT_GT(other, 0.0);
+  // Beyond the threshold the temporary push takes it, as on any shape.
+  m.update(5, {89, 0, 0.1}, {0, 0}, couple);
+  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
 }
 
 TEST(PathMonitor, ATemporaryPushIsSquareToTheEdgeNearestTheWayAndOnlyNearsPi) {
@@ -474,50 +474,6 @@ TEST(PathMonitor, ARotationAtItsHeadingEndsOffCentreOnlyWhereNoSquarePushCouldGa
   }
 }
 
-TEST(PathMonitor, ACoupleIsBlockedBeforeOneSideStopsAndTheOtherCrawls) {
-  // C 1.8 px back and 0.3 px to the right: the right side's push carries it
-  // 1.07 px further (that side stops), the left side's 0.17 px (it slows).
-  // Neither can take the drift back, so the temporary push starts now.
-  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
-  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
-  PathMonitor m(build_tasks(path), tri, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
-  ASSERT_EQ(m.task().type, TaskType::Rotate);
-  m.update(3, {98.2, 0.3, 0.1}, {0, 0}, {});
-  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
-}
-
-TEST(PathMonitor, HoldersPushBackWhatComesTheirWayAndOnlyTheRestStartsATemporaryPush) {
-  // The triangle whose couple both lean back (-x): held, its pushers stand
-  // at the back edge and push +x.
-  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
-  std::vector<Task> tasks = build_tasks({{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}});
-  for (Task& t : tasks) t.hold = t.type == TaskType::Rotate;
-  PathMonitor m(tasks, tri, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
-  ASSERT_EQ(m.task().type, TaskType::Rotate);
-  EXPECT_EQ(m.subtask(), SubTask::Holding);
-  const RobotView holder{1, Specialty::Pusher, m.point_for(PointType::PushBalance, 1, Specialty::Pusher), false};
-  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher, holder), 0.0) << "a wall while C stays put";
-  // 5 px back, the wedge that blocks an unheld couple: the holders push it back.
-  m.update(3, {95, 0, 0.1}, {0, 0}, {});
-  EXPECT_EQ(m.subtask(), SubTask::Holding);
-  const RobotView held{1, Specialty::Pusher, m.point_for(PointType::PushBalance, 1, Specialty::Pusher), false};
-  EXPECT_GT(m.speed_scale(Specialty::Pusher, held), 0.0);
-  // 11 px across their push is beyond the 10 px threshold: theirs to leave.
-  m.update(4, {99, 11, 0.1}, {0, 0}, {});
-  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
-  m.update(5, {100, 0.1, 0.1}, {0, 0}, {});
-  EXPECT_EQ(m.subtask(), SubTask::Holding) << "back to holding after the temporary push";
-  // More than the whole bound (twice the threshold) back: pushed back in any case.
-  m.update(6, {79, 0, 0.1}, {0, 0}, {});
-  EXPECT_EQ(m.subtask(), SubTask::TemporaryPush);
-}
-
 TEST(PathMonitor, ARotationAtItsHeadingButOffCentreTakesTheOffsetBackFirst) {
   // The next push would start as far off its line as C is off p_i.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 100, 0.5}};
@@ -557,28 +513,6 @@ TEST(PathMonitor, AReissuedTaskRepositionsFirstAndAReplanReplacesTheRest) {
   EXPECT_EQ(m.task().type, TaskType::Reposition);
   EXPECT_NEAR(m.frame_task().axis.y(), 1.0, 1e-12) << "the new plan's first push, north";
   EXPECT_FALSE(m.stalled());
-}
-
-TEST(PathMonitor, ARotationReissuedAfterAStallIsHeldWhereItsPushersCanHold) {
-  const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
-  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}};
-  for (const bool can_hold : {true, false}) {
-    SCOPED_TRACE(can_hold);
-    std::vector<Task> tasks = build_tasks(path);
-    for (Task& t : tasks) t.can_hold = can_hold && t.type == TaskType::Rotate;
-    PathMonitor m(tasks, tri, params(), monitor_params());
-    m.update(0, {0, 0, 0}, {0, 0}, {});
-    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-    m.update(2, {100, 0, 0}, {0, 0}, {});
-    ASSERT_EQ(m.task().type, TaskType::Rotate);
-    EXPECT_EQ(m.subtask(), SubTask::None) << "the couple alone first";
-    m.reissue_task(3, {});
-    std::vector<RobotView> ready = robots_at(m.stabilizer());
-    for (RobotView& r : ready) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
-    m.update(4, {100, 0, 0.1}, {0, 0}, ready);
-    ASSERT_EQ(m.task().type, TaskType::Rotate);
-    EXPECT_EQ(m.subtask(), can_hold ? SubTask::Holding : SubTask::None);
-  }
 }
 
 TEST(PathMonitor, ARotationThatWentTheWrongWayIsNotDone) {

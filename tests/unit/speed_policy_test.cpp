@@ -52,17 +52,6 @@ TEST(SpeedPolicy, TheTemporaryPushSlowsAsCNearsItsLegsEndHoweverFarOffPiItIs) {
   EXPECT_DOUBLE_EQ(p.temporary_push(Specialty::LeftAdjuster, m), 1.0);
 }
 
-TEST(SpeedPolicy, AHolderStandsUntilCComesItsWayThenPushesItBack) {
-  const SpeedPolicy p = policy();
-  EXPECT_DOUBLE_EQ(p.hold(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(p.hold(-3.0), 0.0) << "C drifting away is not the holders' to chase";
-  EXPECT_GT(p.hold(0.5), 0.0);
-  EXPECT_LT(p.hold(0.5), p.hold(1.5));
-  EXPECT_DOUBLE_EQ(p.hold(10.0), 0.3) << "at most the correcting speed";
-  EXPECT_LT(p.approach(1.0, 20.0), p.approach(15.0, 20.0)) << "slowing in to touch M";
-  EXPECT_DOUBLE_EQ(p.approach(100.0, 20.0), 0.3);
-}
-
 TEST(SpeedPolicy, ACoupleSlowsTowardsItsHeadingAndEachSideEasesWithTheDriftAlongIt) {
   const SpeedPolicy p = policy();
   Measure m;

@@ -249,3 +249,58 @@ TEST(Stabilizer, Exp3UnevenPentagonEveryPointByConstruction) {
   EXPECT_GT(torque(PointType::RightRotCcw), 0);
   EXPECT_LT(torque(PointType::RightRotCw), 0);
 }
+
+// ---- the vertex couple ----------------------------------------------------------
+namespace {
+// The generated acute triangle whose rotations crawled at 12 and 48 robots
+// (campaign seed 1, scenario 10).
+const Polygon kAcute{{-48.6, -26.05}, {46.87, -26.05}, {1.73, 52.1}};
+constexpr double kDiameter = 10.0;
+
+bool is_vertex(const Polygon& shape, const Vec2& p) {
+  return std::any_of(shape.begin(), shape.end(), [&](const Vec2& v) { return (v - p).norm() < 1e-9; });
+}
+}  // namespace
+
+TEST(Stabilizer, TriangleRotationPushesCancelAtTheOppositeVertex) {
+  Stabilizer st(kAcute, StabilizerParams{});
+  st.update({0, 0, 0}, Vec2{1, 0}, true);  // L3 (left, +y) ... the base's outward normal is -y: L4
+  ASSERT_TRUE(st.vertex_couple());
+  for (const bool ccw : {true, false}) {
+    const PointType l = couple_point_of(Specialty::LeftAdjuster, ccw);
+    const PointType r = couple_point_of(Specialty::RightAdjuster, ccw);
+    const Vec2 net = st.world_normal(l) + st.world_normal(r);
+    EXPECT_LT(net.norm(), 1e-9) << "ccw " << ccw;
+    ASSERT_NE(st.at_vertex(l), st.at_vertex(r)) << "one side at a vertex";
+    const PointType v = st.at_vertex(l) ? l : r;
+    const PointType e = st.at_vertex(l) ? r : l;
+    EXPECT_TRUE(is_vertex(kAcute, st.body_point(v)));
+    // The base (y = -26.05) keeps its side: the right ray L4 points along its normal.
+    EXPECT_EQ(e, r);
+    EXPECT_NEAR(st.body_point(e).y(), -26.05, 1e-9);
+    EXPECT_NEAR(st.body_point(v).y(), 52.1, 1e-9) << "the apex, farthest from the base";
+    // A robot diameter from the base's end that turns M the wanted way.
+    EXPECT_NEAR(st.body_point(e).x(), ccw ? 46.87 - kDiameter : -48.6 + kDiameter, 1e-9);
+    double torque = 0.0;
+    for (const PointType t : {l, r}) torque += geom::cross(st.body_point(t), -st.world_normal(t));
+    EXPECT_NEAR(torque, ccw ? 46.87 - kDiameter - 1.73 : -(1.73 + 48.6 - kDiameter), 1e-9);
+  }
+}
+
+TEST(Stabilizer, OppositeEdgesAndPushFramesKeepTheEdgeCouple) {
+  // A rectangle's rays meet opposite edges: the thesis's couple, point for point.
+  Stabilizer plain(kRect, StabilizerParams{});
+  Stabilizer rotating(kRect, StabilizerParams{});
+  plain.update({0, 0, 0}, Vec2{1, 0});
+  rotating.update({0, 0, 0}, Vec2{1, 0}, true);
+  EXPECT_FALSE(rotating.vertex_couple());
+  for (std::size_t i = 0; i < static_cast<std::size_t>(PointType::Count); ++i) {
+    const auto t = static_cast<PointType>(i);
+    EXPECT_LT((plain.body_point(t) - rotating.body_point(t)).norm(), 1e-12) << to_string(t);
+    EXPECT_FALSE(rotating.at_vertex(t));
+  }
+  // A push's reorientation keeps the edges' couple on a triangle too.
+  Stabilizer push(kAcute, StabilizerParams{});
+  push.update({0, 0, 0}, Vec2{1, 0});
+  EXPECT_FALSE(push.vertex_couple());
+}

@@ -63,9 +63,8 @@ Motion point_motion(const Situation& s, const Want& want) {
   // Told to stand (a pusher while an adjuster realigns, a couple side that
   // waits), a robot braced at MAX_FORCE is a wall: a right triangle's
   // realignment at 3 robots pushed M into its standing pusher and neither
-  // moved for 2400 steps. It yields instead. A rotation's holder standing
-  // still is the wall the couple's net push meets: it keeps MAX_FORCE.
-  const bool standing = want.balance && speed <= 0.0 && s.info.subtask != SubTask::Holding;
+  // moved for 2400 steps. It yields instead.
+  const bool standing = want.balance && speed <= 0.0;
   const double force_limit = standing ? kStandForceShare * p.max_force : pressed ? p.max_force * p.boost_factor : 0.0;
   return Motion{target,
                 speed,

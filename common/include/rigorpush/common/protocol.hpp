@@ -53,10 +53,6 @@ enum class SubTask : std::uint8_t {
   TurnedCw = 3,       ///< M turned clockwise off its heading: left adjusters push at r_o (reorientation)
   TurnedCcw = 4,      ///< M turned counter-clockwise: left adjusters push at l_o (reorientation)
   TemporaryPush = 5,  ///< re-centre M on p_i during a rotation (Alg. 4.6)
-  /// A rotation re-issued after a stall whose couple pushes C off p_i
-  /// (edges not parallel): the pushers stand at their balance point and
-  /// hold C while the couple turns.
-  Holding = 6,
 };
 constexpr std::string_view to_string(SubTask s) {
   switch (s) {
@@ -72,8 +68,6 @@ constexpr std::string_view to_string(SubTask s) {
       return "turned_ccw";
     case SubTask::TemporaryPush:
       return "temporary_push";
-    case SubTask::Holding:
-      return "holding";
   }
   return "?";
 }

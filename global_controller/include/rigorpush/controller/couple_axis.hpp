@@ -28,10 +28,7 @@ namespace rp::controller {
 struct CoupleQuality {
   double torque = 0.0;     ///< px: the turn's torque in the wanted sense (both sides' lever arms)
   double net_force = 0.0;  ///< |n_left + n_right|, 0 for parallel edges, at most 2
-  bool turns = false;      ///< both sides turn M the wanted way
-  /// The pushers, at their balance point behind M, push against the net
-  /// force (within 60° of its opposite): they can hold C while it turns.
-  bool pushers_hold = false;
+  bool turns = false;      ///< the couple turns M the wanted way
   /// Drift per torque, 1/px (the figure minimised); infinite if it does not turn.
   double drift_ratio() const;
 };
@@ -42,9 +39,8 @@ CoupleQuality couple_quality(const geom::Polygon& shape, const StabilizerParams&
                              bool ccw);
 
 /// The best body-frame axis for a rotation of M `ccw`: least drift ratio,
-/// ties (within 1e-9 /px) to the larger torque, then to the frame whose
-/// pushers can hold C, then to `preferred` (the frame the robots already
-/// stand in). Candidates: `preferred` and, for each
+/// ties (within 1e-9 /px) to the larger torque, then to `preferred` (the
+/// frame the robots already stand in). Candidates: `preferred` and, for each
 /// edge, the axes whose L3 or L4 ray points along the edge's outward normal.
 geom::Vec2 best_couple_axis(const geom::Polygon& shape, const StabilizerParams& p, bool ccw,
                             const geom::Vec2& preferred);

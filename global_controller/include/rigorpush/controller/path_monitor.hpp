@@ -169,11 +169,9 @@ class PathMonitor {
   /// The temporary push of a rotation (Algorithm 4.6).
   void rotate_subtask(std::uint32_t step, const geom::Pose& object);
   /// Begins a temporary push from `object` towards p_i; `for_block` when
-  /// a blocked couple, not the threshold, called it (it then runs to its end).
+  /// the offset at the target heading, not the threshold, called it (it then
+  /// runs to its end).
   void start_temporary_push(const geom::Pose& object, bool for_block);
-  /// True when C's drift (px, from p_i) points along both couple sides'
-  /// push directions by more than the couple's stop distance.
-  bool couple_blocked(const geom::Vec2& drift) const;
   /// True when a square temporary push can take C towards p_i from `object`.
   bool recentrable(const geom::Pose& object) const;
   /// The current rotation's temporary leg from `object` (temporary_leg).
@@ -214,17 +212,6 @@ class PathMonitor {
   /// True while the adjusters turn M by a couple: a rotation, or a
   /// reorientation during a push.
   bool couple_active() const;
-  /// The sub-task a rotation's couple turns M in: Holding when its pushers
-  /// hold C (Task::hold), else None.
-  SubTask couple_subtask() const;
-  /// A holding pusher's share of MAX_SPEED: in to its slot, then against C's
-  /// drift towards it.
-  double holder_speed(const std::optional<RobotView>& robot) const;
-  /// C's drift from p_i, px, less what the holders push back (the part
-  /// towards them, along their push).
-  double unheld_offset(const geom::Vec2& drift) const;
-  /// The holders' push direction (unit, world): into M at their balance point.
-  geom::Vec2 holders_push() const;
   /// The rotation point an adjuster of `s` pushes at in the current couple.
   PointType couple_point(Specialty s) const;
   /// True if side `s`'s push at its couple point turns M the couple's way.
@@ -257,7 +244,7 @@ class PathMonitor {
   geom::Vec2 temp_axis_body_{1, 0};  ///< push direction of a temporary push, M's body frame
   geom::Vec2 temp_axis_world_{1, 0};
   geom::Vec2 temp_target_{0, 0};  ///< where the temporary push ends (its foot on the axis), world px
-  bool temp_for_block_ = false;  ///< the temporary push began because the couple was blocked
+  bool temp_for_block_ = false;  ///< the temporary push began for the offset at the target heading
   CoupleState couple_;
   Task done_task_{};
   double total_length_ = 0.0;

@@ -38,21 +38,14 @@ class SpeedPolicy {
   /// p_i, slowing as the rest of their leg (m.remaining, px) shrinks; the
   /// adjusters stand by.
   double temporary_push(Specialty s, const Measure& m) const;
-  /// A pusher holding C during a rotation, C `back` px towards it from p_i:
-  /// it stands (a wall the couple's net push meets) until C comes its way,
-  /// then pushes it back, full correcting speed at 4ε.
-  double hold(double back) const;
-  /// A robot `gap` px short of touching M: slowing over the last `slow` px,
-  /// from the correcting speed to the slowest push.
-  double approach(double gap, double slow) const;
   /// A push, with its realignment sub-task.
   double push(Specialty s, SubTask sub, const Measure& m) const;
 
  private:
   /// err / full, within [min_speed_scale, 1].
   double ramp(double err, double full) const;
-  /// ramp, at most the correcting speed: the pace of every push that
-  /// corrects (temporary push, hold, approach).
+  /// ramp, at most the correcting speed: the pace of a push that corrects
+  /// (the temporary push).
   double correcting_ramp(double err, double full) const;
   MonitorParams p_;
 };

@@ -34,8 +34,10 @@ class Stabilizer {
   /// Recomputes every point for M at `pose` with the main axis `axis_body`
   /// (unit vector in M's body frame). Keeps the edge each ray chose last
   /// time while the ray still meets that edge within a robot diameter, so
-  /// the points do not flip-flop between two edges (Figure 19).
-  void update(const geom::Pose& pose, const geom::Vec2& axis_body);
+  /// the points do not flip-flop between two edges (Figure 19). With
+  /// `vertex_couples` (a rotation's frame) the rotation points may form a
+  /// vertex couple; a push's reorientation keeps the edges' couple.
+  void update(const geom::Pose& pose, const geom::Vec2& axis_body, bool vertex_couples = false);
   /// Forgets the remembered edges (a new task, a new frame).
   void reset_memory();
 
@@ -45,8 +47,15 @@ class Stabilizer {
   const geom::Vec2& body_point(PointType t) const { return body_[static_cast<std::size_t>(t)]; }
   /// A point of M's body frame in the world at the last update, px.
   geom::Vec2 body_to_world(const geom::Vec2& b) const { return geom::rotate(b, pose_.theta) + pose_.position(); }
-  /// Outward unit normal (world) of the edge the point lies on.
+  /// Outward unit normal (world) at the point: of the edge it lies on, or
+  /// for a couple's vertex point the reverse of the direction it is pushed.
   geom::Vec2 world_normal(PointType t) const;
+  /// True while the rotation points form a vertex couple: one side on its
+  /// edge, the other at the vertex of M opposite that edge, pushed along the
+  /// edge's outward normal, so the two pushes cancel (see couple_at_vertex).
+  bool vertex_couple() const { return vertex_couple_; }
+  /// True for the vertex point of a vertex couple.
+  bool at_vertex(PointType t) const { return at_vertex_[static_cast<std::size_t>(t)]; }
   /// Edge index (edge i joins vertex i and i+1) the point lies on.
   std::size_t edge_of(PointType t) const { return edge_[static_cast<std::size_t>(t)]; }
   /// Angle of L1 in the world, rad.
@@ -66,6 +75,10 @@ class Stabilizer {
   /// counter-clockwise when `sign` > 0, and its edge.
   std::pair<geom::Vec2, std::size_t> rotation_point(int side, double sign, const Rays& dirs, const Edges& edges,
                                                     double g) const;
+  /// Moves the rotation points onto a vertex couple where the two balance
+  /// edges' normals are not opposite.
+  void couple_at_vertex(const Rays& dirs, const Edges& edges);
+  geom::Vec2 body_normal(std::size_t edge) const;
   geom::Vec2 balance_on_edge(std::size_t edge) const;
   geom::Vec2 rest_for(const geom::Vec2& balance) const;
   geom::Vec2 inset_vertex(std::size_t edge, bool end) const;
@@ -76,6 +89,9 @@ class Stabilizer {
   std::array<geom::Vec2, static_cast<std::size_t>(PointType::Count)> body_{};
   std::array<geom::Vec2, static_cast<std::size_t>(PointType::Count)> world_{};
   std::array<std::size_t, static_cast<std::size_t>(PointType::Count)> edge_{};
+  std::array<geom::Vec2, static_cast<std::size_t>(PointType::Count)> normal_{};  ///< outward, body frame
+  std::array<bool, static_cast<std::size_t>(PointType::Count)> at_vertex_{};
+  bool vertex_couple_ = false;
   double axis_angle_ = 0.0;
   geom::Pose pose_{};  ///< M's pose at the last update
   double gamma_used_ = 0.0;

@@ -65,7 +65,7 @@ class TargetProvider {
   /// The asking robot's own slot of point `t`, px.
   geom::Vec2 point_for(const Query& q, Specialty s, PointType t) const;
   /// Its lane round M to its target, empty while its turn has not come.
-  std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object,
+  std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object, const geom::Vec2& centre,
                                           const RobotPositions& robots) const;
   /// Its way from the entrance to its rest slot, empty until it is released.
   std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object,

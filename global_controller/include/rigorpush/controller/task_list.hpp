@@ -23,13 +23,6 @@ struct Task {
   /// the push before them (the frame the robots stand in).
   geom::Vec2 axis{1, 0};
   int path_index = 0;  ///< index of the path pose the task starts from
-  /// A rotation whose pushers, at their balance point, push against its
-  /// couple's net push and so can hold C (with_couple_axes).
-  bool can_hold = false;
-  /// A rotation turned in sub-task Holding: the pushers hold C while the
-  /// couple turns. Set when a rotation that can hold is re-issued after a
-  /// stall (PathMonitor::reissue_task).
-  bool hold = false;
 
   double length() const { return (to - from).norm(); }
 };
