@@ -548,4 +548,45 @@ Polygon disk_polygon(double radius, int sides) {
   return out;
 }
 
+double mean_radius(const Polygon& poly) {
+  const Vec2 c = centroid(poly);
+  double sum = 0.0, area = 0.0;
+  constexpr int kN = 24;  // barycentric subdivisions per fan triangle
+  for (std::size_t e = 0; e < poly.size(); ++e) {
+    const Vec2 a = poly[e] - c, b = poly[(e + 1) % poly.size()] - c;
+    const double tri = 0.5 * std::abs(cross(a, b));
+    if (tri <= 0.0) continue;
+    double acc = 0.0;
+    int cnt = 0;
+    // Centroids of the kN² equal sub-triangles: upright and inverted ones.
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN - i; ++j) {
+        acc += (a * ((i + 1.0 / 3.0) / kN) + b * ((j + 1.0 / 3.0) / kN)).norm();
+        ++cnt;
+        if (i + j < kN - 1) {
+          acc += (a * ((i + 2.0 / 3.0) / kN) + b * ((j + 2.0 / 3.0) / kN)).norm();
+          ++cnt;
+        }
+      }
+    }
+    sum += tri * acc / cnt;
+    area += tri;
+  }
+  return area > 0.0 ? sum / area : 0.0;
+}
+
+double gyration_sq(const Polygon& poly) {
+  // Polar second moment of the uniform lamina about its centroid, per unit
+  // area: the sum over the fan triangles from the centroid.
+  const Vec2 c = centroid(poly);
+  double j = 0.0, area2 = 0.0;
+  for (std::size_t e = 0; e < poly.size(); ++e) {
+    const Vec2 a = poly[e] - c, b = poly[(e + 1) % poly.size()] - c;
+    const double cr = cross(a, b);
+    j += cr * (a.dot(a) + a.dot(b) + b.dot(b));
+    area2 += cr;
+  }
+  return std::abs(area2) > 0.0 ? j / (6.0 * area2) : 0.0;
+}
+
 }  // namespace rp::geom

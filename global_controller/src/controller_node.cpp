@@ -56,6 +56,7 @@ WorldView from_msg(const msg::World& w) {
   v.step = w.step();
   v.object = {w.object_position().x(), w.object_position().y(), w.object_theta()};
   v.object_velocity = dds::from_msg(w.object_velocity());
+  v.object_omega = w.object_omega();
   for (const auto& rk : w.robots()) {
     v.robots.push_back({rk.id(), dds::from_msg(rk.position()), rk.lost(), static_cast<Behavior>(rk.behavior())});
   }

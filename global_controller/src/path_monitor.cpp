@@ -79,6 +79,13 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   p.final_tolerance =
       std::min(std::hypot(p.push_end_tolerance, p.align_epsilon), 0.75 * scenario::kFinalErrorBound * d);
   p.angle_tolerance = s.controller.angle_tolerance;
+  // The friction joint's torque limit μ m g r̄ over M's moment m k² (both
+  // in metres, physics_world.cpp): the rate a spin let go of decays at.
+  const double k2 = geom::gyration_sq(s.object.vertices);
+  if (k2 > 0.0) {
+    p.spin_decel = s.object.floor_friction * s.physics.gravity * s.physics.px_per_metre *
+                   geom::mean_radius(s.object.vertices) / k2;
+  }
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
   p.robot_diameter = s.robots.diameter;
   p.slow_distance = 3.0 * s.robots.diameter;
@@ -229,6 +236,25 @@ void PathMonitor::append_final_recentre(const Vec2& c) {
   done_task_.axis = push.axis;
 }
 
+void PathMonitor::append_final_turn(double theta) {
+  ++final_recentres_;
+  const Task& last = tasks_.back();
+  Task turn;
+  turn.type = TaskType::Rotate;
+  turn.from = turn.to = last.to;
+  turn.theta = theta;
+  turn.target_theta = last.target_theta;
+  turn.rotation_dir = geom::wrap_angle(last.target_theta - theta) > 0.0 ? 1 : -1;
+  // The robots' frame at M's heading now: the path's last frame, turned by
+  // what M is off its final heading.
+  turn.axis = geom::rotate(done_task_.axis, theta - last.target_theta);
+  turn.path_index = last.path_index + 1;
+  Task reposition = turn;
+  reposition.type = TaskType::Reposition;
+  tasks_.push_back(reposition);
+  tasks_.push_back(turn);
+}
+
 void PathMonitor::update_stabilizer() {
   if (subtask_ == SubTask::TemporaryPush) {
     // Algorithm 4.6: a temporary stabilizer tool whose push runs from where
@@ -339,8 +365,9 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
 }
 
 void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec2& velocity,
-                         const std::vector<RobotView>& robots) {
+                         const std::vector<RobotView>& robots, double omega) {
   object_ = object;
+  omega_ = omega;
   teams_.clear();
   for (const RobotView& r : robots) {
     if (!r.lost) teams_[r.specialty].push_back(r.id);
@@ -415,6 +442,12 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     // A rotation's temporary push is a push of its own, to its leg's end.
     if (subtask_ == SubTask::TemporaryPush) m.remaining = temp_leg_remaining(c);
   }
+  // The sense M must turn to reach its target heading: the rotation's, or
+  // back against the heading error. Let go now, it turns ω²/2α that way.
+  const double towards = ft.type != TaskType::Push && ft.rotation_dir != 0 ? ft.rotation_dir
+                         : m.heading_error > 0.0                          ? -1.0
+                                                                          : 1.0;
+  m.coast = params_.spin_decel > 0.0 && omega_ * towards > 0.0 ? omega_ * omega_ / (2.0 * params_.spin_decel) : 0.0;
 }
 
 bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>& robots) {
@@ -430,9 +463,13 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
       // would cost a whole extra turn. But not more than a quarter turn
       // past it: M turned the wrong way round (heading error near 180°) is
       // not done, however the wrapped angle reads.
+      // And not while M still spins on past the tolerance: the reposition
+      // that follows would walk the teams into its sweep.
       return measure_.rotation_remaining <= params_.angle_tolerance &&
              measure_.rotation_remaining > -0.5 * geom::kPi && subtask_ != SubTask::TemporaryPush &&
-             rotation_centred(object_);
+             rotation_centred(object_) &&
+             (measure_.coast - measure_.rotation_remaining <= params_.angle_tolerance ||
+              measure_.coast <= kAtRestTurn * params_.angle_tolerance);
     case TaskType::Reposition:
       if (robots_ready(robots)) return true;
       if (step - task_started_ < static_cast<std::uint32_t>(params_.ready_timeout_steps)) return false;
@@ -450,14 +487,20 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
 
 void PathMonitor::advance(std::uint32_t step, const std::vector<RobotView>& robots, const Vec2& c) {
   const Task& t = tasks_[index_];
-  if (index_ + 1 == tasks_.size() && final_recentres_ < kMaxFinalRecentres &&
-      (c - t.to).norm() > params_.final_tolerance) {
+  if (index_ + 1 == tasks_.size() && final_recentres_ < kMaxFinalRecentres) {
     // The last task left C off the goal: a rotation's couple drifts it, and
     // a push can overrun its end (a reorientation's couple creeps M along).
     // A re-centre can overrun too (a trapezoid shoved as the team came back
     // from its last rotation went 67 px past the goal): a few more follow,
-    // each from where C is.
-    append_final_recentre(c);
+    // each from where C is. With C on the goal, a heading left off it (a
+    // last rotation run past its target: a bar at 12 robots ended 1.35°
+    // past 210°) is turned back in place.
+    const double heading_off = geom::wrap_angle(object_.theta - t.target_theta);
+    if ((c - t.to).norm() > params_.final_tolerance) {
+      append_final_recentre(c);
+    } else if (std::abs(heading_off) > params_.angle_tolerance) {
+      append_final_turn(object_.theta);
+    }
   }
   if (tasks_[index_].type == TaskType::Push) done_length_ += tasks_[index_].length();
   if (tasks_[index_].type != TaskType::Reposition) ++moves_completed_;

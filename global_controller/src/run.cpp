@@ -247,7 +247,7 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   object_pose_ = w.object;
   object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
   std::vector<RobotView> views = robot_views(w);
-  monitor_->update(k, object_pose_, w.object_velocity, views);
+  monitor_->update(k, object_pose_, w.object_velocity, views, w.object_omega);
   if (monitor_->moves_completed() != moves_seen_) {
     moves_seen_ = monitor_->moves_completed();
     ladder_.task_completed();

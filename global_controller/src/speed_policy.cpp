@@ -12,6 +12,11 @@ double SpeedPolicy::correcting_ramp(double err, double full) const {
 }
 
 double SpeedPolicy::couple(bool rotation, const Measure& m, double drift_along) const {
+  // A light M pushed hard turns on its momentum, not on its pushers' pace:
+  // a 60-px 9-gon still turned 1.4° past its target after they stopped.
+  // They let go once its spin alone carries it there, and push again if
+  // it stops short.
+  if (m.coast >= (rotation ? m.rotation_remaining : std::abs(m.heading_error))) return 0.0;
   // Slowing the turn as the target heading nears lets the 0.5° window
   // catch it (at full speed M turns more than a degree per step).
   const double base = rotation

@@ -63,33 +63,6 @@ std::vector<Polygon> split_convex(const Polygon& poly, std::size_t max_vertices)
   return pieces;
 }
 
-double mean_radius(const Polygon& poly) {
-  const Vec2 c = geom::centroid(poly);
-  double sum = 0.0, area = 0.0;
-  constexpr int kN = 24;  // barycentric subdivisions per fan triangle
-  for (std::size_t e = 0; e < poly.size(); ++e) {
-    const Vec2 a = poly[e] - c, b = poly[(e + 1) % poly.size()] - c;
-    const double tri = 0.5 * std::abs(geom::cross(a, b));
-    if (tri <= 0.0) continue;
-    double acc = 0.0;
-    int cnt = 0;
-    // Centroids of the kN² equal sub-triangles: upright and inverted ones.
-    for (int i = 0; i < kN; ++i) {
-      for (int j = 0; j < kN - i; ++j) {
-        acc += (a * ((i + 1.0 / 3.0) / kN) + b * ((j + 1.0 / 3.0) / kN)).norm();
-        ++cnt;
-        if (i + j < kN - 1) {
-          acc += (a * ((i + 2.0 / 3.0) / kN) + b * ((j + 2.0 / 3.0) / kN)).norm();
-          ++cnt;
-        }
-      }
-    }
-    sum += tri * acc / cnt;
-    area += tri;
-  }
-  return area > 0.0 ? sum / area : 0.0;
-}
-
 namespace {
 
 // Fixture user data: kind in the high bits, robot id in the low 16.
@@ -199,7 +172,7 @@ PhysicsWorld::PhysicsWorld(const scenario::Scenario& s, const PhysicsWorldDef& d
   fj.Initialize(m.ground, m.object, m.object->GetWorldCenter());
   const double normal = def_.object_mass * def_.gravity;
   fj.maxForce = static_cast<float>(def_.object_floor_friction * normal);
-  fj.maxTorque = static_cast<float>(def_.object_floor_friction * normal * mean_radius(s.object.vertices) * m.k);
+  fj.maxTorque = static_cast<float>(def_.object_floor_friction * normal * geom::mean_radius(s.object.vertices) * m.k);
   // The joint ties M to the ground body, which also holds the walls and
   // obstacles; Box2D skips collisions between jointed bodies unless told.
   fj.collideConnected = true;

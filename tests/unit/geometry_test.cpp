@@ -213,3 +213,18 @@ TEST(Geometry, DiskPolygonContainsDisk) {
     EXPECT_TRUE(point_in_convex({5 * std::cos(a), 5 * std::sin(a)}, d, 1e-9));
   }
 }
+
+TEST(Geometry, MeanRadiusOfSquareMatchesClosedForm) {
+  // Mean distance from the centre over a square of side 2: (√2 + asinh(1)) / 3.
+  const double expected = (std::sqrt(2.0) + std::asinh(1.0)) / 3.0;
+  EXPECT_NEAR(mean_radius(square(1.0)), expected, 2e-3);
+}
+
+TEST(Geometry, GyrationOfRectangleAndDiskMatchClosedForms) {
+  // A w x h rectangle: (w² + h²) / 12, wherever it lies; a disk: r² / 2.
+  const Polygon rect{{10, 20}, {16, 20}, {16, 22}, {10, 22}};
+  EXPECT_NEAR(gyration_sq(rect), (36.0 + 4.0) / 12.0, 1e-9);
+  EXPECT_NEAR(gyration_sq(disk_polygon(3.0, 256)), 4.5, 1e-2);
+  Polygon cw(rect.rbegin(), rect.rend());
+  EXPECT_NEAR(gyration_sq(cw), (36.0 + 4.0) / 12.0, 1e-9);
+}

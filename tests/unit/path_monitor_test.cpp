@@ -528,5 +528,65 @@ TEST(PathMonitor, ARotationThatWentTheWrongWayIsNotDone) {
   m.update(3, {100, 0, 2 * geom::kPi / 3}, {0, 0}, {});
   EXPECT_EQ(m.task().type, TaskType::Rotate);
   m.update(4, {100, 0, -geom::kPi / 3 - 0.05}, {0, 0}, {});  // a small overshoot is done
+  EXPECT_GE(m.task_index(), 4u);
+}
+
+TEST(PathMonitor, ALastRotationRunPastItsTargetIsTurnedBackInPlace) {
+  // Clockwise to -60°, ended 1.5° past it with C on the goal: a reposition
+  // and a counter-clockwise turn back to -60° about the goal follow, in the
+  // frame the robots stood in, turned with M.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, -geom::kPi / 3}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  ASSERT_EQ(m.task_count(), 4u);
+  const double past = geom::deg_to_rad(1.5);
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(3, {100, 0, -geom::kPi / 3 - past}, {0, 0}, far);
+  ASSERT_EQ(m.task_count(), 6u);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  const Task& turn = m.frame_task();
+  ASSERT_EQ(turn.type, TaskType::Rotate);
+  EXPECT_EQ(turn.rotation_dir, 1);
+  EXPECT_NEAR(turn.target_theta, -geom::kPi / 3, 1e-12);
+  EXPECT_NEAR((turn.from - Vec2(100, 0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(turn.axis.x(), std::cos(-geom::kPi / 3 - past), 1e-12);
+  EXPECT_NEAR(turn.axis.y(), std::sin(-geom::kPi / 3 - past), 1e-12);
+  // Turned back within the tolerance: the run settles, nothing more added.
+  std::vector<RobotView> ready;
+  for (const RobotView& r : robots_at(m.stabilizer())) {
+    ready.push_back({r.id, r.specialty, m.point_for(m.rest_point(r.specialty), r.id, r.specialty), false});
+  }
+  m.update(4, {100, 0, -geom::kPi / 3 - past}, {0, 0}, ready);
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  m.update(5, {100, 0, -geom::kPi / 3 - 0.001}, {0, 0}, far);
+  EXPECT_TRUE(m.settling() || m.finished());
+  EXPECT_EQ(m.task_count(), 6u);
+}
+
+TEST(PathMonitor, ARotationStillSpinningPastItsTargetEndsOnlyOnceAtRest) {
+  // At its target heading but spinning on at 0.5 rad/s against a floor that
+  // stops it at 2 rad/s² (it would coast 3.6° further): not done until it
+  // comes to rest; a spin that ends within the tolerance is done at once.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {200, 0, 0.5}};
+  MonitorParams mp = monitor_params();
+  mp.spin_decel = 2.0;
+  PathMonitor m(build_tasks(path), kRect, params(), mp);
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  ASSERT_EQ(m.task().type, TaskType::Rotate);
+  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  m.update(3, {100, 0, 0.5}, {0, 0}, far, 0.5);
+  EXPECT_EQ(m.task().type, TaskType::Rotate);
+  m.update(4, {100, 0, 0.56}, {0, 0}, far, 0.0);
   EXPECT_NE(m.task().type, TaskType::Rotate);
+  PathMonitor slow(build_tasks(path), kRect, params(), mp);
+  slow.update(0, {0, 0, 0}, {0, 0}, {});
+  slow.update(1, {0, 0, 0}, {0, 0}, robots_at(slow.stabilizer()));
+  slow.update(2, {100, 0, 0}, {0, 0}, {});
+  slow.update(3, {100, 0, 0.5}, {0, 0}, far, 0.1);  // coasts 0.14°
+  EXPECT_NE(slow.task().type, TaskType::Rotate);
 }

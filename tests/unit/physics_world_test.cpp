@@ -59,12 +59,6 @@ TEST(SplitConvex, PiecesRespectTheVertexLimitAndTile) {
   EXPECT_EQ(physics::split_convex({{0, 0}, {1, 0}, {0, 1}}, 8).size(), 1u);
 }
 
-TEST(MeanRadius, SquareMatchesClosedForm) {
-  // Mean distance from the centre over a square of side 2: (√2 + asinh(1)) / 3.
-  const double expected = (std::sqrt(2.0) + std::asinh(1.0)) / 3.0;
-  EXPECT_NEAR(physics::mean_radius(geom::square(1.0)), expected, 2e-3);
-}
-
 TEST(PhysicsWorld, ObjectRestsWithoutRobots) {
   physics::PhysicsWorld w(open_field(), golden_def());
   for (int i = 0; i < 120; ++i) w.step();

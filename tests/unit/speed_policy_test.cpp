@@ -96,3 +96,31 @@ TEST(SpeedPolicy, OnASmallMTheLastPushMayEndOnlyWithinTheFinalErrorBound) {
   for (auto& v : s.object.vertices) v *= 2.0;
   EXPECT_NEAR(MonitorParams::from_scenario(s).final_tolerance, std::hypot(0.5, 0.5), 1e-12);
 }
+
+TEST(SpeedPolicy, ACoupleLetsGoOnceMsSpinAloneCarriesItToItsHeading) {
+  const SpeedPolicy p = policy();
+  Measure m;
+  m.rotation_remaining = 0.2;
+  m.coast = 0.19;
+  EXPECT_GT(p.couple(true, m, 0.0), 0.0) << "it would stop short: push on";
+  m.coast = 0.2;
+  EXPECT_DOUBLE_EQ(p.couple(true, m, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(p.couple(true, m, -5.0), 0.0) << "whatever the drift";
+  m.heading_error = 0.05;
+  m.coast = 0.06;
+  EXPECT_DOUBLE_EQ(p.couple(false, m, 0.0), 0.0) << "a reorientation lets go the same way";
+  m.coast = 0.0;
+  EXPECT_GT(p.couple(false, m, 0.0), 0.0);
+}
+
+TEST(SpeedPolicy, MsSpinDecaysAtTheFloorsFrictionTorqueOverItsMoment) {
+  // A square of half-size h: mean radius h (√2 + asinh 1) / 3, k² = 2h²/3.
+  scenario::Scenario s;
+  const double h = 50.0;
+  s.object.vertices = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+  const double r = h * (std::sqrt(2.0) + std::asinh(1.0)) / 3.0;
+  const double expected = s.object.floor_friction * s.physics.gravity * s.physics.px_per_metre * r / (2.0 * h * h / 3.0);
+  EXPECT_NEAR(MonitorParams::from_scenario(s).spin_decel, expected, 1e-3 * expected);
+  s.object.mass *= 5.0;  // mass cancels
+  EXPECT_NEAR(MonitorParams::from_scenario(s).spin_decel, expected, 1e-3 * expected);
+}

@@ -146,6 +146,12 @@ Polygon square(double half_size);
 /// Distance from `centre` to the farthest vertex of `poly` (px): the radius of
 /// the disk the polygon sweeps turning about `centre`.
 double sweep_radius(const Polygon& poly, const Vec2& centre = Vec2{0, 0});
+/// Mean distance of the polygon's area from its centroid (px): the lever arm
+/// of a friction force spread uniformly under it.
+double mean_radius(const Polygon& poly);
+/// Squared radius of gyration of the uniform lamina about its centroid (px²):
+/// its moment of inertia is mass × this.
+double gyration_sq(const Polygon& poly);
 /// Regular n-gon circumscribing a circle of radius r (so it contains the disk).
 Polygon disk_polygon(double radius, int sides);
 

@@ -23,6 +23,9 @@ struct MonitorParams {
   /// window, hypot(push_end_tolerance, align_epsilon)).
   double final_tolerance = 0.71;
   double angle_tolerance = 0.0087;  ///< rad
+  /// rad/s²: how fast the floor's friction torque alone stops M spinning
+  /// (μ g r̄ / k², from_scenario); 0: unknown, a couple never lets go early.
+  double spin_decel = 0.0;
   double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
   double min_speed_scale = 0.1;     ///< slowest push, as a share of MAX_SPEED
   /// Cruise speed of the pushers as a share of MAX_SPEED: the adjusters ride

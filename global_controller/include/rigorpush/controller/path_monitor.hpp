@@ -76,9 +76,10 @@ class PathMonitor {
  public:
   PathMonitor(std::vector<Task> tasks, geom::Polygon shape, StabilizerParams sp, MonitorParams mp);
 
-  /// Applies the overhead camera's view of step k.
+  /// Applies the overhead camera's view of step k: M's pose, its velocity
+  /// (px/s) and spin (rad/s, counter-clockwise), and the robots.
   void update(std::uint32_t step, const geom::Pose& object, const geom::Vec2& velocity,
-              const std::vector<RobotView>& robots);
+              const std::vector<RobotView>& robots, double omega = 0.0);
 
   bool finished() const { return finished_; }
   /// True while the last task is done and M is settling to rest.
@@ -192,7 +193,10 @@ class PathMonitor {
   /// A path whose last task left C off the goal (a rotation's drift, a push
   /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
-  /// At most this many final re-centres per plan: each is a push of its
+  /// A path whose last task left M's heading off the goal's, C on the goal:
+  /// a turn in place (with its reposition) from `theta` (rad) back to it.
+  void append_final_turn(double theta);
+  /// At most this many final re-centres and turns per plan: each is a push of its
   /// own, and one that keeps overrunning is for the stall watch.
   static constexpr int kMaxFinalRecentres = 3;
   void update_stabilizer();
@@ -219,6 +223,9 @@ class PathMonitor {
   /// True when an adjuster of each side that turns M stands at its couple
   /// point.
   bool couple_manned(const std::vector<RobotView>& robots) const;
+  /// M counts as at rest when its coast is below this share of the angle
+  /// tolerance: a rotation that ran past its target ends then.
+  static constexpr double kAtRestTurn = 0.1;
   static constexpr double kMannedRadius = 1.2;  ///< robot diameters from a rotation point
   /// Robot diameters from its rest slot: where a robot counts itself parked
   /// (robot_brain: within half a diameter plus one of its point).
@@ -235,6 +242,7 @@ class PathMonitor {
   bool finished_ = false;
   std::uint32_t settle_started_ = 0;
   geom::Pose object_{};
+  double omega_ = 0.0;  ///< M's spin this step, rad/s
   Measure measure_;
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition

@@ -79,6 +79,7 @@ struct WorldView {
   std::uint32_t step = 0;
   geom::Pose object{};
   geom::Vec2 object_velocity{0, 0};  ///< px/s
+  double object_omega = 0.0;         ///< rad/s, counter-clockwise
   std::vector<WorldRobot> robots;
 };
 

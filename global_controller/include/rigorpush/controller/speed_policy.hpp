@@ -19,6 +19,9 @@ struct Measure {
   double remaining = 0.0;           ///< px to the segment end
   double deviation = 0.0;           ///< px: from the segment's line in a push, from p_i in a rotation
   bool deviation_rotate = false;    ///< the deviation is the rotate measure
+  /// rad M would still turn towards its target heading if let go now (its
+  /// spin against the floor's friction torque alone); 0 turning away.
+  double coast = 0.0;
 };
 
 class SpeedPolicy {

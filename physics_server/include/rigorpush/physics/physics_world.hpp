@@ -108,8 +108,4 @@ class PhysicsWorld {
 /// (a fan from vertex 0; neighbouring pieces share an edge).
 std::vector<geom::Polygon> split_convex(const geom::Polygon& poly, std::size_t max_vertices);
 
-/// Mean distance from the centroid over a convex polygon's area (px): the
-/// lever arm of uniform floor friction, so its torque limit is μ m g times this.
-double mean_radius(const geom::Polygon& poly);
-
 }  // namespace rp::physics
