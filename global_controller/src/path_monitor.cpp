@@ -331,7 +331,30 @@ Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   const Vec2 p = formation_point(stabilizer_, t, sl, params_.robot_diameter, free_);
   if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
-  return standing_by ? outside_sweep(p) : p;
+  if (!standing_by) return p;
+  const Vec2 slot = outside_sweep(p);
+  const bool spare = formation_standby(stabilizer_, couple_point(s), sl, params_.robot_diameter);
+  const auto at = positions_.find(id);
+  return spare && at != positions_.end() ? clear_of_sweep(at->second, slot) : slot;
+}
+
+Vec2 PathMonitor::clear_of_sweep(const Vec2& robot, const Vec2& slot) const {
+  // A member the couple does not need only has to be clear of M's sweep.
+  // Sent round M to its own slot, at 48 robots the whole crowd moved at
+  // once by a wall, and those caught between it and M shoved M 16 px off
+  // p_i (a 7-gon) before it had turned at all. It stays where it is if
+  // that is already clear and near M (within the repositioning lanes, or
+  // no farther out than its slot: one still taxiing in goes on to it), or
+  // steps straight out to the sweep's edge.
+  const Vec2 c = object_.position();
+  const Vec2 out = robot - c;
+  const double r = sweep_radius_ + kSweepClearance * params_.robot_diameter;
+  const double here = out.norm();
+  const double near = std::max((slot - c).norm(), sweep_radius_ + kSpareBand * params_.robot_diameter);
+  if (here >= r) return here <= near ? robot : slot;
+  if (here < 1e-9) return slot;
+  const Vec2 q = c + out / here * r;
+  return !free_ || free_(robot, q) ? q : slot;
 }
 
 Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
@@ -369,8 +392,11 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
   object_ = object;
   omega_ = omega;
   teams_.clear();
+  positions_.clear();
   for (const RobotView& r : robots) {
-    if (!r.lost) teams_[r.specialty].push_back(r.id);
+    if (r.lost) continue;
+    teams_[r.specialty].push_back(r.id);
+    positions_[r.id] = r.position;
   }
   if (!started_) {
     started_ = true;

@@ -334,6 +334,51 @@ TEST(PathMonitor, ThroughARotationThoseStandingByWaitBeyondMsSweep) {
   EXPECT_EQ(balance, formation_point(m.stabilizer(), PointType::LeftBalance, TeamSlot{}, 10.0));
 }
 
+TEST(PathMonitor, ThroughARotationASpareMemberOnlyStepsClearOfTheSweep) {
+  // Eight left adjusters: the couple needs its first column, the others
+  // stand by. One standing by inside the sweep steps straight out to its
+  // edge (73.9 px from C); one already clear of it and within the lanes
+  // (121.9 px) stays where it is; one farther out (taxiing in) goes on to
+  // its slot. The
+  // couple's own members keep their slots.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 1.0}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  const Vec2 c{100, 0};
+  const double rim = std::hypot(50.0, 33.0) + 14.0;
+  std::vector<RobotView> team{{1, Specialty::Pusher, {-100, 0}, false}, {2, Specialty::RightAdjuster, {100, -200}, false}};
+  const std::vector<Vec2> at{{130, 40}, {60, 40}, {70, 45}, {140, 45}, {100, 45}, {100, 50}, {95, 76}, {100, 400}};
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    team.push_back({static_cast<std::uint16_t>(11 + i), Specialty::LeftAdjuster, at[i], false});
+  }
+  m.update(2, {100, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.frame_task().type, TaskType::Rotate);
+  const PointType couple = couple_point_of(Specialty::LeftAdjuster, true);
+  int spares = 0, members = 0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    SCOPED_TRACE(i);
+    const auto id = static_cast<std::uint16_t>(11 + i);
+    const TeamSlot sl = m.slot(id, Specialty::LeftAdjuster);
+    const Vec2 rest = m.point_for(PointType::LeftRest, id, Specialty::LeftAdjuster);
+    const Vec2 slot = formation_point(m.stabilizer(), PointType::LeftRest, sl, 10.0);
+    const Vec2 beyond = c + (slot - c).normalized() * std::max(rim, (slot - c).norm());
+    if (!formation_standby(m.stabilizer(), couple, sl, 10.0)) {
+      ++members;
+      EXPECT_NEAR((rest - beyond).norm(), 0.0, 1e-6);
+      continue;
+    }
+    const double here = (at[i] - c).norm();
+    const double lanes = std::max((slot - c).norm(), std::hypot(50.0, 33.0) + 62.0);
+    const int kind = here < rim ? 0 : here <= lanes ? 1 : 2;
+    const Vec2 want = kind == 0 ? Vec2(c + (at[i] - c) / here * rim) : kind == 1 ? at[i] : beyond;
+    EXPECT_NEAR((rest - want).norm(), 0.0, 1e-6);
+    spares |= 1 << kind;
+  }
+  EXPECT_GT(members, 0);
+  EXPECT_EQ(spares, 7) << "each case met: inside, clear, beyond its slot";
+}
+
 TEST(PathMonitor, ALastPushThatOverranTheGoalIsPushedBack) {
   // A reorientation's couple crept M 3 px past the goal: the push counts as
   // done, and a push back from there (with its reposition) follows.

@@ -208,9 +208,17 @@ class PathMonitor {
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.
   geom::Vec2 outside_sweep(const geom::Vec2& p) const;
+  /// Where a couple member standing by waits through a rotation, px: where
+  /// `robot` is if that is clear of the sweep (and nearer than `slot`), else
+  /// straight out from C to the sweep's edge, else `slot`.
+  geom::Vec2 clear_of_sweep(const geom::Vec2& robot, const geom::Vec2& slot) const;
   /// Diameters beyond M's sweep a robot standing by in a rotation waits at:
   /// the innermost repositioning lane's clearance.
   static constexpr double kSweepClearance = kRepositionClearance;
+  /// Diameters beyond M's sweep a spare member may stay at through a
+  /// rotation: the outermost repositioning lane (navigation.cpp: 1.4 + 4 ×
+  /// 1.2 diameters off M).
+  static constexpr double kSpareBand = 6.2;
   /// How far a robot stands from its own slot of point `t`, px.
   double off_slot(PointType t, const RobotView& r) const;
   /// True while the adjusters turn M by a couple: a rotation, or a
@@ -245,6 +253,7 @@ class PathMonitor {
   double omega_ = 0.0;  ///< M's spin this step, rad/s
   Measure measure_;
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
+  std::map<std::uint16_t, geom::Vec2> positions_;          ///< active members' positions this step, px
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   FreePoint free_;
   double sweep_radius_ = 0.0;  ///< px from C to M's farthest vertex
