@@ -15,6 +15,18 @@ using namespace rp::controller::testing;
 using geom::Polygon;
 using geom::Vec2;
 
+namespace {
+// A monitor on `path` (a push from the origin to (100, 0), then a rotation
+// there) brought to the rotation's start.
+PathMonitor at_rotation(const std::vector<geom::Pose>& path, const MonitorParams& mp = monitor_params()) {
+  PathMonitor m(build_tasks(path), kRect, params(), mp);
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {100, 0, 0}, {0, 0}, {});
+  return m;
+}
+}  // namespace
+
 TEST(PathMonitor, RepositionThenPushThenSettle) {
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
   const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
@@ -522,10 +534,7 @@ TEST(PathMonitor, ARotationAtItsHeadingEndsOffCentreOnlyWhereNoSquarePushCouldGa
 TEST(PathMonitor, ARotationAtItsHeadingButOffCentreTakesTheOffsetBackFirst) {
   // The next push would start as far off its line as C is off p_i.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {100, 100, 0.5}};
-  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
+  PathMonitor m = at_rotation(path);
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   const std::size_t rotation = m.task_index();
   m.update(3, {101.5, 0, 0.5}, {0, 0}, {});
@@ -565,10 +574,7 @@ TEST(PathMonitor, ARotationThatWentTheWrongWayIsNotDone) {
   // +120° instead: the wrapped error reads 180° "past" the target, which
   // must not count as an overshoot.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, -geom::kPi / 3}};
-  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
+  PathMonitor m = at_rotation(path);
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   m.update(3, {100, 0, 2 * geom::kPi / 3}, {0, 0}, {});
   EXPECT_EQ(m.task().type, TaskType::Rotate);
@@ -581,10 +587,7 @@ TEST(PathMonitor, ALastRotationRunPastItsTargetIsTurnedBackInPlace) {
   // and a counter-clockwise turn back to -60° about the goal follow, in the
   // frame the robots stood in, turned with M.
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, -geom::kPi / 3}};
-  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
+  PathMonitor m = at_rotation(path);
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   ASSERT_EQ(m.task_count(), 4u);
   const double past = geom::deg_to_rad(1.5);
@@ -618,20 +621,14 @@ TEST(PathMonitor, ARotationStillSpinningPastItsTargetEndsOnlyOnceAtRest) {
   const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {200, 0, 0.5}};
   MonitorParams mp = monitor_params();
   mp.spin_decel = 2.0;
-  PathMonitor m(build_tasks(path), kRect, params(), mp);
-  m.update(0, {0, 0, 0}, {0, 0}, {});
-  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-  m.update(2, {100, 0, 0}, {0, 0}, {});
+  PathMonitor m = at_rotation(path, mp);
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
   m.update(3, {100, 0, 0.5}, {0, 0}, far, 0.5);
   EXPECT_EQ(m.task().type, TaskType::Rotate);
   m.update(4, {100, 0, 0.56}, {0, 0}, far, 0.0);
   EXPECT_NE(m.task().type, TaskType::Rotate);
-  PathMonitor slow(build_tasks(path), kRect, params(), mp);
-  slow.update(0, {0, 0, 0}, {0, 0}, {});
-  slow.update(1, {0, 0, 0}, {0, 0}, robots_at(slow.stabilizer()));
-  slow.update(2, {100, 0, 0}, {0, 0}, {});
+  PathMonitor slow = at_rotation(path, mp);
   slow.update(3, {100, 0, 0.5}, {0, 0}, far, 0.1);  // coasts 0.14°
   EXPECT_NE(slow.task().type, TaskType::Rotate);
 }
