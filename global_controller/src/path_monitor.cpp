@@ -347,15 +347,15 @@ Vec2 PathMonitor::clear_of_sweep(const Vec2& robot, const Vec2& slot) const {
   // no farther out than its slot: one still taxiing in goes on to it), or
   // steps straight out to the sweep's edge.
   const Vec2 c = object_.position();
-  const Vec2 out = robot - c;
-  const double r = sweep_radius_ + kSweepClearance * params_.robot_diameter;
-  const double here = out.norm();
+  const double here = (robot - c).norm();
   const double near = std::max((slot - c).norm(), sweep_radius_ + kSpareBand * params_.robot_diameter);
-  if (here >= r) return here <= near ? robot : slot;
-  if (here < 1e-9) return slot;
-  const Vec2 q = c + out / here * r;
-  return !free_ || free_(robot, q) ? q : slot;
+  if (here >= sweep_edge()) return here <= near ? robot : slot;
+  // Inside: outside_sweep steps it out, or leaves it where it is when it cannot.
+  const Vec2 out = outside_sweep(robot);
+  return out != robot ? out : slot;
 }
+
+double PathMonitor::sweep_edge() const { return sweep_radius_ + kSweepClearance * params_.robot_diameter; }
 
 Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
   // A rest slot 2.5 diameters off an edge's middle is well inside the disk
@@ -366,7 +366,7 @@ Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
   // lane's clearance, unless that place is walled off.
   const Vec2 c = object_.position();
   const Vec2 out = p - c;
-  const double r = sweep_radius_ + kSweepClearance * params_.robot_diameter;
+  const double r = sweep_edge();
   if (out.norm() >= r || out.norm() < 1e-9) return p;
   const Vec2 q = c + out.normalized() * r;
   return !free_ || free_(p, q) ? q : p;

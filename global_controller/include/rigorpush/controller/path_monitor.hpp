@@ -196,8 +196,8 @@ class PathMonitor {
   /// A path whose last task left M's heading off the goal's, C on the goal:
   /// a turn in place (with its reposition) from `theta` (rad) back to it.
   void append_final_turn(double theta);
-  /// At most this many final re-centres and turns per plan: each is a push of its
-  /// own, and one that keeps overrunning is for the stall watch.
+  /// At most this many final re-centres and turns per plan: each is a move of
+  /// its own, and one that keeps overrunning is for the stall watch.
   static constexpr int kMaxFinalRecentres = 3;
   void update_stabilizer();
   /// The stall watch's measures of this step.
@@ -208,10 +208,13 @@ class PathMonitor {
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.
   geom::Vec2 outside_sweep(const geom::Vec2& p) const;
-  /// Where a couple member standing by waits through a rotation, px: where
-  /// `robot` is if that is clear of the sweep (and nearer than `slot`), else
-  /// straight out from C to the sweep's edge, else `slot`.
+  /// Where a couple's spare member waits through a rotation, px: where
+  /// `robot` is if that is clear of the sweep and near M (within kSpareBand,
+  /// or no farther out than `slot`), `slot` if farther; inside the sweep,
+  /// straight out from C to its edge, else `slot`.
   geom::Vec2 clear_of_sweep(const geom::Vec2& robot, const geom::Vec2& slot) const;
+  /// px from C to the sweep's edge: M's farthest vertex plus kSweepClearance diameters.
+  double sweep_edge() const;
   /// Diameters beyond M's sweep a robot standing by in a rotation waits at:
   /// the innermost repositioning lane's clearance.
   static constexpr double kSweepClearance = kRepositionClearance;
