@@ -413,7 +413,9 @@ TEST(System, RobotSpawnedAfterTheRunEndedLeavesWithinTheBound) {
 }
 
 TEST(System, SpawnedRobotJoinsARunningExperiment) {
-  BackgroundRun run("spawned", "--robots 6 --domain 76");
+  // The maze, twice exp1's length: at 6 robots exp1 ran on for 4560 steps
+  // while the spawned robot was discovered, and it only taxied before the end.
+  BackgroundRun run("spawned", "--scenario scenarios/exp6_maze.yaml --robots 6 --domain 76");
   ASSERT_TRUE(run.wait_for_start(60s));
   const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 76 2>&1");
   EXPECT_NE(said.find("robot 7 started"), std::string::npos) << said;
