@@ -24,6 +24,8 @@ ScenarioError::ScenarioError(std::string file, std::string field, std::string pr
 
 double Scenario::object_diameter() const { return 2.0 * geom::smallest_enclosing_circle(object.vertices).radius; }
 
+double Scenario::slide_force() const { return object.floor_friction * object.mass * physics.gravity; }
+
 double Scenario::buffer() const { return planner.buffer >= 0.0 ? planner.buffer : 3.0 * robots.diameter; }
 
 double Scenario::rest_distance() const {
@@ -42,8 +44,7 @@ PushRule Scenario::push_rule() const {
   // M no single robot can slide at all leaves the adjusters' edges free
   // (the team's size decides; a team too weak to push is refused at the
   // start).
-  const double friction = object.floor_friction * object.mass * physics.gravity;
-  const double ratio = friction / robots.max_force;
+  const double ratio = slide_force() / robots.max_force;
   const bool off = planner.push_obliquity >= geom::kPi - 1e-9 || ratio >= 1.0;
   return PushRule{object.vertices, robots.diameter, push_obliquity(), 2.0 * controller.push_end_tolerance,
                   off ? 0.0 : ratio};

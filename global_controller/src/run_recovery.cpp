@@ -28,7 +28,7 @@ std::optional<std::string> Run::push_force_problem() const {
   // most MAX_FORCE; M slides once they beat Coulomb floor friction.
   int pushers = 0;
   for (const auto& [id, m] : fleet_.members()) pushers += (m.specialty == Specialty::Pusher && !m.lost) ? 1 : 0;
-  const double need = scenario_.object.floor_friction * scenario_.object.mass * scenario_.physics.gravity;
+  const double need = scenario_.slide_force();
   const double have = pushers * scenario_.robots.max_force;
   if (have > need) return std::nullopt;
   return fmt::format(

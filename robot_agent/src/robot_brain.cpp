@@ -12,6 +12,7 @@ RobotParams RobotParams::from_scenario(const scenario::Scenario& s) {
   p.max_force = s.robots.max_force;
   p.boost_factor = s.robots.boost_factor;
   p.px_per_metre = s.physics.px_per_metre;
+  p.crowd_force = avoiding_crowd_force(s.slide_force(), p.max_force);
   return p;
 }
 
@@ -101,7 +102,7 @@ Decision RobotBrain::drive(const Situation& s, const Arbitration& a) {
   drive_.retarget(m.key);
   const Seek sk = seek(s.self.position, s.self.velocity, m.target, m.speed, m.arrive ? 2.0 * params_.diameter : 0.0);
   Decision d;
-  d.force = drive_.force(sk, m.force_limit);
+  d.force = drive_.force(sk, a.spin ? avoiding_force_limit(params_, m.force_limit) : m.force_limit);
   d.target = m.target;
   d.behavior = a.winner;
   if (d.force.norm() > params_.max_force + 1e-9) d.flags |= command_flags::kBoost;

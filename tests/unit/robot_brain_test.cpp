@@ -285,6 +285,64 @@ TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
   EXPECT_FALSE(std::get<Decision>(out).flags & command_flags::kSpin);
 }
 
+TEST(RobotBrain, ACrowdedRobotMovingFreelyPushesAtMostItsCrowdForce) {
+  // Blocked on its lane (velocity 0) in a crowd, a robot going round M
+  // presses its neighbours with at most crowd_force; out of the crowd, or
+  // pushing at its balance point, the same robot gives MAX_FORCE.
+  RobotParams cp = params();
+  cp.crowd_force = 2.9;
+  auto blocked_force = [&](bool crowded) {
+    RobotBrain b(Specialty::Pusher, cp);
+    ControllerInfo t = working_info(TaskType::Reposition);
+    t.taxi_path = std::vector<Vec2>{{80, 0}};
+    b.decide({0, {80, 0}, {0, 0}}, t);
+    ControllerInfo r = working_info(TaskType::Push);
+    r.collision = crowded;
+    see(r, PointType::PushBalance, {-50, 0}, false);
+    EXPECT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, r)));
+    see(r, PointType::PushRest, {-75, 0}, false);
+    r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
+    Decision d;
+    for (std::uint32_t k = 5; k < 60; ++k) {
+      auto out = b.decide({k, {80, 0}, {0, 0}}, r);
+      EXPECT_TRUE(std::holds_alternative<Decision>(out));
+      if (std::holds_alternative<Decision>(out)) d = std::get<Decision>(out);
+    }
+    return d;
+  };
+  const Decision crowded = blocked_force(true);
+  EXPECT_EQ(crowded.behavior, Behavior::Avoiding);
+  EXPECT_NEAR(crowded.force.norm(), 2.9, 1e-6);
+  EXPECT_NEAR(blocked_force(false).force.norm(), 10.0, 1e-6);
+
+  RobotBrain pusher(Specialty::Pusher, cp);
+  ControllerInfo t = working_info(TaskType::Reposition);
+  t.taxi_path = std::vector<Vec2>{{-56, 0}};
+  pusher.decide({0, {-56, 0}, {0, 0}}, t);
+  ControllerInfo p = working_info(TaskType::Push);
+  p.collision = true;
+  see(p, PointType::PushBalance, {-50, 0}, true);
+  Decision d;
+  for (std::uint32_t k = 5; k < 200; ++k) d = std::get<Decision>(pusher.decide({k, {-56, 0}, {0, 0}}, p));
+  EXPECT_EQ(d.behavior, Behavior::Pushing);
+  EXPECT_NEAR(d.force.norm(), 10.0, 1e-6);
+}
+
+TEST(RobotBrain, TheCrowdForceIsHalfMsSlideForceAtMostMaxForce) {
+  EXPECT_NEAR(avoiding_crowd_force(5.886, 10.0), 2.943, 1e-9);
+  EXPECT_NEAR(avoiding_crowd_force(44.1, 10.0), 10.0, 1e-9);  // a heavy M: no limit below MAX_FORCE
+  scenario::Scenario s;
+  s.object.mass = 2.0;
+  s.object.floor_friction = 0.3;
+  s.robots.max_force = 10.0;
+  EXPECT_NEAR(RobotParams::from_scenario(s).crowd_force, 0.5 * 0.3 * 2.0 * 9.81, 1e-9);
+  RobotParams p = params();
+  EXPECT_DOUBLE_EQ(avoiding_force_limit(p, 0.0), 0.0);  // no crowd force: the motion's own limit
+  p.crowd_force = 3.0;
+  EXPECT_DOUBLE_EQ(avoiding_force_limit(p, 0.0), 3.0);
+  EXPECT_DOUBLE_EQ(avoiding_force_limit(p, 1.0), 1.0);
+}
+
 TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
   // Stuck against a load on its way to the first waypoint, the integral
   // builds up to MAX_FORCE; the next waypoint, straight on, is a new target:

@@ -124,6 +124,8 @@ struct Scenario {
   double push_obliquity() const;
   /// The planner's push rule for M (push_rule.hpp).
   PushRule push_rule() const;
+  /// The force that slides M against the floor's friction, μ·m·g, N.
+  double slide_force() const;
 };
 
 /// Loads and validates a scenario file. Throws ScenarioError naming the file,

@@ -27,6 +27,9 @@ struct RobotParams {
   double max_speed = 50.0;        ///< px/s, MAX_SPEED
   double max_force = 10.0;        ///< N, MAX_FORCE
   double boost_factor = 2.0;      ///< MAX_FORCE multiplier for a couple robot pressed against M
+  /// N: the most a crowded robot moving freely pushes with (Avoiding); 0:
+  /// MAX_FORCE.
+  double crowd_force = 0.0;
   double px_per_metre = 100.0;    ///< the world's scale, to turn px/s into m/s for forces
   double time_step = 1.0 / 60.0;  ///< s
   /// Integral gain of the drive, N per (m/s) per s: lets a robot hold its
@@ -34,7 +37,8 @@ struct RobotParams {
   double drive_ki = 240.0;
 
   /// robots.{diameter, mass, max_speed, max_force, boost_factor} and
-  /// physics.px_per_metre of the scenario.
+  /// physics.px_per_metre of the scenario; crowd_force from M's slide force
+  /// (avoiding_crowd_force).
   static RobotParams from_scenario(const scenario::Scenario& s);
 };
 
@@ -126,6 +130,12 @@ class Taxiing {
 /// Avoiding (Behaviour 4.10): a crowded robot moving freely spins (the
 /// spin channel; the force stays the one of the behaviour it rides on).
 bool avoiding_applies(const Situation& s, const Motion& m);
+/// The most a robot Avoiding pushes with, N: half the force that slides M
+/// (`slide_force`, μ·m·g, N), at most MAX_FORCE (`max_force`, N).
+double avoiding_crowd_force(double slide_force, double max_force);
+/// The force limit of a motion Avoiding rides on, N (0: MAX_FORCE): its own
+/// `force_limit`, at most `p.crowd_force`.
+double avoiding_force_limit(const RobotParams& p, double force_limit);
 
 /// Repositioning (Behaviour 4.9): its target hidden behind M, the robot goes
 /// round M along the controller's lane (holding while its turn has not come);
