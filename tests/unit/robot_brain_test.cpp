@@ -34,13 +34,24 @@ void see(ControllerInfo& i, PointType t, Vec2 at, bool visible) {
 
 // Walks a fresh brain through a taxi path that ends where it stands, so it
 // is working (an empty path would mean "not released yet").
-RobotBrain working_brain(Specialty s) {
-  RobotBrain b(s, params());
+RobotBrain working_brain(Specialty s, const RobotParams& p = params()) {
+  RobotBrain b(s, p);
   ControllerInfo i = working_info(TaskType::Reposition);
   i.taxi_path = std::vector<Vec2>{{0, 0}};
   auto out = b.decide({0, {0, 0}, {0, 0}}, i);
   EXPECT_TRUE(std::holds_alternative<Needs>(out));  // it now needs its target
   return b;
+}
+// A pusher at (80, 0) whose balance point M hides, told its way round M
+// to its rest point; the controller says whether it is crowded.
+ControllerInfo going_round(RobotBrain& b, bool crowded) {
+  ControllerInfo r = working_info(TaskType::Push);
+  r.collision = crowded;
+  see(r, PointType::PushBalance, {-50, 0}, false);
+  EXPECT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, r)));
+  see(r, PointType::PushRest, {-75, 0}, false);
+  r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
+  return r;
 }
 // A pusher 130 px from its balance point, which M hides: it has asked
 // where its rest point is, to go round to it first.
@@ -263,12 +274,7 @@ TEST(RobotBrain, ACrowdSpinsRobotsMovingFreelyAndOnlyTaxiingOutranksAvoiding) {
 
   // Going round M in a crowd: avoiding wins the report, the lane the force.
   RobotBrain round = working_brain(Specialty::Pusher);
-  ControllerInfo r = working_info(TaskType::Push);
-  r.collision = true;
-  see(r, PointType::PushBalance, {-50, 0}, false);
-  ASSERT_TRUE(std::holds_alternative<Needs>(round.decide({5, {80, 0}, {0, 0}}, r)));
-  see(r, PointType::PushRest, {-75, 0}, false);
-  r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
+  const ControllerInfo r = going_round(round, true);
   out = round.decide({5, {80, 0}, {0, 0}}, r);
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Avoiding);
@@ -292,16 +298,8 @@ TEST(RobotBrain, ACrowdedRobotMovingFreelyPushesAtMostItsCrowdForce) {
   RobotParams cp = params();
   cp.crowd_force = 2.9;
   auto blocked_force = [&](bool crowded) {
-    RobotBrain b(Specialty::Pusher, cp);
-    ControllerInfo t = working_info(TaskType::Reposition);
-    t.taxi_path = std::vector<Vec2>{{80, 0}};
-    b.decide({0, {80, 0}, {0, 0}}, t);
-    ControllerInfo r = working_info(TaskType::Push);
-    r.collision = crowded;
-    see(r, PointType::PushBalance, {-50, 0}, false);
-    EXPECT_TRUE(std::holds_alternative<Needs>(b.decide({5, {80, 0}, {0, 0}}, r)));
-    see(r, PointType::PushRest, {-75, 0}, false);
-    r.reposition_path = std::vector<Vec2>{{80, 50}, {-80, 50}};
+    RobotBrain b = working_brain(Specialty::Pusher, cp);
+    const ControllerInfo r = going_round(b, crowded);
     Decision d;
     for (std::uint32_t k = 5; k < 60; ++k) {
       auto out = b.decide({k, {80, 0}, {0, 0}}, r);
@@ -315,10 +313,7 @@ TEST(RobotBrain, ACrowdedRobotMovingFreelyPushesAtMostItsCrowdForce) {
   EXPECT_NEAR(crowded.force.norm(), 2.9, 1e-6);
   EXPECT_NEAR(blocked_force(false).force.norm(), 10.0, 1e-6);
 
-  RobotBrain pusher(Specialty::Pusher, cp);
-  ControllerInfo t = working_info(TaskType::Reposition);
-  t.taxi_path = std::vector<Vec2>{{-56, 0}};
-  pusher.decide({0, {-56, 0}, {0, 0}}, t);
+  RobotBrain pusher = working_brain(Specialty::Pusher, cp);
   ControllerInfo p = working_info(TaskType::Push);
   p.collision = true;
   see(p, PointType::PushBalance, {-50, 0}, true);
