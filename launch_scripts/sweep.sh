@@ -24,7 +24,10 @@ Runs each scenario (scenarios/<name>.yaml) with each robot count, then writes
 OUT/results.md: per run completed, time-steps, push and rotate max deviation
 as % of M's diameter, final error, repositioning collisions, behaviour %,
 bytes per time-step per robot (thesis model and real payload), next to the
-thesis's figures, and the sweep's wall time. Exits non-zero if any run
+thesis's figures, and the sweep's wall time; time-steps against the
+physical bound and the speedup over the smallest team, drawn as the
+thesis's Figures 56 and 57 (OUT/fig56_steps.svg, OUT/fig57_speedup.svg).
+Exits non-zero if any run
 failed or broke a bound (push <= 2%, rotate <= 5%, final <= 1% and 1 deg).
 EOF2
 }

@@ -12,6 +12,7 @@ import os
 import sys
 
 import bounds
+import sweep_figures
 
 # Thesis chapter 5: behaviour % (pushing, rotating, realignment,
 # reorientation, repositioning, avoiding, waiting) and repositioning collisions
@@ -82,24 +83,38 @@ def fmt(v, digits=2):
     return f"{v:.{digits}f}"
 
 
+def speedup(row, steps_of):
+    """Fills a row's SPEEDUP cell: time-steps of the scenario's smallest
+    completed team over this run's ("–" when either did not complete)."""
+    cells = row.split(" | ")
+    if "SPEEDUP" not in row or len(cells) < 4:
+        return row
+    pts = steps_of.get(cells[0].lstrip("| ").strip(), {})
+    n = int(cells[1])
+    value = f"{pts[min(pts)] / pts[n]:.2f}" if pts and n in pts else "–"
+    return row.replace("SPEEDUP", value, 1)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--wall", type=int, default=0, help="the sweep's wall time, s")
     ap.add_argument("--out", required=True)
     ap.add_argument("runs", nargs="+")
     a = ap.parse_args()
-    rows, ok = [], True
+    rows, ok, steps_of = [], True, {}
     for d in a.runs:
         try:
             s = json.load(open(os.path.join(d, "summary.json")))
         except (OSError, ValueError) as e:
-            rows.append(f"| {os.path.basename(d)} | no summary ({e.__class__.__name__}) |" + " |" * 12)
+            rows.append(f"| {os.path.basename(d)} | no summary ({e.__class__.__name__}) |" + " |" * 15)
             ok = False
             continue
         good, push, rot, fpos, fpct, fang = bounds.figures(s)
         ok = ok and good
         steps = s["time_steps"] or 1
         n = s["robots"]
+        if s["completed"]:
+            steps_of.setdefault(s["scenario"], {})[n] = s["time_steps"]
         real = (s["traffic"]["payload_bytes"]["robot_controller"] or 0) / steps / max(1, n)
         model = s["traffic"]["thesis_model"]["bytes_per_step_per_robot"]
         beh = "/".join(fmt(s["behavior_pct"].get(k), 1) for k in BEHAVIOURS)
@@ -110,20 +125,26 @@ def main():
         rows.append(
             f"| {s['scenario']} | {n} | {'yes' if s['completed'] else 'NO: ' + str(s['failure'])}"
             f"{'' if good or not s['completed'] else ' (bound broken)'} | {s['time_steps']} "
+            f"| {fmt(s.get('physical_bound_steps'), 0)} | {fmt(s.get('steps_over_bound'))} | SPEEDUP "
             f"| {fmt(push)} | {fmt(rot)} | {fmt(fpos)} ({fmt(fpct)}%) / {fmt(fang)}° "
             f"| {s['collisions_reposition']['robot_robot']}/{s['collisions_reposition']['robot_object']} "
             f"| {beh} | {fmt(model)} | {fmt(real, 1)} "
             f"| {THESIS_DEV.get((s['scenario'], n), '–')} | {th_col} | {th_beh} "
             f"| {fmt(t14[0]) + ' / ' + str(t14[1]) if t14 else '–'} |")
-    head = ("| scenario | robots | completed | time-steps | push max % | rotate max % | final error px (%) / angle "
+    rows = [speedup(r, steps_of) for r in rows]
+    head = ("| scenario | robots | completed | time-steps | physical bound | × bound | speedup | push max % | rotate max % | final error px (%) / angle "
             "| repos. collisions r-r/r-M | behaviour % push/rot/realign/reorient/repos/avoid/wait "
             "| model B/step/robot | real B/step/robot | thesis deviation | thesis collisions r-r/r-M "
             "| thesis behaviour % | thesis Table 14 B/step/robot / steps |\n"
-            "|---|---:|---|---:|---:|---:|---|---:|---|---:|---:|---|---:|---|---|")
+            "|---|---:|---|---:|---:|---:|---:|---:|---:|---|---:|---|---:|---:|---|---:|---|---|")
     text = (f"Sweep of {len(a.runs)} runs, wall time {a.wall} s ({a.wall / 60:.1f} min).\n\n" + head + "\n"
             + "\n".join(rows) + "\n")
     with open(a.out, "w") as f:
         f.write(text)
+    fig56, fig57 = sweep_figures.figures(steps_of, {n: t[1] for n, t in THESIS_T14.items()})
+    for name, svg in (("fig56_steps.svg", fig56), ("fig57_speedup.svg", fig57)):
+        with open(os.path.join(os.path.dirname(os.path.abspath(a.out)), name), "w") as f:
+            f.write(svg)
     print(text)
     return 0 if ok else 1
 

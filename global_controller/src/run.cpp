@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 namespace rp::controller {
 
 using geom::Vec2;
@@ -227,6 +229,14 @@ nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traff
                              discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_, fleet_,
                              joined_step_, reports_, expected, own_traffic, drops_});
   j["step_limit"] = step_limit_;
+  // Against the first plan: the task the user set, not a re-plan's remainder.
+  if (physical_bound_ > 0.0) {
+    j["physical_bound_steps"] = std::ceil(physical_bound_);
+    j["steps_over_bound"] = std::round(100.0 * j["time_steps"].get<double>() / std::ceil(physical_bound_)) / 100.0;
+  } else {
+    j["physical_bound_steps"] = nullptr;
+    j["steps_over_bound"] = nullptr;
+  }
   j["recoveries"] = nlohmann::json::array();
   for (const Recovery& r : recoveries_) {
     j["recoveries"].push_back({{"step", r.step}, {"rung", rung_name(r.rung)}, {"stall", r.stall}});

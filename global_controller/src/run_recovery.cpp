@@ -42,6 +42,7 @@ std::vector<Task> Run::tasks_for(const std::vector<geom::Pose>& poses) const {
 }
 
 void Run::set_step_limit(const PlanResult& r, std::uint32_t from_step) {
+  if (physical_bound_ == 0.0) physical_bound_ = physical_bound_steps(scenario_, r.length, total_rotation(r.poses));
   if (scenario_.controller.max_steps > 0) {
     step_limit_ = static_cast<std::uint32_t>(scenario_.controller.max_steps);
     return;

@@ -126,11 +126,16 @@ Rung RecoveryLadder::next() {
   return r;
 }
 
-std::uint32_t plan_step_limit(const scenario::Scenario& s, double length_px, double rotation_rad, double factor) {
+double physical_bound_steps(const scenario::Scenario& s, double length_px, double rotation_rad) {
   const double radius = 0.5 * s.object_diameter();
-  const double taxi = (s.start.position() - s.robots.entrance).norm();
+  const geom::Polygon m = geom::transform(s.object.vertices, s.start);
+  const double taxi = std::max(0.0, geom::distance_point_boundary(s.robots.entrance, m) - 0.5 * s.robots.diameter);
   const double px = length_px + rotation_rad * radius + taxi;
-  const double steps = px / (s.robots.max_speed * kStepSeconds);
+  return px / (s.robots.max_speed * kStepSeconds);
+}
+
+std::uint32_t plan_step_limit(const scenario::Scenario& s, double length_px, double rotation_rad, double factor) {
+  const double steps = physical_bound_steps(s, length_px, rotation_rad);
   return static_cast<std::uint32_t>(std::ceil(factor * std::max(steps, 1.0)));
 }
 

@@ -402,6 +402,17 @@ TEST(Run, TheDefaultStepLimitIsTwentyTimesThePlansLowerBound) {
   EXPECT_GT(run.step_limit(), 1000u);
 }
 
+TEST(Run, TheSummaryMeasuresTheRunAgainstThePhysicalBound) {
+  auto s = small_scenario();
+  s.controller.max_steps = 0;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(straight_plan());
+  const double bound = std::ceil(physical_bound_steps(s, 200.0, 0.0));
+  const auto j = run.summary({});
+  EXPECT_EQ(j["physical_bound_steps"].get<double>(), bound);
+  EXPECT_EQ(j["steps_over_bound"].get<double>(), 0.0) << "no step run yet";
+}
+
 /// Re-plans take effect 20 steps after their request (stalls come every 50).
 RunParams quick_replans() {
   RunParams p;

@@ -175,10 +175,22 @@ TEST(PlanStepLimit, TwentyTimesThePhysicalLowerBound) {
   rp::scenario::Scenario s;
   s.object.vertices = {{-48, -36}, {48, -36}, {48, 36}, {-48, 36}};  // radius 60
   s.robots.max_speed = 50;
+  s.robots.diameter = 10;
   s.robots.entrance = {30, 30};
-  s.start = {30, 130, 0};  // 100 px of taxi
-  // 1000 px of pushes, a quarter turn (60 px · π/2 of arc), the taxi.
-  const double px = 1000 + 60 * rp::geom::kPi / 2 + 100;
+  s.start = {30, 130, 0};  // M's near edge at y = 94: 64 px off, a robot touches it after 59
+  // 1000 px of pushes, a quarter turn (60 px · π/2 of arc), the shortest taxi.
+  const double px = 1000 + 60 * rp::geom::kPi / 2 + 59;
+  EXPECT_NEAR(physical_bound_steps(s, 1000, rp::geom::kPi / 2), px / (50.0 / 60.0), 1e-9);
   EXPECT_EQ(plan_step_limit(s, 1000, rp::geom::kPi / 2), static_cast<std::uint32_t>(std::ceil(20 * px / (50.0 / 60.0))));
   EXPECT_LT(plan_step_limit(s, 1000, 0.0), plan_step_limit(s, 2000, 0.0));
+}
+
+TEST(PlanStepLimit, NoTaxiWhenTheEntranceTouchesM) {
+  rp::scenario::Scenario s;
+  s.object.vertices = {{-48, -36}, {48, -36}, {48, 36}, {-48, 36}};
+  s.robots.max_speed = 50;
+  s.robots.diameter = 10;
+  s.start = {30, 130, 0};
+  s.robots.entrance = {30, 91};  // 3 px off M's edge, under a robot radius
+  EXPECT_NEAR(physical_bound_steps(s, 600, 0.0), 600 / (50.0 / 60.0), 1e-9);
 }

@@ -240,6 +240,7 @@ class Run {
   std::optional<TimePoint> held_since_;      ///< the lockstep waits for the re-plan since
   std::uint32_t step_limit_ = 0;
   std::uint32_t first_step_limit_ = 0;  ///< the first plan's derived limit
+  double physical_bound_ = 0.0;         ///< the first plan's physical lower bound, time-steps
   std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
   std::vector<RobotView> last_views_;
 

@@ -112,10 +112,15 @@ class RecoveryLadder {
   int recoveries_ = 0;
 };
 
-/// The default step limit of a run (issue 12): `factor` times the plan's
-/// physical lower bound, time-steps: C's path length, plus the arc M's
-/// farthest point sweeps in the rotations, plus the entrance-to-M taxi, all
-/// at MAX_SPEED.
+/// The plan's physical lower bound (issue 13), time-steps: C's path length
+/// (px), plus the arc M's farthest point sweeps in the rotations
+/// (`rotation_rad` summed), plus the shortest taxi (the straight way from
+/// the entrance to M's nearest edge, less a robot radius), all at
+/// MAX_SPEED. No team of robots capped at MAX_SPEED can do it faster.
+double physical_bound_steps(const scenario::Scenario& s, double length_px, double rotation_rad);
+
+/// The default step limit of a run (issue 12): `factor` times
+/// physical_bound_steps, at least `factor`.
 std::uint32_t plan_step_limit(const scenario::Scenario& s, double length_px, double rotation_rad,
                               double factor = 20.0);
 
