@@ -1,6 +1,9 @@
 #include "rigorpush/controller/fleet.hpp"
 
+#include "rigorpush/controller/team_sizing.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -75,9 +78,15 @@ void Fleet::start(std::uint32_t seed) {
   const auto slots = spawn_slots(scenario_, members_.size());
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.15 * scenario_.robots.diameter, 0.15 * scenario_.robots.diameter);
-  std::size_t k = 0;
+  // Dealt in turn, pusher, left, right, skipping a specialty whose quota is
+  // full: the thesis's balanced deal where the quotas are a third each.
+  const TeamSizes sizes = size_teams(force_needs(scenario_), static_cast<int>(members_.size()));
+  std::array<int, 3> left{sizes.pushers, sizes.left, sizes.right};
+  std::size_t k = 0, turn = 0;
   for (auto& [id, m] : members_) {  // ascending id
-    m.specialty = kSpecialties[k % kSpecialties.size()];
+    for (std::size_t tries = 0; tries < left.size() && left[turn % left.size()] <= 0; ++tries) ++turn;
+    --left[turn % left.size()];
+    m.specialty = kSpecialties[turn++ % kSpecialties.size()];
     m.spawn = k < slots.size() ? slots[k] : scenario_.robots.entrance;
     const double jx = jitter(rng), jy = jitter(rng);  // drawn in id order, so reproducible
     m.spawn += Vec2{jx, jy};

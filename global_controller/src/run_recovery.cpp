@@ -1,9 +1,10 @@
 // The run's answers to a push that cannot go on (issue 12): a team too weak
-// for M's floor friction is refused at the start; a stalled task climbs the
+// for M's floor friction is refused at the start (team_sizing.hpp); a stalled task climbs the
 // recovery ladder (stall.hpp) and the run never runs silently to its limit.
 #include "rigorpush/controller/run.hpp"
 #include "rigorpush/controller/couple_axis.hpp"
 #include "rigorpush/controller/task_list.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
@@ -24,17 +25,9 @@ double total_rotation(const std::vector<geom::Pose>& poses) {
 }  // namespace
 
 std::optional<std::string> Run::push_force_problem() const {
-  // During a push only the pushers push (the adjusters stand by), each at
-  // most MAX_FORCE; M slides once they beat Coulomb floor friction.
-  int pushers = 0;
-  for (const auto& [id, m] : fleet_.members()) pushers += (m.specialty == Specialty::Pusher && !m.lost) ? 1 : 0;
-  const double need = scenario_.slide_force();
-  const double have = pushers * scenario_.robots.max_force;
-  if (have > need) return std::nullopt;
-  return fmt::format(
-      "M cannot be pushed: sliding it takes mu*m*g = {:.1f} N ({} kg, floor friction {}), more than its {} "
-      "pusher(s) give ({} x {:.1f} N)",
-      need, scenario_.object.mass, scenario_.object.floor_friction, pushers, pushers, scenario_.robots.max_force);
+  int robots = 0;
+  for (const auto& [id, m] : fleet_.members()) robots += m.lost ? 0 : 1;
+  return too_weak(scenario_, robots);
 }
 
 std::vector<Task> Run::tasks_for(const std::vector<geom::Pose>& poses) const {

@@ -369,17 +369,17 @@ TEST(Run, TaxiStepsEndWithTheLastTaxiingRobotAndContactsAreCounted) {
   EXPECT_EQ(s["collisions_reposition"]["robot_object"], 0);
 }
 
-TEST(Run, PushersTooWeakForMsFloorFrictionEndTheRunAtTheStart) {
+TEST(Run, ATeamTooWeakForMsFloorFrictionEndsTheRunAtTheStart) {
   auto s = small_scenario();
-  s.object.mass = 15.0;  // 0.3 * 15 kg * 9.81 = 44 N against one pusher's 10 N
+  s.object.mass = 15.0;  // 0.3 * 15 kg * 9.81 = 44 N against three robots' 30 N
   RunCore run(s, RunParams{}, t0);
   run.on_plan(straight_plan());
   for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
   run.tick(t0 + seconds(1));
   EXPECT_EQ(run.phase(), RunPhase::Failed);
   EXPECT_EQ(run.failure(),
-            "M cannot be pushed: sliding it takes mu*m*g = 44.1 N (15 kg, floor friction 0.3), more than its 1 "
-            "pusher(s) give (1 x 10.0 N)");
+            "M needs 44.1 N to slide (15 kg, floor friction 0.3): 5 pusher(s) of 10.0 N and an adjuster on each "
+            "side, 7 robots; the team has 3 (30.0 N at most)");
 }
 
 TEST(Run, ARobotRegisteringAfterTheEndIsToldTheRunIsOver) {

@@ -1,0 +1,51 @@
+#pragma once
+// Force-aware teams (issue 13): how much force M needs, how many pushers
+// give it, and whether a team can move M at all. The estimate only sizes
+// the teams; the physics server stays the judge of what moves.
+// Units: N, kg, m/s (SI, as the forces are) unless a name says px.
+
+#include "rigorpush/common/scenario.hpp"
+
+#include <optional>
+#include <string>
+
+namespace rp::controller {
+
+struct ForceNeeds {
+  double slide = 0.0;        ///< N: Coulomb floor friction on M, μ·m·g
+  double accelerate = 0.0;   ///< N: what takes M to cruise speed within a robot diameter
+  double per_pusher = 0.0;   ///< N: what one pusher has left after its own rolling resistance at cruise
+  int min_pushers = 1;       ///< pushers that together beat `slide` at all
+  int cruise_pushers = 1;    ///< pushers that also give `accelerate`
+};
+
+/// Cruise speed of a push the sizing plans for, px/s: the path monitor's
+/// (0.6 × MAX_SPEED).
+double cruise_speed(const scenario::Scenario& s);
+
+/// What M needs and what a pusher gives, from the scenario: M's mass and
+/// floor friction, the robots' MAX_FORCE, mass and rolling resistance.
+ForceNeeds force_needs(const scenario::Scenario& s);
+
+/// Robots a team needs at least: enough pushers to slide M and one
+/// adjuster on each side.
+int min_team(const ForceNeeds& f);
+
+/// The reason a team of `robots` cannot move M, if it cannot: "M needs
+/// 53.0 N to slide (18 kg, floor friction 0.3): 6 pushers of 10.0 N and an
+/// adjuster on each side, 8 robots; the team has 3 (30.0 N at most)".
+std::optional<std::string> too_weak(const scenario::Scenario& s, int robots);
+
+struct TeamSizes {
+  int pushers = 0;
+  int left = 0;
+  int right = 0;
+};
+
+/// The specialties a team of `robots` is dealt at the start. A light M gets
+/// the thesis's balanced deal (a third each, pushers first); a heavy one
+/// gets at least `cruise_pushers` pushers while an adjuster per side is
+/// left, and the rest split between the sides (left first).
+TeamSizes size_teams(const ForceNeeds& f, int robots);
+
+}  // namespace rp::controller

@@ -1,0 +1,56 @@
+#include "rigorpush/controller/team_sizing.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rp::controller {
+
+double cruise_speed(const scenario::Scenario& s) { return 0.6 * s.robots.max_speed; }
+
+ForceNeeds force_needs(const scenario::Scenario& s) {
+  ForceNeeds f;
+  const double v = cruise_speed(s) / s.physics.px_per_metre;          // m/s
+  const double d = s.robots.diameter / s.physics.px_per_metre;        // m
+  f.slide = s.slide_force();
+  // M from rest to v over one robot diameter: a = v²/2d. Without it a team
+  // that only just beats friction creeps and the stall watch takes it for
+  // a stall.
+  f.accelerate = s.object.mass * v * v / (2.0 * d);
+  f.per_pusher = std::max(1e-9, s.robots.max_force - s.robots.mass * s.robots.linear_damping * v);
+  // A hair of slack keeps an exact multiple (60 N against 6 × 10 N) from
+  // counting as enough: equal forces do not move M.
+  f.min_pushers = std::max(1, static_cast<int>(std::floor(f.slide / s.robots.max_force)) + 1);
+  f.cruise_pushers = std::max(f.min_pushers, static_cast<int>(std::ceil((f.slide + f.accelerate) / f.per_pusher)));
+  return f;
+}
+
+int min_team(const ForceNeeds& f) { return f.min_pushers + 2; }
+
+std::optional<std::string> too_weak(const scenario::Scenario& s, int robots) {
+  const ForceNeeds f = force_needs(s);
+  if (robots >= min_team(f)) return std::nullopt;
+  return fmt::format(
+      "M needs {:.1f} N to slide ({:g} kg, floor friction {:g}): {} pusher(s) of {:.1f} N and an adjuster on each "
+      "side, {} robots; the team has {} ({:.1f} N at most)",
+      f.slide, s.object.mass, s.object.floor_friction, f.min_pushers, s.robots.max_force, min_team(f), robots,
+      robots * s.robots.max_force);
+}
+
+TeamSizes size_teams(const ForceNeeds& f, int robots) {
+  TeamSizes t;
+  // The balanced deal: pusher, left, right, pusher, ... in id order.
+  t.pushers = (robots + 2) / 3;
+  t.left = (robots + 1) / 3;
+  t.right = robots / 3;
+  const int wanted = std::min(f.cruise_pushers, robots - 2);
+  if (t.pushers >= wanted) return t;
+  t.pushers = std::max(wanted, 1);
+  const int rest = robots - t.pushers;
+  t.left = (rest + 1) / 2;
+  t.right = rest / 2;
+  return t;
+}
+
+}  // namespace rp::controller

@@ -1,0 +1,100 @@
+#include "rigorpush/controller/fleet.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using rp::Specialty;
+using namespace rp::controller;
+
+namespace {
+rp::scenario::Scenario box(double mass) {
+  rp::scenario::Scenario s;
+  s.workspace = {1000, 800};
+  s.object.vertices = {{-48, -36}, {48, -36}, {48, 36}, {-48, 36}};
+  s.object.mass = mass;
+  s.start = {400, 400, 0};
+  s.goal = {600, 400, 0};
+  s.robots.entrance = {30, 30};
+  return s;
+}
+
+std::map<Specialty, int> dealt(const rp::scenario::Scenario& s, int robots) {
+  Fleet f(s);
+  for (int id = 1; id <= robots; ++id) f.register_robot(static_cast<std::uint16_t>(id));
+  f.start(1);
+  std::map<Specialty, int> n;
+  for (const auto& [id, m] : f.members()) ++n[*m.specialty];
+  return n;
+}
+}  // namespace
+
+TEST(TeamSizing, TheForcesFollowFromMsMassAndTheRobots) {
+  const ForceNeeds f = force_needs(box(18.0));
+  EXPECT_NEAR(f.slide, 0.3 * 18 * 9.81, 1e-9);
+  // 0.3 m/s reached over 0.1 m: a = 0.45 m/s² on 18 kg.
+  EXPECT_NEAR(f.accelerate, 18 * 0.3 * 0.3 / 0.2, 1e-9);
+  EXPECT_NEAR(f.per_pusher, 10.0 - 0.5 * 1.0 * 0.3, 1e-9);
+  EXPECT_EQ(f.min_pushers, 6) << "53 N: five robots give 50";
+  EXPECT_EQ(f.cruise_pushers, 7) << "61.1 N over 9.85 N a pusher";
+}
+
+TEST(TeamSizing, ALightMNeedsOnePusher) {
+  const ForceNeeds f = force_needs(box(2.0));
+  EXPECT_EQ(f.min_pushers, 1);
+  EXPECT_EQ(f.cruise_pushers, 1);
+  EXPECT_EQ(min_team(f), 3);
+}
+
+TEST(TeamSizing, AnExactMultipleOfMaxForceIsNotEnough) {
+  auto s = box(1.0);
+  s.object.floor_friction = 1.0;
+  s.physics.gravity = 10.0;  // μ·m·g = 10 N: one robot only balances it
+  EXPECT_EQ(force_needs(s).min_pushers, 2);
+}
+
+TEST(TeamSizing, ATeamTooWeakIsToldWhatMNeeds) {
+  const auto s = box(18.0);
+  EXPECT_EQ(too_weak(s, 3),
+            "M needs 53.0 N to slide (18 kg, floor friction 0.3): 6 pusher(s) of 10.0 N and an adjuster on each side, "
+            "8 robots; the team has 3 (30.0 N at most)");
+  EXPECT_TRUE(too_weak(s, 7).has_value());
+  EXPECT_FALSE(too_weak(s, 8).has_value());
+  EXPECT_FALSE(too_weak(box(2.0), 3).has_value());
+  EXPECT_TRUE(too_weak(box(2.0), 2).has_value()) << "no adjuster for one side";
+}
+
+TEST(TeamSizing, ALightMKeepsTheBalancedDeal) {
+  const ForceNeeds f = force_needs(box(2.0));
+  for (int n : {3, 4, 5, 12, 13, 48}) {
+    const TeamSizes t = size_teams(f, n);
+    EXPECT_EQ(t.pushers, (n + 2) / 3) << n;
+    EXPECT_EQ(t.left, (n + 1) / 3) << n;
+    EXPECT_EQ(t.right, n / 3) << n;
+  }
+}
+
+TEST(TeamSizing, AHeavyMGetsItsPushersAndAnAdjusterEachSide) {
+  const ForceNeeds f = force_needs(box(18.0));
+  const TeamSizes t12 = size_teams(f, 12);
+  EXPECT_EQ(t12.pushers, 7);
+  EXPECT_EQ(t12.left, 3);
+  EXPECT_EQ(t12.right, 2);
+  const TeamSizes t8 = size_teams(f, 8);
+  EXPECT_EQ(t8.pushers, 6) << "the cruise team does not fit: the adjusters come first";
+  EXPECT_EQ(t8.left + t8.right, 2);
+  const TeamSizes t48 = size_teams(f, 48);
+  EXPECT_EQ(t48.pushers, 16) << "the balanced deal already gives more";
+}
+
+TEST(TeamSizing, TheFleetDealsTheSizes) {
+  const auto heavy = dealt(box(18.0), 12);
+  EXPECT_EQ(heavy.at(Specialty::Pusher), 7);
+  EXPECT_EQ(heavy.at(Specialty::LeftAdjuster), 3);
+  EXPECT_EQ(heavy.at(Specialty::RightAdjuster), 2);
+  const auto light = dealt(box(2.0), 12);
+  EXPECT_EQ(light.at(Specialty::Pusher), 4);
+  EXPECT_EQ(light.at(Specialty::LeftAdjuster), 4);
+  EXPECT_EQ(light.at(Specialty::RightAdjuster), 4);
+}
