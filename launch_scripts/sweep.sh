@@ -8,7 +8,7 @@ set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
-scenarios="exp1_rectangle exp2_diamond exp3_uneven exp4_circle exp5_coarse exp5_fine exp6_maze"
+scenarios="exp1_rectangle exp2_diamond exp3_uneven exp4_circle exp5_coarse exp5_fine exp6_maze exp7_heavy"
 counts="3 12 24 48"
 out="$root/results/sweep"
 seed=1

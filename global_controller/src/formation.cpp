@@ -63,12 +63,18 @@ PointType balance_of_rest(PointType t) {
 
 PointType rest_of_side(PointType t) { return left_rotation(t) ? PointType::LeftRest : PointType::RightRest; }
 
-// Column k of a centred row of `columns`: 0, +1, -1, +2, -2, ... so a row
-// filled in rank order stays as symmetric as its count allows.
+// Column k of a centred row of `columns`: 0, -1, +1, -2, +2, ... (odd) or
+// +0.5, -0.5, +1.5, -1.5, ... (even), so a row filled in rank order stays
+// as symmetric as its count allows, and rank k stands on the same side of
+// the point in a row of either parity. With the odd row's sides the other
+// way round, a team going in from its rest row (6 a row on a 96-px edge) to
+// its balance row (7 columns) crossed over, every robot but the first to
+// the other side of the point: 7 pushers of an 18-kg box jammed in the
+// middle and 4 of them touched M.
 double centred_offset(int k, int columns) {
   if (columns % 2 == 1) {
     const int i = (k + 1) / 2;
-    return k == 0 ? 0.0 : (k % 2 == 1 ? i : -i);
+    return k == 0 ? 0.0 : (k % 2 == 1 ? -i : i);
   }
   const int i = k / 2;
   return (k % 2 == 0 ? 0.5 : -0.5) + (k % 2 == 0 ? i : -i);

@@ -45,6 +45,19 @@ TEST(Formation, BalanceColumnsSitOnTheEdgeSymmetricAboutThePoint) {
   EXPECT_NEAR(ys[3], 16.5, 1e-9);
 }
 
+TEST(Formation, EveryRankKeepsItsSideGoingInFromItsRestRow) {
+  // 5 pushers on the 66 px back edge: the rest row holds 4 (1.6 d apart),
+  // the balance row 5 columns. Going straight in, no robot crosses to the
+  // other side of p_u (y = 0): the rows' sides agree rank for rank.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  for (int r = 1; r < 4; ++r) {
+    const Vec2 rest = formation_point(st, PointType::PushRest, {r, 5}, 10.0);
+    const Vec2 push = formation_point(st, PointType::PushBalance, {r, 5}, 10.0);
+    EXPECT_GT(rest.y() * push.y(), 0.0) << "rank " << r << ": rest y " << rest.y() << ", balance y " << push.y();
+  }
+}
+
 TEST(Formation, BalanceRowNearACornerStaysCentredAndQueues) {
   // The obtuse triangle whose back edge's foot lies 15.7 px from a corner:
   // only one column fits symmetric about p_u (within 0.6 d of the corner
