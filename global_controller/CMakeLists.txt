@@ -14,6 +14,7 @@ add_library(rp_controller_core STATIC
   src/results.cpp
   src/stall.cpp
   src/team_sizing.cpp
+  src/role_switch.cpp
   src/run.cpp
   src/run_recovery.cpp)
 target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed; scenario k of a seed is always the same");
   app.add_option("--count", count, "scenarios to write")->check(CLI::PositiveNumber);
   app.add_option("--out", out, "directory for the YAML files")->required();
-  app.add_option("--robots", o.robots, "robots.count of every scenario")->check(CLI::Range(3, 250));
+  app.add_option("--robots", o.robots, "robots.count of every scenario")->check(CLI::Range(2, 250));
   app.add_option("--family", family_names,
                  "family to draw from (repeatable): rectangle, bar, triangle, acute_triangle, right_triangle, "
                  "obtuse_triangle, ngon, hull, trapezoid (default: all, in turn)");

@@ -295,7 +295,7 @@ void parse_robots(const YAML::Node& root, const Reader& r, Scenario& s) {
   r.check_keys(rob, "robots",
                {"count", "diameter", "entrance", "mass", "max_speed", "max_force", "boost_factor", "spin_rate",
                 "linear_damping"});
-  s.robots.count = r.integer(r.require(rob, "robots", "count"), "robots.count", 3);
+  s.robots.count = r.integer(r.require(rob, "robots", "count"), "robots.count", 2);
   if (s.robots.count > 250) r.fail("robots.count", "at most 250 robots are supported");
   s.robots.diameter = r.positive(r.require(rob, "robots", "diameter"), "robots.diameter");
   s.robots.entrance = r.xy(r.require(rob, "robots", "entrance"), "robots.entrance");
@@ -428,8 +428,10 @@ Scenario load_scenario(const std::string& path) {
 }
 
 void override_robot_count(Scenario& s, int count) {
-  if (count < 3)
-    throw ScenarioError(s.file, "--robots", "must be at least 3 (one per specialty), got " + std::to_string(count));
+  // Two: a pusher and an adjuster, which switch specialties where the work
+  // needs it (role_switch.hpp); a couple needs two robots.
+  if (count < 2)
+    throw ScenarioError(s.file, "--robots", "must be at least 2 (a pusher and an adjuster), got " + std::to_string(count));
   if (count > 250) throw ScenarioError(s.file, "--robots", "at most 250 robots are supported");
   s.robots.count = count;
 }

@@ -57,7 +57,7 @@ const Member& Fleet::register_robot(std::uint16_t id, const std::vector<Vec2>& o
   Member m;
   m.id = id;
   if (started_) {
-    m.specialty = least_staffed();
+    m.specialty = m.dealt = least_staffed();
     // First slot near the entrance that no robot stands on now.
     const auto slots = spawn_slots(scenario_, members_.size() + occupied.size() + 16);
     m.spawn = slots.empty() ? scenario_.robots.entrance : slots.back();
@@ -86,13 +86,20 @@ void Fleet::start(std::uint32_t seed) {
   for (auto& [id, m] : members_) {  // ascending id
     for (std::size_t tries = 0; tries < left.size() && left[turn % left.size()] <= 0; ++tries) ++turn;
     --left[turn % left.size()];
-    m.specialty = kSpecialties[turn++ % kSpecialties.size()];
+    m.specialty = m.dealt = kSpecialties[turn++ % kSpecialties.size()];
     m.spawn = k < slots.size() ? slots[k] : scenario_.robots.entrance;
     const double jx = jitter(rng), jy = jitter(rng);  // drawn in id order, so reproducible
     m.spawn += Vec2{jx, jy};
     ++k;
   }
   started_ = true;
+  ++revision_;
+}
+
+void Fleet::set_specialty(std::uint16_t id, Specialty s) {
+  auto it = members_.find(id);
+  if (it == members_.end() || it->second.specialty == s) return;
+  it->second.specialty = s;
   ++revision_;
 }
 

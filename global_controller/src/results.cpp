@@ -62,6 +62,7 @@ json fleet_json(const RunRecord& r) {
   for (const auto& [id, m] : r.fleet.members()) {
     json e = {{"id", id},
               {"specialty", m.specialty ? json(std::string(to_string(*m.specialty))) : json(nullptr)},
+              {"dealt", m.dealt ? json(std::string(to_string(*m.dealt))) : json(nullptr)},
               {"spawn", {m.spawn.x(), m.spawn.y()}},
               {"lost", m.lost},
               {"joined_step", r.joined_step.count(id) ? json(r.joined_step.at(id)) : json(0)}};

@@ -1,5 +1,6 @@
 #include "rigorpush/controller/run.hpp"
 
+#include "rigorpush/controller/role_switch.hpp"
 #include "rigorpush/controller/task_list.hpp"
 
 #include <fmt/format.h>
@@ -258,6 +259,7 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
   std::vector<RobotView> views = robot_views(w);
   monitor_->update(k, object_pose_, w.object_velocity, views, w.object_omega);
+  switch_roles_now(k);
   if (monitor_->moves_completed() != moves_seen_) {
     moves_seen_ = monitor_->moves_completed();
     ladder_.task_completed();
@@ -315,6 +317,18 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
   }
   if (taxiing) taxi_steps_ = w.step + 1;
   return views;
+}
+
+void Run::switch_roles_now(std::uint32_t k) {
+  std::vector<RoleHolder> holders;
+  for (const auto& [id, m] : fleet_.members()) {
+    if (!m.lost && m.specialty && m.dealt) holders.push_back({id, *m.dealt, *m.specialty});
+  }
+  const auto needs = role_needs(monitor_->task().type, monitor_->frame_task().type, monitor_->subtask());
+  for (const RoleSwitch& sw : switch_roles(needs, holders)) {
+    spdlog::info("step {}: robot {} switches to {}", k, sw.id, to_string(sw.to));
+    fleet_.set_specialty(sw.id, sw.to);
+  }
 }
 
 void Run::lose(std::uint16_t id, std::uint32_t k) {

@@ -26,14 +26,16 @@ ForceNeeds force_needs(const scenario::Scenario& s) {
   return f;
 }
 
-int min_team(const ForceNeeds& f) { return f.min_pushers + 2; }
+// One adjuster serves both sides, going where the drift is, and forms the
+// couple with a pusher (role_switch.hpp).
+int min_team(const ForceNeeds& f) { return f.min_pushers + 1; }
 
 std::optional<std::string> too_weak(const scenario::Scenario& s, int robots) {
   const ForceNeeds f = force_needs(s);
   if (robots >= min_team(f)) return std::nullopt;
   return fmt::format(
-      "M needs {:.1f} N to slide ({:g} kg, floor friction {:g}): {} pusher(s) of {:.1f} N and an adjuster on each "
-      "side, {} robots; the team has {} ({:.1f} N at most)",
+      "M needs {:.1f} N to slide ({:g} kg, floor friction {:g}): {} pusher(s) of {:.1f} N and an adjuster, {} "
+      "robots; the team has {} ({:.1f} N at most)",
       f.slide, s.object.mass, s.object.floor_friction, f.min_pushers, s.robots.max_force, min_team(f), robots,
       robots * s.robots.max_force);
 }
@@ -44,7 +46,9 @@ TeamSizes size_teams(const ForceNeeds& f, int robots) {
   t.pushers = (robots + 2) / 3;
   t.left = (robots + 1) / 3;
   t.right = robots / 3;
-  const int wanted = std::min(f.cruise_pushers, robots - 2);
+  // The cruise team and an adjuster each side, or at least the pushers that
+  // slide M and one adjuster.
+  const int wanted = std::max(std::min(f.cruise_pushers, robots - 2), std::min(f.min_pushers, robots - 1));
   if (t.pushers >= wanted) return t;
   t.pushers = std::max(wanted, 1);
   const int rest = robots - t.pushers;

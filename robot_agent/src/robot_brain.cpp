@@ -110,11 +110,20 @@ Decision RobotBrain::drive(const Situation& s, const Arbitration& a) {
   return d;
 }
 
+void RobotBrain::switch_to(Specialty s) {
+  // The old work's state belongs to the old points: a detour to a rest
+  // point, a path round M.
+  specialty_ = s;
+  detour_.reset();
+  repositioning_ = Repositioning{};
+}
+
 std::variant<Needs, Decision> RobotBrain::decide(const SelfState& self, const ControllerInfo& info) {
   Needs needs;
   if (!info.have_task || !info.collision) needs.queries |= query::kTask | query::kCollision;
   if (taxiing_.needs_path(info)) needs.queries |= query::kTaxiPath;
   if (!needs.empty()) return needs;
+  if (info.specialty && *info.specialty != specialty_) switch_to(*info.specialty);
 
   const Situation s{self, info, specialty_, params_, *info.collision};
   std::optional<Want> want;

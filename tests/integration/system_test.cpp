@@ -347,9 +347,23 @@ TEST(System, WalledInEntranceIsRefusedBeforeAnythingStarts) {
                  "walled_in.yaml: robots.entrance: no way for a 10-px robot from the entrance to M");
 }
 
-TEST(System, HeavyObjectEndsTheRunAtOnceWithItsReason) {
-  expect_fails_at_once("heavy", "--scenario tests/integration/scenarios/heavy_pentagon.yaml --robots 3 --domain 78",
-                       "M cannot be pushed: sliding it takes mu*m*g = 44.1 N");
+TEST(System, AHeavyMIsRefusedByThreeRobotsAndPushedByTwelve) {
+  expect_fails_at_once("heavy3", "--scenario scenarios/exp7_heavy.yaml --robots 3 --domain 85",
+                       "M needs 53.0 N to slide (18 kg, floor friction 0.3): 6 pusher(s) of 10.0 N and an adjuster, "
+                       "7 robots; the team has 3 (30.0 N at most)");
+  const RunResult r = run_experiment("heavy12", "--scenario scenarios/exp7_heavy.yaml --robots 12 --domain 85");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.summary["completed"].get<bool>()) << r.summary.dump(2);
+  int pushers = 0;
+  for (const json& m : r.summary["fleet"]) pushers += m["dealt"] == "pusher" ? 1 : 0;
+  EXPECT_EQ(pushers, 7) << "sized for 53 N of friction and the push's acceleration";
+}
+
+TEST(System, ATeamOfTwoCompletesExperimentOne) {
+  const RunResult r = run_experiment("two", "--scenario scenarios/exp1_rectangle.yaml --robots 2 --domain 86");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(r.summary["completed"].get<bool>()) << r.summary.dump(2);
+  EXPECT_LE(r.summary["deviation"]["push"]["max"].get<double>(), 0.02 * r.summary["object_diameter"].get<double>());
 }
 
 TEST(System, StalledPushIsNoticedAndEndsOrRecoversLongBeforeTheStepLimit) {

@@ -359,3 +359,15 @@ TEST(RobotBrain, TheDriveIntegralStartsAfreshOnEachNewTarget) {
   EXPECT_EQ(*std::get<Decision>(out).target, Vec2(80, 100));
   EXPECT_LT(std::get<Decision>(out).force.norm(), 0.1) << "no integral carried over from the last waypoint";
 }
+
+TEST(RobotBrain, ARobotSwitchedOnTheFlyWorksAtItsNewSpecialtysPoint) {
+  // Dealt a pusher; the controller now has it hold the right adjusters'
+  // work during a realignment to the right: it asks for r_a, not p_u.
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push, SubTask::DriftedRight);
+  i.specialty = Specialty::RightAdjuster;
+  const auto out = b.decide({1, {0, 0}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Needs>(out));
+  EXPECT_EQ(std::get<Needs>(out).targets, std::vector<PointType>{PointType::RightBalance});
+  EXPECT_EQ(b.specialty(), Specialty::RightAdjuster);
+}

@@ -378,8 +378,8 @@ TEST(Run, ATeamTooWeakForMsFloorFrictionEndsTheRunAtTheStart) {
   run.tick(t0 + seconds(1));
   EXPECT_EQ(run.phase(), RunPhase::Failed);
   EXPECT_EQ(run.failure(),
-            "M needs 44.1 N to slide (15 kg, floor friction 0.3): 5 pusher(s) of 10.0 N and an adjuster on each "
-            "side, 7 robots; the team has 3 (30.0 N at most)");
+            "M needs 44.1 N to slide (15 kg, floor friction 0.3): 5 pusher(s) of 10.0 N and an adjuster, 6 robots; "
+            "the team has 3 (30.0 N at most)");
 }
 
 TEST(Run, ARobotRegisteringAfterTheEndIsToldTheRunIsOver) {

@@ -125,7 +125,7 @@ TEST(Scenario, RejectsNegativeSizes) {
 TEST(Scenario, RejectsBadNumbers) {
   expect_rejected(replace(kValid, "count: 12", "count: twelve"), "robots.count", "number");
   expect_rejected(replace(kValid, "count: 12", "count: 2.5"), "robots.count", "integer");
-  expect_rejected(replace(kValid, "count: 12", "count: 2"), "robots.count", "at least 3");
+  expect_rejected(replace(kValid, "count: 12", "count: 1"), "robots.count", "at least 2");
   expect_rejected(replace(kValid, "angle_step: 10", "angle_step: 7"), "planner.angle_step", "divide 360");
 }
 
@@ -168,7 +168,9 @@ TEST(Scenario, RobotCountOverrideIsValidated) {
   auto s = parse_scenario(kValid, "ok.yaml");
   rp::scenario::override_robot_count(s, 48);
   EXPECT_EQ(s.robots.count, 48);
-  EXPECT_THROW(rp::scenario::override_robot_count(s, 2), ScenarioError);
+  rp::scenario::override_robot_count(s, 2);  // a pusher and an adjuster that switch
+  EXPECT_EQ(s.robots.count, 2);
+  EXPECT_THROW(rp::scenario::override_robot_count(s, 1), ScenarioError);
   EXPECT_THROW(rp::scenario::override_robot_count(s, 1000), ScenarioError);
 }
 

@@ -44,7 +44,7 @@ TEST(TeamSizing, ALightMNeedsOnePusher) {
   const ForceNeeds f = force_needs(box(2.0));
   EXPECT_EQ(f.min_pushers, 1);
   EXPECT_EQ(f.cruise_pushers, 1);
-  EXPECT_EQ(min_team(f), 3);
+  EXPECT_EQ(min_team(f), 2);
 }
 
 TEST(TeamSizing, AnExactMultipleOfMaxForceIsNotEnough) {
@@ -57,17 +57,17 @@ TEST(TeamSizing, AnExactMultipleOfMaxForceIsNotEnough) {
 TEST(TeamSizing, ATeamTooWeakIsToldWhatMNeeds) {
   const auto s = box(18.0);
   EXPECT_EQ(too_weak(s, 3),
-            "M needs 53.0 N to slide (18 kg, floor friction 0.3): 6 pusher(s) of 10.0 N and an adjuster on each side, "
-            "8 robots; the team has 3 (30.0 N at most)");
-  EXPECT_TRUE(too_weak(s, 7).has_value());
-  EXPECT_FALSE(too_weak(s, 8).has_value());
-  EXPECT_FALSE(too_weak(box(2.0), 3).has_value());
-  EXPECT_TRUE(too_weak(box(2.0), 2).has_value()) << "no adjuster for one side";
+            "M needs 53.0 N to slide (18 kg, floor friction 0.3): 6 pusher(s) of 10.0 N and an adjuster, 7 robots; "
+            "the team has 3 (30.0 N at most)");
+  EXPECT_TRUE(too_weak(s, 6).has_value());
+  EXPECT_FALSE(too_weak(s, 7).has_value());
+  EXPECT_FALSE(too_weak(box(2.0), 2).has_value()) << "a pusher and an adjuster for both sides";
+  EXPECT_TRUE(too_weak(box(2.0), 1).has_value()) << "a couple needs two";
 }
 
 TEST(TeamSizing, ALightMKeepsTheBalancedDeal) {
   const ForceNeeds f = force_needs(box(2.0));
-  for (int n : {3, 4, 5, 12, 13, 48}) {
+  for (int n : {2, 3, 4, 5, 12, 13, 48}) {
     const TeamSizes t = size_teams(f, n);
     EXPECT_EQ(t.pushers, (n + 2) / 3) << n;
     EXPECT_EQ(t.left, (n + 1) / 3) << n;
@@ -84,6 +84,10 @@ TEST(TeamSizing, AHeavyMGetsItsPushersAndAnAdjusterEachSide) {
   const TeamSizes t8 = size_teams(f, 8);
   EXPECT_EQ(t8.pushers, 6) << "the cruise team does not fit: the adjusters come first";
   EXPECT_EQ(t8.left + t8.right, 2);
+  const TeamSizes t7 = size_teams(f, 7);
+  EXPECT_EQ(t7.pushers, 6) << "the pushers that slide M, and one adjuster for both sides";
+  EXPECT_EQ(t7.left, 1);
+  EXPECT_EQ(t7.right, 0);
   const TeamSizes t48 = size_teams(f, 48);
   EXPECT_EQ(t48.pushers, 16) << "the balanced deal already gives more";
 }

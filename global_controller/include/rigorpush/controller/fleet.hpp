@@ -20,7 +20,8 @@ namespace rp::controller {
 
 struct Member {
   std::uint16_t id = 0;
-  std::optional<Specialty> specialty;  ///< empty until the team is dealt
+  std::optional<Specialty> specialty;  ///< the one it holds now; empty until the team is dealt
+  std::optional<Specialty> dealt;      ///< the one it was dealt (role_switch.hpp may lend it out)
   geom::Vec2 spawn{0, 0};
   bool lost = false;
 };
@@ -38,6 +39,8 @@ class Fleet {
   /// with different seeds differ while one seed always gives one run.
   void start(std::uint32_t seed);
   bool started() const { return started_; }
+  /// Robot `id` holds specialty `s` from now on (a switch on the fly).
+  void set_specialty(std::uint16_t id, Specialty s);
   /// Marks a robot lost; returns its specialty.
   std::optional<Specialty> mark_lost(std::uint16_t id);
 

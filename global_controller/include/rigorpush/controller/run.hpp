@@ -179,6 +179,8 @@ class Run {
   /// The world's robots as the monitor sees them; books their behaviours and
   /// notes the ones physics reports lost.
   std::vector<RobotView> robot_views(const WorldView& w);
+  // Lends idle robots to the specialties this step needs and nobody holds.
+  void switch_roles_now(std::uint32_t k);
   void lose(std::uint16_t id, std::uint32_t step);
   void record_step(std::uint32_t k);
   // Recovery (run_recovery.cpp).

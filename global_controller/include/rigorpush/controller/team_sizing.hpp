@@ -28,12 +28,12 @@ double cruise_speed(const scenario::Scenario& s);
 ForceNeeds force_needs(const scenario::Scenario& s);
 
 /// Robots a team needs at least: enough pushers to slide M and one
-/// adjuster on each side.
+/// adjuster, who serves both sides (specialties switch on the fly).
 int min_team(const ForceNeeds& f);
 
 /// The reason a team of `robots` cannot move M, if it cannot: "M needs
-/// 53.0 N to slide (18 kg, floor friction 0.3): 6 pushers of 10.0 N and an
-/// adjuster on each side, 8 robots; the team has 3 (30.0 N at most)".
+/// 53.0 N to slide (18 kg, floor friction 0.3): 6 pusher(s) of 10.0 N and an
+/// adjuster, 7 robots; the team has 3 (30.0 N at most)".
 std::optional<std::string> too_weak(const scenario::Scenario& s, int robots);
 
 struct TeamSizes {
@@ -45,7 +45,8 @@ struct TeamSizes {
 /// The specialties a team of `robots` is dealt at the start. A light M gets
 /// the thesis's balanced deal (a third each, pushers first); a heavy one
 /// gets at least `cruise_pushers` pushers while an adjuster per side is
-/// left, and the rest split between the sides (left first).
+/// left (at least `min_pushers` while one adjuster is), and the rest split
+/// between the sides (left first).
 TeamSizes size_teams(const ForceNeeds& f, int robots);
 
 }  // namespace rp::controller

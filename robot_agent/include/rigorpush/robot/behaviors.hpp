@@ -51,6 +51,9 @@ struct SelfState {
 /// What the controller answered this step (merged over the step's rounds).
 struct ControllerInfo {
   bool have_task = false;
+  /// The specialty the controller has the robot hold now (it may switch
+  /// on the fly, role_switch.hpp); empty: the one it registered with.
+  std::optional<Specialty> specialty;
   TaskType task = TaskType::None;
   SubTask subtask = SubTask::None;
   int rotation_dir = 0;

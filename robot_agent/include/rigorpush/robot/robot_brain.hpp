@@ -46,6 +46,8 @@ class RobotBrain {
   /// behaviour at M that is asked.
   Outcome propose(Behavior b, const Situation& s, std::optional<Want>& want);
   Decision drive(const Situation& s, const Arbitration& a);
+  /// Takes specialty `s` the controller switched the robot to.
+  void switch_to(Specialty s);
   /// This step's want: the behaviours' point, or the rest point on the way
   /// to a balance point that M hides; Needs while a point is not known yet.
   std::variant<Needs, Want> choose_want(const Situation& s);

@@ -1,0 +1,48 @@
+#pragma once
+// Specialty switching on the fly (thesis §6.1, issue 13): a robot whose own
+// work is not needed now takes a specialty the step needs and nobody holds.
+// A team of two is a pusher and one adjuster; the adjuster goes to the side
+// M drifted to, and the pusher mans the couple's other side in a rotation.
+// Teams with every specialty manned never switch. Pure: no DDS.
+
+#include "rigorpush/common/protocol.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace rp::controller {
+
+/// The specialties the current task and sub-task put to work.
+struct RoleNeeds {
+  bool pusher = false;
+  bool left = false;
+  bool right = false;
+  bool needs(Specialty s) const;
+};
+
+/// What `frame` (the task whose frame the stabilizer holds: a reposition's
+/// next move) and sub-task `sub` of task `type` need: a push its pushers
+/// and the adjusters of the side C drifted to, a couple (rotation,
+/// reorientation) both adjuster sides, a temporary push its pushers.
+RoleNeeds role_needs(TaskType type, TaskType frame, SubTask sub);
+
+/// One active robot: the specialty it was dealt and the one it holds now.
+struct RoleHolder {
+  std::uint16_t id = 0;
+  Specialty dealt = Specialty::Pusher;
+  Specialty now = Specialty::Pusher;
+};
+
+struct RoleSwitch {
+  std::uint16_t id = 0;
+  Specialty to = Specialty::Pusher;
+};
+
+/// The switches that man every needed specialty nobody holds: the robot
+/// taken is one whose current specialty is not needed, the one dealt the
+/// wanted specialty first, then one of the largest idle team, then the
+/// lowest id. Deterministic for its input; none when every need is manned
+/// or no robot is idle.
+std::vector<RoleSwitch> switch_roles(const RoleNeeds& needs, std::vector<RoleHolder> holders);
+
+}  // namespace rp::controller

@@ -1,0 +1,73 @@
+#include "rigorpush/controller/role_switch.hpp"
+
+#include <gtest/gtest.h>
+
+using rp::Specialty;
+using rp::SubTask;
+using rp::TaskType;
+using namespace rp::controller;
+
+namespace {
+constexpr Specialty P = Specialty::Pusher, L = Specialty::LeftAdjuster, R = Specialty::RightAdjuster;
+}
+
+TEST(RoleNeeds, EachTaskNeedsTheSpecialtiesItPutsToWork) {
+  const RoleNeeds push = role_needs(TaskType::Push, TaskType::Push, SubTask::None);
+  EXPECT_TRUE(push.pusher);
+  EXPECT_FALSE(push.left || push.right);
+  const RoleNeeds right = role_needs(TaskType::Push, TaskType::Push, SubTask::DriftedRight);
+  EXPECT_TRUE(right.pusher && right.right && !right.left);
+  const RoleNeeds turned = role_needs(TaskType::Push, TaskType::Push, SubTask::TurnedCw);
+  EXPECT_TRUE(turned.left && turned.right) << "a reorientation is a couple";
+  const RoleNeeds rotate = role_needs(TaskType::Rotate, TaskType::Rotate, SubTask::None);
+  EXPECT_TRUE(rotate.left && rotate.right && !rotate.pusher);
+  const RoleNeeds before = role_needs(TaskType::Reposition, TaskType::Rotate, SubTask::None);
+  EXPECT_TRUE(before.left && before.right) << "the reposition before a rotation stands the couple at its sides";
+  const RoleNeeds recentre = role_needs(TaskType::Rotate, TaskType::Rotate, SubTask::TemporaryPush);
+  EXPECT_TRUE(recentre.pusher && !recentre.left && !recentre.right);
+  const RoleNeeds done = role_needs(TaskType::Done, TaskType::Done, SubTask::None);
+  EXPECT_FALSE(done.pusher || done.left || done.right);
+}
+
+TEST(RoleSwitch, AFullyMannedTeamNeverSwitches) {
+  const std::vector<RoleHolder> team{{1, P, P}, {2, L, L}, {3, R, R}};
+  for (SubTask sub : {SubTask::None, SubTask::DriftedLeft, SubTask::DriftedRight, SubTask::TurnedCcw}) {
+    EXPECT_TRUE(switch_roles(role_needs(TaskType::Push, TaskType::Push, sub), team).empty());
+  }
+  EXPECT_TRUE(switch_roles(role_needs(TaskType::Rotate, TaskType::Rotate, SubTask::None), team).empty());
+}
+
+TEST(RoleSwitch, TheAdjusterOfATeamOfTwoGoesWhereTheDriftIs) {
+  const auto sw = switch_roles(role_needs(TaskType::Push, TaskType::Push, SubTask::DriftedRight), {{1, P, P}, {2, L, L}});
+  ASSERT_EQ(sw.size(), 1u);
+  EXPECT_EQ(sw[0].id, 2);
+  EXPECT_EQ(sw[0].to, R);
+  EXPECT_TRUE(switch_roles(role_needs(TaskType::Push, TaskType::Push, SubTask::None), {{1, P, P}, {2, L, R}}).empty())
+      << "it stays where it was last needed";
+}
+
+TEST(RoleSwitch, ThePusherMansTheCoupleAndComesBackToPush) {
+  const auto rot = switch_roles(role_needs(TaskType::Rotate, TaskType::Rotate, SubTask::None), {{1, P, P}, {2, L, L}});
+  ASSERT_EQ(rot.size(), 1u);
+  EXPECT_EQ(rot[0].id, 1);
+  EXPECT_EQ(rot[0].to, R);
+  const auto push = switch_roles(role_needs(TaskType::Reposition, TaskType::Push, SubTask::None), {{1, P, R}, {2, L, L}});
+  ASSERT_EQ(push.size(), 1u);
+  EXPECT_EQ(push[0].id, 1) << "the robot dealt the pusher's work takes it back";
+  EXPECT_EQ(push[0].to, P);
+}
+
+TEST(RoleSwitch, NobodyIsTakenFromWorkTheStepNeeds) {
+  // A reorientation's couple needs both sides, and the push its pusher: a
+  // team of two cannot man three, so the pusher keeps pushing.
+  const auto sw = switch_roles(role_needs(TaskType::Push, TaskType::Push, SubTask::TurnedCw), {{1, P, P}, {2, L, L}});
+  EXPECT_TRUE(sw.empty());
+}
+
+TEST(RoleSwitch, TheLargestIdleTeamLendsItsLowestId) {
+  const std::vector<RoleHolder> team{{1, P, P}, {4, P, P}, {7, P, P}, {2, L, L}};
+  const auto sw = switch_roles(role_needs(TaskType::Rotate, TaskType::Rotate, SubTask::None), team);
+  ASSERT_EQ(sw.size(), 1u);
+  EXPECT_EQ(sw[0].id, 1);
+  EXPECT_EQ(sw[0].to, R);
+}
