@@ -103,6 +103,13 @@ void Fleet::set_specialty(std::uint16_t id, Specialty s) {
   ++revision_;
 }
 
+void Fleet::redeal(std::uint16_t id, Specialty s) {
+  auto it = members_.find(id);
+  if (it == members_.end()) return;
+  it->second.dealt = s;
+  set_specialty(id, s);
+}
+
 std::optional<Specialty> Fleet::mark_lost(std::uint16_t id) {
   auto it = members_.find(id);
   if (it == members_.end() || it->second.lost) return std::nullopt;

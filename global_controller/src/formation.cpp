@@ -209,6 +209,12 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   return c->a + c->along * std::clamp(s, c->lo, c->hi);
 }
 
+int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
+  if (slot.size <= 1 || kind_of(t) != Kind::Balance) return 0;
+  const auto c = edge_columns(st, t, slot.size, d);
+  return c ? slot.rank / c->columns : 0;
+}
+
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
   if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
   if (st.vertex_couple()) return slot.rank >= 1;

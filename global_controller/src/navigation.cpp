@@ -79,6 +79,15 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
       prefix.push_back(start);
     }
   }
+  // A robot pressed into an obstacle's clearance (caught on a wall's corner
+  // as M went through a gap) steps out to it first: a way from inside a
+  // block may cross it, and straight through the corner is no way.
+  if (const int in = containing(start); in >= 0 && in + 1 < static_cast<int>(blocks.size())) {
+    const Vec2 edge = geom::closest_boundary_point(start, blocks[static_cast<std::size_t>(in)]);
+    const Vec2 out = edge - start;
+    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+    prefix.push_back(start);
+  }
   std::vector<Node> nodes{{start, containing(start)}, {to, containing(to)}};
   const double r = params_.robot_radius;
   for (const Polygon& b : blocks) {
@@ -234,6 +243,8 @@ std::pair<std::vector<Vec2>, std::vector<Vec2>> Navigator::lane_ways(const Vec2&
   return {a.second, b.second};  // the shorter way first
 }
 
+double Navigator::outer_lane() const { return params_.reposition_clearance + (kLanes - 1) * 2.4 * params_.robot_radius; }
+
 bool Navigator::way_clear(const Vec2& from, const std::vector<Vec2>& path, const std::vector<Vec2>& others,
                           double look_ahead, double clearance) {
   // The stretch ahead, cut to look_ahead px of travel.
@@ -267,7 +278,12 @@ bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& targe
   // side (and turns it) on the way.
   const bool on_object = target_normal.squaredNorm() > 0.0;
   const double clearance = on_object ? 0.8 * params_.robot_radius : 1.6 * params_.robot_radius;
-  return geom::distance_segment_convex(robot, stop, object) >= clearance;
+  if (geom::distance_segment_convex(robot, stop, object) < clearance) return false;
+  // Beyond the lanes a wall can stand between: a robot caught on a wall's
+  // corner as M went through a gap drove straight at its slot, into the
+  // corner, for 1200 steps. Nearer M the lanes' own rules see to walls.
+  const bool left_behind = geom::distance_point_convex(robot, object) > outer_lane() + 2.0 * params_.robot_radius;
+  return !left_behind || line_free(robot, stop);
 }
 
 bool Navigator::point_free(const Vec2& p) const {

@@ -1,6 +1,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
 #include "rigorpush/common/push_rule.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
 
 #include <spdlog/fmt/fmt.h>
 
@@ -87,6 +88,7 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
                    geom::mean_radius(s.object.vertices) / k2;
   }
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
+  p.force_pushers = force_needs(s).cruise_pushers;
   p.robot_diameter = s.robots.diameter;
   p.slow_distance = 3.0 * s.robots.diameter;
   return p;
@@ -191,6 +193,7 @@ double PathMonitor::progress() const {
 
 void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& robots) {
   task_started_ = step;
+  ++tasks_begun_;
   reposition_order_.clear();
   if (index_ < tasks_.size() && tasks_[index_].type == TaskType::Reposition) {
     // The order each team leaves in: outermost first. Each goes round in a
@@ -376,9 +379,21 @@ double PathMonitor::off_slot(PointType t, const RobotView& r) const {
   return (r.position - point_for(t, r.id, r.specialty)).norm();
 }
 
+bool PathMonitor::works_next(const RobotView& r) const {
+  // Before a rotation everyone counts: a robot still on its way round M
+  // when the couple turns it is struck by M's corners.
+  if (frame_task().type != TaskType::Push) return true;
+  const PointType work = r.specialty == Specialty::Pusher         ? PointType::PushBalance
+                         : r.specialty == Specialty::LeftAdjuster ? PointType::LeftBalance
+                                                                  : PointType::RightBalance;
+  const TeamSlot sl = slot(r.id, r.specialty);
+  if (r.specialty == Specialty::Pusher && sl.rank < params_.force_pushers) return true;
+  return formation_row(stabilizer_, work, sl, params_.robot_diameter) == 0;
+}
+
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   for (const RobotView& r : robots) {
-    if (r.lost) continue;
+    if (r.lost || !works_next(r)) continue;
     // Each member has a rest slot of its own (formation.hpp): ready means at it.
     if (off_slot(rest_point(r.specialty), r) > kReadyRadius * params_.robot_diameter) {
       return false;

@@ -62,4 +62,32 @@ std::vector<RoleSwitch> switch_roles(const RoleNeeds& needs, std::vector<RoleHol
   return out;
 }
 
+std::array<Specialty, 3> nearest_deal(const std::array<std::vector<geom::Vec2>, 3>& teams,
+                                      const std::array<geom::Vec2, 3>& rest, int min_pushers) {
+  std::array<int, 3> perm{0, 1, 2};  // perm[team] = the specialty it takes
+  std::array<int, 3> best = perm;
+  double best_cost = -1.0;
+  auto cost_of = [&](const std::array<int, 3>& p) {
+    double c = 0.0;
+    for (std::size_t t = 0; t < 3; ++t) {
+      for (const geom::Vec2& q : teams[t]) c += (q - rest[static_cast<std::size_t>(p[t])]).norm();
+    }
+    return c;
+  };
+  do {
+    // The team that takes the pushers' work must be able to do it.
+    const auto pushers = std::find(perm.begin(), perm.end(), 0) - perm.begin();
+    if (static_cast<int>(teams[static_cast<std::size_t>(pushers)].size()) < min_pushers) continue;
+    const double c = cost_of(perm);
+    // The identity comes first: only a strictly shorter walk changes the deal.
+    if (best_cost < 0.0 || c < best_cost - 1e-6) {
+      best_cost = c;
+      best = perm;
+    }
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  std::array<Specialty, 3> to{};
+  for (std::size_t t = 0; t < 3; ++t) to[t] = kSpecialties[static_cast<std::size_t>(best[t])];
+  return to;
+}
+
 }  // namespace rp::controller

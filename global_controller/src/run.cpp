@@ -2,6 +2,7 @@
 
 #include "rigorpush/controller/role_switch.hpp"
 #include "rigorpush/controller/task_list.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -259,6 +260,7 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
   std::vector<RobotView> views = robot_views(w);
   monitor_->update(k, object_pose_, w.object_velocity, views, w.object_omega);
+  redeal_for_reposition(k);
   switch_roles_now(k);
   if (monitor_->moves_completed() != moves_seen_) {
     moves_seen_ = monitor_->moves_completed();
@@ -317,6 +319,31 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
   }
   if (taxiing) taxi_steps_ = w.step + 1;
   return views;
+}
+
+void Run::redeal_for_reposition(std::uint32_t k) {
+  if (monitor_->tasks_begun() == redealt_at_) return;
+  redealt_at_ = monitor_->tasks_begun();
+  // Not the first: the teams still stand at the entrance, where no deal
+  // is nearer than another.
+  if (monitor_->task().type != TaskType::Reposition || redealt_at_ <= 1) return;
+  std::array<std::vector<Vec2>, 3> teams;
+  for (const auto& [id, m] : fleet_.members()) {
+    const auto at = positions_.find(id);
+    if (!m.lost && m.specialty && at != positions_.end()) teams[static_cast<std::size_t>(*m.specialty)].push_back(at->second);
+  }
+  std::array<Vec2, 3> rest;
+  for (Specialty s : kSpecialties) rest[static_cast<std::size_t>(s)] = monitor_->stabilizer().point(rest_point_of(s));
+  const auto to = nearest_deal(teams, rest, force_needs(scenario_).min_pushers);
+  if (to == kSpecialties) return;
+  spdlog::info("step {}: new deal for the reposition: {} -> {}, {} -> {}, {} -> {}", k, to_string(kSpecialties[0]),
+               to_string(to[0]), to_string(kSpecialties[1]), to_string(to[1]), to_string(kSpecialties[2]),
+               to_string(to[2]));
+  std::vector<std::pair<std::uint16_t, Specialty>> deal;
+  for (const auto& [id, m] : fleet_.members()) {
+    if (!m.lost && m.specialty) deal.emplace_back(id, to[static_cast<std::size_t>(*m.specialty)]);
+  }
+  for (const auto& [id, s] : deal) fleet_.redeal(id, s);
 }
 
 void Run::switch_roles_now(std::uint32_t k) {

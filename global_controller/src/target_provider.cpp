@@ -93,7 +93,13 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   if (turning && (target - centre).norm() > geom::sweep_radius(object, centre)) {
     return nav_.taxi_path(q.position, target, object, centre);
   }
-  std::vector<Vec2> path = nav_.reposition_path(q.position, target, object);
+  // Left behind beyond the lanes (a right adjuster caught on a wall's
+  // corner as M went through a gap, 184 px off when the next reposition
+  // began), a robot taxis back round the obstacles: the lanes round M do
+  // not see them.
+  const bool left_behind = geom::distance_point_convex(q.position, object) > nav_.outer_lane() + robot_diameter_;
+  std::vector<Vec2> path = left_behind ? nav_.taxi_path(q.position, target, object, centre)
+                                       : nav_.reposition_path(q.position, target, object);
   // Its turn come, it still waits while someone stands in its way: going
   // through would squeeze one of the two into M. Not for ever (two may
   // stand in each other's way).

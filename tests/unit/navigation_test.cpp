@@ -31,6 +31,30 @@ TEST(Navigation, TaxiPathGoesAroundObstacles) {
   EXPECT_EQ(path.back(), Vec2(600, 100));
 }
 
+TEST(Navigation, ARobotCaughtOnAWallsCornerStepsOutAndGoesRoundIt) {
+  // exp1's wall from the floor; the robot pressed against its west face
+  // just below its top, inside its clearance, as a right adjuster was when
+  // M went through the gap. Its slot lies east, beyond the corner: the way
+  // steps out of the clearance first, then round the corner, never through
+  // the wall (from inside the clearance the straight line "was clear").
+  NavigationParams p;
+  p.width = 1000;
+  p.height = 800;
+  const Polygon wall{{450, 0}, {510, 0}, {510, 300}, {450, 300}};
+  Navigator nav({wall}, p);
+  const Polygon m = geom::translate(kRect, {620, 370});
+  const Vec2 from{444.3, 294.8}, to{540, 370};
+  EXPECT_FALSE(nav.visible(from, to, {0, 0}, m)) << "beyond the lanes, the wall hides the slot";
+  const auto path = nav.taxi_path(from, to, m, {620, 370});
+  ASSERT_GE(path.size(), 2u);
+  Vec2 prev = from;
+  for (const Vec2& q : path) {
+    EXPECT_FALSE(geom::segment_crosses_interior(prev, q, wall)) << q.x() << ", " << q.y();
+    prev = q;
+  }
+  EXPECT_EQ(path.back(), to);
+}
+
 TEST(Navigation, ATaxiPathKeepsOutOfTheDiskMSweepsTurningAndEndsWhereItEntersIt) {
   // kRect at (300, 300) reaches 59.9 px from its centre when it turns. A
   // robot crossing from behind it to in front of it goes round that disk

@@ -71,3 +71,31 @@ TEST(RoleSwitch, TheLargestIdleTeamLendsItsLowestId) {
   EXPECT_EQ(sw[0].id, 1);
   EXPECT_EQ(sw[0].to, R);
 }
+
+TEST(NearestDeal, AfterATurnTheTeamBesideTheNewBackEdgePushes) {
+  // M at the origin, pushed east until now: pushers west, left adjusters
+  // north, right adjusters south. The next push goes north: its pushers'
+  // rest point is south, its left adjusters' west, its right adjusters'
+  // east. The old right adjusters push, the old pushers adjust on the
+  // left, and only the old left adjusters go round (north to east).
+  const std::array<std::vector<rp::geom::Vec2>, 3> teams{
+      std::vector<rp::geom::Vec2>{{-80, 0}, {-80, 10}}, std::vector<rp::geom::Vec2>{{0, 70}}, std::vector<rp::geom::Vec2>{{0, -70}}};
+  const std::array<rp::geom::Vec2, 3> rest{rp::geom::Vec2{0, -70}, rp::geom::Vec2{-80, 0}, rp::geom::Vec2{80, 0}};
+  const auto to = nearest_deal(teams, rest, 1);
+  EXPECT_EQ(to[0], L);
+  EXPECT_EQ(to[1], R);
+  EXPECT_EQ(to[2], P);
+}
+
+TEST(NearestDeal, TiesKeepTheDealAndThePushersKeepTheirForce) {
+  const std::array<std::vector<rp::geom::Vec2>, 3> same{std::vector<rp::geom::Vec2>{{0, 0}}, std::vector<rp::geom::Vec2>{{0, 0}},
+                                                        std::vector<rp::geom::Vec2>{{0, 0}}};
+  const std::array<rp::geom::Vec2, 3> rest{rp::geom::Vec2{10, 0}, rp::geom::Vec2{0, 10}, rp::geom::Vec2{-10, 0}};
+  EXPECT_EQ(nearest_deal(same, rest, 1), (std::array<Specialty, 3>{P, L, R}));
+  // The south team is nearest the pushers' rest point but has one robot,
+  // and M needs two pushers: the two-robot team keeps pushing.
+  const std::array<std::vector<rp::geom::Vec2>, 3> teams{
+      std::vector<rp::geom::Vec2>{{-80, 0}, {-80, 10}}, std::vector<rp::geom::Vec2>{{0, 70}}, std::vector<rp::geom::Vec2>{{0, -70}}};
+  const std::array<rp::geom::Vec2, 3> north{rp::geom::Vec2{0, -70}, rp::geom::Vec2{-80, 0}, rp::geom::Vec2{80, 0}};
+  EXPECT_EQ(nearest_deal(teams, north, 2)[0], P);
+}

@@ -41,6 +41,8 @@ class Fleet {
   bool started() const { return started_; }
   /// Robot `id` holds specialty `s` from now on (a switch on the fly).
   void set_specialty(std::uint16_t id, Specialty s);
+  /// Robot `id` is dealt specialty `s` anew (a new deal for a reposition).
+  void redeal(std::uint16_t id, Specialty s);
   /// Marks a robot lost; returns its specialty.
   std::optional<Specialty> mark_lost(std::uint16_t id);
 

@@ -47,6 +47,10 @@ using FreePoint = std::function<bool(const geom::Vec2& from, const geom::Vec2& p
 geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter,
                            const FreePoint& free = {});
 
+/// The row member `slot` stands in at balance point `t`: 0 against M, 1
+/// queued behind the first row, ... (0 for the other kinds of point).
+int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
+
 /// True if member `slot` stands by at its rest slot instead of pushing at
 /// rotation point `t` (beyond the first row of a couple's columns).
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);

@@ -39,6 +39,8 @@ struct MonitorParams {
   double rotate_speed_scale = 0.5;
   double rotate_slow_angle = 0.35;
   int ready_timeout_steps = 1200;
+  /// Pushers a push needs for its force (team_sizing.hpp cruise_pushers).
+  int force_pushers = 1;
   /// Steps between two members of a team setting off in a reposition (one
   /// diameter apart at MAX_SPEED): a whole team going round M at once jams
   /// the lane and squeezes its inner members into M.

@@ -58,6 +58,9 @@ class Navigator {
   bool visible(const geom::Vec2& robot, const geom::Vec2& target, const geom::Vec2& target_normal,
                const geom::Polygon& object) const;
 
+  /// The outermost repositioning lane's distance from M's boundary, px.
+  double outer_lane() const;
+
   /// True if a robot centred at p is inside the workspace and keeps the
   /// obstacle clearance.
   bool point_free(const geom::Vec2& p) const;

@@ -91,6 +91,9 @@ class PathMonitor {
   SubTask subtask() const { return subtask_; }
   /// Task whose frame the robots use now: the next task during a reposition.
   const Task& frame_task() const;
+  /// Tasks begun so far (a re-issued task begins again): changes exactly
+  /// when a new task starts.
+  std::uint32_t tasks_begun() const { return tasks_begun_; }
   const Stabilizer& stabilizer() const { return stabilizer_; }
 
   /// Rest point a robot of this specialty waits at in the current frame.
@@ -204,6 +207,11 @@ class PathMonitor {
   void feed_stall(std::uint32_t step);
   /// The frame robots keep after the last task.
   void set_done_task();
+  /// True if the next task needs `r` in place when it starts: before a
+  /// push, the members in its working point's first row (and the pushers
+  /// its force needs); the rest queue behind and may still be on their way.
+  /// Before a rotation, everyone.
+  bool works_next(const RobotView& r) const;
   bool robots_ready(const std::vector<RobotView>& robots) const;
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.
@@ -248,6 +256,7 @@ class PathMonitor {
   SpeedPolicy speed_;
   std::size_t index_ = 0;
   SubTask subtask_ = SubTask::None;
+  std::uint32_t tasks_begun_ = 0;
   std::uint32_t task_started_ = 0;
   bool started_ = false;
   bool finished_ = false;

@@ -5,8 +5,10 @@
 // M drifted to, and the pusher mans the couple's other side in a rotation.
 // Teams with every specialty manned never switch. Pure: no DDS.
 
+#include "rigorpush/common/geometry.hpp"
 #include "rigorpush/common/protocol.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -44,5 +46,17 @@ struct RoleSwitch {
 /// lowest id. Deterministic for its input; none when every need is manned
 /// or no robot is idle.
 std::vector<RoleSwitch> switch_roles(const RoleNeeds& needs, std::vector<RoleHolder> holders);
+
+/// A new deal for a reposition (issue 13: "the next push starts without a
+/// long reposition"): each team, the robots holding one specialty now
+/// (`teams`, indexed by Specialty, their positions in px), takes a whole
+/// specialty, so that in sum its members stand nearest the rest points of
+/// the next task's frame (`rest`, indexed by Specialty, px). Before a push
+/// north after one east, the old right adjusters (south of M) become its
+/// pushers and nobody goes round M but the old left adjusters. The pushers'
+/// team keeps at least `min_pushers` members. Returns `to[s]`, the
+/// specialty the team holding s takes; ties keep the deal as it is.
+std::array<Specialty, 3> nearest_deal(const std::array<std::vector<geom::Vec2>, 3>& teams,
+                                      const std::array<geom::Vec2, 3>& rest, int min_pushers);
 
 }  // namespace rp::controller

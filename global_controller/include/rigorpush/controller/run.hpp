@@ -179,6 +179,8 @@ class Run {
   /// The world's robots as the monitor sees them; books their behaviours and
   /// notes the ones physics reports lost.
   std::vector<RobotView> robot_views(const WorldView& w);
+  // At a reposition's start, deals the teams anew so they walk least.
+  void redeal_for_reposition(std::uint32_t k);
   // Lends idle robots to the specialties this step needs and nobody holds.
   void switch_roles_now(std::uint32_t k);
   void lose(std::uint16_t id, std::uint32_t step);
@@ -242,6 +244,7 @@ class Run {
   std::optional<TimePoint> held_since_;      ///< the lockstep waits for the re-plan since
   std::uint32_t step_limit_ = 0;
   std::uint32_t first_step_limit_ = 0;  ///< the first plan's derived limit
+  std::uint32_t redealt_at_ = 0;  ///< PathMonitor::tasks_begun() of the last deal
   double physical_bound_ = 0.0;         ///< the first plan's physical lower bound, time-steps
   std::size_t moves_seen_ = 0;        ///< monitor's moves_completed at the last step
   std::vector<RobotView> last_views_;
