@@ -15,9 +15,7 @@ using geom::Polygon;
 using geom::Vec2;
 
 TEST(Navigation, TaxiPathGoesAroundObstacles) {
-  NavigationParams p;
-  p.width = 1000;
-  p.height = 800;
+  const NavigationParams p = workspace();
   const Polygon wall{{400, 0}, {500, 0}, {500, 600}, {400, 600}};
   Navigator nav({wall}, p);
   const Polygon far_object = geom::translate(kRect, {900, 700});
@@ -37,11 +35,8 @@ TEST(Navigation, ARobotCaughtOnAWallsCornerStepsOutAndGoesRoundIt) {
   // M went through the gap. Its slot lies east, beyond the corner: the way
   // steps out of the clearance first, then round the corner, never through
   // the wall (from inside the clearance the straight line "was clear").
-  NavigationParams p;
-  p.width = 1000;
-  p.height = 800;
   const Polygon wall{{450, 0}, {510, 0}, {510, 300}, {450, 300}};
-  Navigator nav({wall}, p);
+  Navigator nav({wall}, workspace());
   const Polygon m = geom::translate(kRect, {620, 370});
   const Vec2 from{444.3, 294.8}, to{540, 370};
   EXPECT_FALSE(nav.visible(from, to, {0, 0}, m)) << "beyond the lanes, the wall hides the slot";
