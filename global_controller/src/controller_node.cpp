@@ -98,6 +98,7 @@ msg::GcReply to_msg(const Reply& rep) {
   m.object_theta(static_cast<float>(a.object_theta));
   m.axis_angle(static_cast<float>(a.axis_angle));
   m.speed_scale(static_cast<float>(a.speed_scale));
+  m.standby(a.standby);
   for (const auto& [type, p] : a.points) {
     if (m.targets().size() >= 8) break;
     msg::TargetPoint tp;

@@ -209,6 +209,12 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   return c->a + c->along * std::clamp(s, c->lo, c->hi);
 }
 
+int formation_columns(const Stabilizer& st, PointType t, int team, double d) {
+  if (team <= 1 || kind_of(t) != Kind::Balance) return 1;
+  const auto c = edge_columns(st, t, team, d);
+  return c ? c->columns : 1;
+}
+
 int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
   if (slot.size <= 1 || kind_of(t) != Kind::Balance) return 0;
   const auto c = edge_columns(st, t, slot.size, d);

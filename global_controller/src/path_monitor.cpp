@@ -138,6 +138,7 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   if (couple_active()) return couple_speed(s, robot);
   if (t.type == TaskType::Rotate) return speed_.temporary_push(s, measure_);
   if (t.type != TaskType::Push) return 1.0;
+  if (robot && push_spare(robot->id, s)) return speed_.standby(off_slot(PointType::PushRest, *robot));
   if (s == Specialty::Pusher && correction_pushes_back()) return 0.0;
   return speed_.push(s, subtask_, measure_);
 }
@@ -329,8 +330,26 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second);
 }
 
+bool PathMonitor::push_spare(std::uint16_t id, Specialty s) const {
+  if (s != Specialty::Pusher || frame_task().type != TaskType::Push) return false;
+  const TeamSlot sl = slot(id, s);
+  const int columns = formation_columns(stabilizer_, PointType::PushBalance, sl.size, params_.robot_diameter);
+  const int rows = std::max(1, (params_.force_pushers + columns - 1) / columns);
+  return formation_row(stabilizer_, PointType::PushBalance, sl, params_.robot_diameter) >= rows;
+}
+
+bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
+  if (push_spare(id, s)) return true;
+  if (s == Specialty::Pusher || !couple_active()) return false;
+  return formation_standby(stabilizer_, couple_point(s), slot(id, s), params_.robot_diameter);
+}
+
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   const TeamSlot sl = slot(id, s);
+  // The push's spares stand by at their rest slots (push_spare).
+  if (t == PointType::PushBalance && push_spare(id, s)) {
+    return formation_point(stabilizer_, PointType::PushRest, sl, params_.robot_diameter, free_);
+  }
   const Vec2 p = formation_point(stabilizer_, t, sl, params_.robot_diameter, free_);
   if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);

@@ -56,6 +56,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   a.axis_angle = monitor_.stabilizer().axis_angle();
   const Specialty spec = *m->specialty;
   a.speed_scale = monitor_.speed_scale(spec, RobotView{q.robot_id, spec, q.position, false});
+  a.standby = monitor_.standing_by(q.robot_id, spec);
   if (q.queries & query::kTargets) {
     for (PointType p : q.targets) a.points.emplace_back(p, point_for(q, spec, p));
   }

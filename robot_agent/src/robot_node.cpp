@@ -27,6 +27,7 @@ void merge_reply(const msg::GcReply& r, const Needs& asked, ControllerInfo& info
     info.subtask = static_cast<SubTask>(r.subtask());
     info.rotation_dir = r.rotation_dir();
     info.speed_scale = r.speed_scale();
+    info.standby = r.standby();
     if (r.specialty() < kSpecialties.size()) info.specialty = static_cast<Specialty>(r.specialty());
   }
   for (const auto& tp : r.targets()) {

@@ -632,3 +632,30 @@ TEST(PathMonitor, ARotationStillSpinningPastItsTargetEndsOnlyOnceAtRest) {
   slow.update(3, {100, 0, 0.5}, {0, 0}, far, 0.1);  // coasts 0.14°
   EXPECT_NE(slow.task().type, TaskType::Rotate);
 }
+
+TEST(PathMonitor, APushsSparePushersStandByAtTheirRestSlots) {
+  // 12 pushers on kRect's 66-px back edge: one row of 5 columns gives a
+  // light M (one pusher's force) all the push it needs; the 7 behind are
+  // spares, sent to their rest slots, told to stand by, and not waited for.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 12; ++id) team.push_back({id, Specialty::Pusher, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_FALSE(m.push_spare(1, Specialty::Pusher));
+  EXPECT_TRUE(m.push_spare(12, Specialty::Pusher));
+  EXPECT_TRUE(m.standing_by(12, Specialty::Pusher));
+  EXPECT_FALSE(m.standing_by(1, Specialty::Pusher));
+  EXPECT_EQ(m.point_for(PointType::PushBalance, 12, Specialty::Pusher),
+            m.point_for(PointType::PushRest, 12, Specialty::Pusher));
+  EXPECT_NE(m.point_for(PointType::PushBalance, 1, Specialty::Pusher),
+            m.point_for(PointType::PushRest, 1, Specialty::Pusher));
+  EXPECT_FALSE(m.works_next(team[11])) << "a spare is not waited for";
+  EXPECT_TRUE(m.works_next(team[0]));
+  MonitorParams heavy = monitor_params();
+  heavy.force_pushers = 7;  // two whole rows of 5
+  PathMonitor h(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
+  h.update(0, {0, 0, 0}, {0, 0}, team);
+  EXPECT_FALSE(h.push_spare(9, Specialty::Pusher));
+  EXPECT_TRUE(h.push_spare(12, Specialty::Pusher));
+}

@@ -371,3 +371,19 @@ TEST(RobotBrain, ARobotSwitchedOnTheFlyWorksAtItsNewSpecialtysPoint) {
   EXPECT_EQ(std::get<Needs>(out).targets, std::vector<PointType>{PointType::RightBalance});
   EXPECT_EQ(b.specialty(), Specialty::RightAdjuster);
 }
+
+TEST(RobotBrain, ASpareStandingByCountsAsWaitingNotPushing) {
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Push);
+  i.standby = true;
+  i.speed_scale = 0.0;  // at its place
+  see(i, PointType::PushBalance, {0, -25}, true);
+  const auto out = b.decide({1, {0, -24}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Waiting);
+  i.standby = false;
+  i.speed_scale = 0.6;
+  const auto working = b.decide({2, {0, -24}, {0, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(working));
+  EXPECT_EQ(std::get<Decision>(working).behavior, Behavior::Pushing);
+}

@@ -18,7 +18,10 @@ constexpr double kStandForceShare = 0.1;
 
 Outcome work_at_point(const Situation& s, const Want& want, Behavior b) {
   if (want.behavior != b || parked(s, want)) return {};
-  return Proposal{b, point_motion(s, want)};
+  const Motion m = point_motion(s, want);
+  // A spare standing by does not work: it goes to its place, then waits.
+  if (s.info.standby && want.balance) return Proposal{m.speed > 0.0 ? Behavior::Repositioning : Behavior::Waiting, m};
+  return Proposal{b, m};
 }
 
 Want couple_want(Specialty s, bool ccw, Behavior b) {

@@ -47,6 +47,10 @@ using FreePoint = std::function<bool(const geom::Vec2& from, const geom::Vec2& p
 geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter,
                            const FreePoint& free = {});
 
+/// Columns a team of `team` robots stands in at balance point `t` (1 for
+/// the other kinds of point).
+int formation_columns(const Stabilizer& st, PointType t, int team, double robot_diameter);
+
 /// The row member `slot` stands in at balance point `t`: 0 against M, 1
 /// queued behind the first row, ... (0 for the other kinds of point).
 int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);

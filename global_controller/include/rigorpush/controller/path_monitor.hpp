@@ -91,6 +91,21 @@ class PathMonitor {
   SubTask subtask() const { return subtask_; }
   /// Task whose frame the robots use now: the next task during a reposition.
   const Task& frame_task() const;
+  /// True if the next task needs `r` in place when it starts: before a
+  /// push, the members in its working point's first row (and the pushers
+  /// its force needs); the rest queue behind and may still be on their way.
+  /// Before a rotation, everyone.
+  bool works_next(const RobotView& r) const;
+  /// True if pusher `id` is a spare of this push: beyond the whole rows of
+  /// columns its force needs (one row for a light M). A part row behind
+  /// the first pushes off C: 16 pushers in rows of 6 left 4 in a third
+  /// row, and exp5 at 48 robots spent 5430 of its 8878 push steps
+  /// realigning at 30% speed. Spares stand by at their rest slots.
+  bool push_spare(std::uint16_t id, Specialty s) const;
+  /// True if the robot's working point now is a place to stand by (a
+  /// push's spare, a couple's members beyond its first row): its reply says
+  /// so and it counts as waiting there, not working.
+  bool standing_by(std::uint16_t id, Specialty s) const;
   /// Tasks begun so far (a re-issued task begins again): changes exactly
   /// when a new task starts.
   std::uint32_t tasks_begun() const { return tasks_begun_; }
@@ -207,11 +222,6 @@ class PathMonitor {
   void feed_stall(std::uint32_t step);
   /// The frame robots keep after the last task.
   void set_done_task();
-  /// True if the next task needs `r` in place when it starts: before a
-  /// push, the members in its working point's first row (and the pushers
-  /// its force needs); the rest queue behind and may still be on their way.
-  /// Before a rotation, everyone.
-  bool works_next(const RobotView& r) const;
   bool robots_ready(const std::vector<RobotView>& robots) const;
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.

@@ -41,6 +41,8 @@ struct Answer {
   bool visible = false;
   bool collision = false;
   std::vector<geom::Vec2> path;
+  /// The robot's working point is a place to stand by: a spare of its team.
+  bool standby = false;
 };
 
 /// Where every robot is this step (id -> position), from rp/world.

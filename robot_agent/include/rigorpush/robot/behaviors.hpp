@@ -58,6 +58,8 @@ struct ControllerInfo {
   SubTask subtask = SubTask::None;
   int rotation_dir = 0;
   double speed_scale = 1.0;
+  /// The controller has the robot stand by at its working point (a spare).
+  bool standby = false;
   std::map<PointType, geom::Vec2> points;
   std::optional<PointType> visibility_of;
   bool visible = false;
