@@ -98,9 +98,16 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   // corner as M went through a gap, 184 px off when the next reposition
   // began), a robot taxis back round the obstacles: the lanes round M do
   // not see them.
-  const bool left_behind = geom::distance_point_convex(q.position, object) > nav_.outer_lane() + robot_diameter_;
-  std::vector<Vec2> path = left_behind ? nav_.taxi_path(q.position, target, object, centre)
-                                       : nav_.reposition_path(q.position, target, object);
+  std::vector<Vec2> path;
+  if (geom::distance_point_convex(q.position, object) > nav_.outer_lane() + robot_diameter_) {
+    path = nav_.taxi_path(q.position, target, object, centre);
+    // A taxi ends where its way enters the disk M sweeps; a robot already
+    // there (beyond the lanes off an elongated M's short side) goes on
+    // round the lanes, or it is sent to where it stands for ever (a
+    // trapezoid's pusher, 148 px off its slot through three repositions).
+    if (path.empty() || (path.back() - q.position).norm() < robot_diameter_) path.clear();
+  }
+  if (path.empty()) path = nav_.reposition_path(q.position, target, object);
   // Its turn come, it still waits while someone stands in its way: going
   // through would squeeze one of the two into M. Not for ever (two may
   // stand in each other's way).
