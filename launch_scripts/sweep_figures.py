@@ -62,6 +62,11 @@ def _lines(series, lx, ly):
     return out
 
 
+def speedups(pts):
+    """{robots: time-steps} -> {robots: speedup over the smallest team}."""
+    return {x: pts[min(pts)] / v for x, v in pts.items()}
+
+
 def figures(steps, thesis):
     """steps: {scenario: {robots: time-steps}} of completed runs; thesis:
     {robots: time-steps} of the thesis's experiment 1. Returns the SVG text
@@ -73,7 +78,7 @@ def figures(steps, thesis):
     ymax = max(v for _, pts, _ in series for v in pts.values()) * 1.05
     out, lx, ly = _axes("Figure 56: time-steps against team size", xs, ymax, "time-steps", True)
     fig56 = "\n".join(out + _lines(series, lx, ly) + ["</svg>"]) + "\n"
-    speed = [(n, {x: pts[min(pts)] / v for x, v in pts.items()}, d) for n, pts, d in series]
+    speed = [(n, speedups(pts), d) for n, pts, d in series]
     ymax = max(1.0, max(v for _, pts, _ in speed for v in pts.values())) * 1.1
     out, lx, ly = _axes("Figure 57: speedup over the smallest team", xs, ymax, "speedup", True)
     out.append(f'<line x1="{L}" y1="{ly(1):.1f}" x2="{W - R}" y2="{ly(1):.1f}" stroke="#888" '

@@ -83,38 +83,33 @@ def fmt(v, digits=2):
     return f"{v:.{digits}f}"
 
 
-def speedup(row, steps_of):
-    """Fills a row's SPEEDUP cell: time-steps of the scenario's smallest
-    completed team over this run's ("–" when either did not complete)."""
-    cells = row.split(" | ")
-    if "SPEEDUP" not in row or len(cells) < 4:
-        return row
-    pts = steps_of.get(cells[0].lstrip("| ").strip(), {})
-    n = int(cells[1])
-    value = f"{pts[min(pts)] / pts[n]:.2f}" if pts and n in pts else "–"
-    return row.replace("SPEEDUP", value, 1)
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--wall", type=int, default=0, help="the sweep's wall time, s")
     ap.add_argument("--out", required=True)
     ap.add_argument("runs", nargs="+")
     a = ap.parse_args()
-    rows, ok, steps_of = [], True, {}
+    loaded, steps_of = [], {}
     for d in a.runs:
         try:
             s = json.load(open(os.path.join(d, "summary.json")))
         except (OSError, ValueError) as e:
-            rows.append(f"| {os.path.basename(d)} | no summary ({e.__class__.__name__}) |" + " |" * 15)
+            loaded.append((d, e))
+            continue
+        loaded.append((d, s))
+        if s["completed"]:
+            steps_of.setdefault(s["scenario"], {})[s["robots"]] = s["time_steps"]
+    speedup = {name: sweep_figures.speedups(pts) for name, pts in steps_of.items()}
+    rows, ok = [], True
+    for d, s in loaded:
+        if isinstance(s, Exception):
+            rows.append(f"| {os.path.basename(d)} | no summary ({s.__class__.__name__}) |" + " |" * 15)
             ok = False
             continue
         good, push, rot, fpos, fpct, fang = bounds.figures(s)
         ok = ok and good
         steps = s["time_steps"] or 1
         n = s["robots"]
-        if s["completed"]:
-            steps_of.setdefault(s["scenario"], {})[n] = s["time_steps"]
         real = (s["traffic"]["payload_bytes"]["robot_controller"] or 0) / steps / max(1, n)
         model = s["traffic"]["thesis_model"]["bytes_per_step_per_robot"]
         beh = "/".join(fmt(s["behavior_pct"].get(k), 1) for k in BEHAVIOURS)
@@ -125,13 +120,13 @@ def main():
         rows.append(
             f"| {s['scenario']} | {n} | {'yes' if s['completed'] else 'NO: ' + str(s['failure'])}"
             f"{'' if good or not s['completed'] else ' (bound broken)'} | {s['time_steps']} "
-            f"| {fmt(s.get('physical_bound_steps'), 0)} | {fmt(s.get('steps_over_bound'))} | SPEEDUP "
+            f"| {fmt(s.get('physical_bound_steps'), 0)} | {fmt(s.get('steps_over_bound'))} "
+            f"| {fmt(speedup.get(s['scenario'], {}).get(n))} "
             f"| {fmt(push)} | {fmt(rot)} | {fmt(fpos)} ({fmt(fpct)}%) / {fmt(fang)}° "
             f"| {s['collisions_reposition']['robot_robot']}/{s['collisions_reposition']['robot_object']} "
             f"| {beh} | {fmt(model)} | {fmt(real, 1)} "
             f"| {THESIS_DEV.get((s['scenario'], n), '–')} | {th_col} | {th_beh} "
             f"| {fmt(t14[0]) + ' / ' + str(t14[1]) if t14 else '–'} |")
-    rows = [speedup(r, steps_of) for r in rows]
     head = ("| scenario | robots | completed | time-steps | physical bound | × bound | speedup | push max % | rotate max % | final error px (%) / angle "
             "| repos. collisions r-r/r-M | behaviour % push/rot/realign/reorient/repos/avoid/wait "
             "| model B/step/robot | real B/step/robot | thesis deviation | thesis collisions r-r/r-M "

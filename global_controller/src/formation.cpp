@@ -216,9 +216,7 @@ int formation_columns(const Stabilizer& st, PointType t, int team, double d) {
 }
 
 int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {
-  if (slot.size <= 1 || kind_of(t) != Kind::Balance) return 0;
-  const auto c = edge_columns(st, t, slot.size, d);
-  return c ? slot.rank / c->columns : 0;
+  return kind_of(t) == Kind::Balance ? slot.rank / formation_columns(st, t, slot.size, d) : 0;
 }
 
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double d) {

@@ -22,6 +22,7 @@ constexpr int kLanes = 5;  // lanes round M, 14 to 62 px out for a 10 px robot
 // A robot this share of a pitch outside a lane still takes it (it stands in
 // it, give or take a push).
 constexpr double kLaneSlack = 0.05;
+constexpr double kLanePitchRadii = 2.4;  // lanes a pitch apart: a diameter and a fifth
 // Sides of the polygon round M's sweep: within 1% of the circle.
 constexpr int kSweepSides = 24;
 }  // namespace
@@ -186,7 +187,7 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // kLanes out; where a lane runs into an obstacle both ways round, the
   // next lane in.
   const double here = geom::distance_point_convex(robot, object);
-  const double pitch = 2.4 * params_.robot_radius;
+  const double pitch = kLanePitchRadii * params_.robot_radius;
   int k = std::clamp(static_cast<int>(std::ceil((here - params_.reposition_clearance) / pitch - kLaneSlack)), 0,
                      kLanes - 1);
   for (; k >= 0; --k) {
@@ -243,7 +244,10 @@ std::pair<std::vector<Vec2>, std::vector<Vec2>> Navigator::lane_ways(const Vec2&
   return {a.second, b.second};  // the shorter way first
 }
 
-double Navigator::outer_lane() const { return params_.reposition_clearance + (kLanes - 1) * 2.4 * params_.robot_radius; }
+bool Navigator::left_behind(const Vec2& robot, const Polygon& object) const {
+  const double outer_lane = params_.reposition_clearance + (kLanes - 1) * kLanePitchRadii * params_.robot_radius;
+  return geom::distance_point_convex(robot, object) > outer_lane + 2.0 * params_.robot_radius;
+}
 
 bool Navigator::way_clear(const Vec2& from, const std::vector<Vec2>& path, const std::vector<Vec2>& others,
                           double look_ahead, double clearance) {
@@ -282,8 +286,7 @@ bool Navigator::visible(const Vec2& robot, const Vec2& target, const Vec2& targe
   // Beyond the lanes a wall can stand between: a robot caught on a wall's
   // corner as M went through a gap drove straight at its slot, into the
   // corner, for 1200 steps. Nearer M the lanes' own rules see to walls.
-  const bool left_behind = geom::distance_point_convex(robot, object) > outer_lane() + 2.0 * params_.robot_radius;
-  return !left_behind || line_free(robot, stop);
+  return !left_behind(robot, object) || line_free(robot, stop);
 }
 
 bool Navigator::point_free(const Vec2& p) const {

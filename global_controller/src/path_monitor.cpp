@@ -335,7 +335,7 @@ bool PathMonitor::push_spare(std::uint16_t id, Specialty s) const {
   const TeamSlot sl = slot(id, s);
   const int columns = formation_columns(stabilizer_, PointType::PushBalance, sl.size, params_.robot_diameter);
   const int rows = std::max(1, (params_.force_pushers + columns - 1) / columns);
-  return formation_row(stabilizer_, PointType::PushBalance, sl, params_.robot_diameter) >= rows;
+  return sl.rank / columns >= rows;
 }
 
 bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {

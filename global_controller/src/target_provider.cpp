@@ -99,7 +99,7 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   // began), a robot taxis back round the obstacles: the lanes round M do
   // not see them.
   std::vector<Vec2> path;
-  if (geom::distance_point_convex(q.position, object) > nav_.outer_lane() + robot_diameter_) {
+  if (nav_.left_behind(q.position, object)) {
     path = nav_.taxi_path(q.position, target, object, centre);
     // A taxi ends where its way enters the disk M sweeps; a robot already
     // there (beyond the lanes off an elongated M's short side) goes on

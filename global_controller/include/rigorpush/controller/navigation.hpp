@@ -58,8 +58,10 @@ class Navigator {
   bool visible(const geom::Vec2& robot, const geom::Vec2& target, const geom::Vec2& target_normal,
                const geom::Polygon& object) const;
 
-  /// The outermost repositioning lane's distance from M's boundary, px.
-  double outer_lane() const;
+  /// True if a robot at `robot` is left behind beyond the repositioning
+  /// lanes round `object` (more than a diameter past the outermost), where
+  /// walls stand between it and M and a taxi, not a lane, takes it back.
+  bool left_behind(const geom::Vec2& robot, const geom::Polygon& object) const;
 
   /// True if a robot centred at p is inside the workspace and keeps the
   /// obstacle clearance.
