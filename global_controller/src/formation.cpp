@@ -2,14 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace rp::controller {
 
 using geom::Vec2;
 
-TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids) {
-  std::sort(team_ids.begin(), team_ids.end());
+TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids, const std::map<std::uint16_t, int>& order) {
+  auto key = [&](std::uint16_t m) {
+    const auto it = order.find(m);
+    return std::pair{it == order.end() ? std::numeric_limits<int>::max() : it->second, m};
+  };
+  std::sort(team_ids.begin(), team_ids.end(), [&](std::uint16_t a, std::uint16_t b) { return key(a) < key(b); });
   TeamSlot s;
   s.size = std::max<int>(1, static_cast<int>(team_ids.size()));
   const auto it = std::find(team_ids.begin(), team_ids.end(), id);

@@ -6,6 +6,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 
 namespace rp::controller {
@@ -138,7 +139,7 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   if (couple_active()) return couple_speed(s, robot);
   if (t.type == TaskType::Rotate) return speed_.temporary_push(s, measure_);
   if (t.type != TaskType::Push) return 1.0;
-  if (robot && push_spare(robot->id, s)) return speed_.standby(off_slot(PointType::PushRest, *robot));
+  if (robot && push_spare(robot->id, s)) return speed_.standby(off_slot(rest_point_of(s), *robot));
   if (s == Specialty::Pusher && correction_pushes_back()) return 0.0;
   return speed_.push(s, subtask_, measure_);
 }
@@ -327,15 +328,44 @@ PointType PathMonitor::couple_point(Specialty s) const {
 
 TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   const auto it = teams_.find(s);
-  return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second);
+  return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
+}
+
+void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
+  std::map<Specialty, std::vector<const RobotView*>> by_team;
+  for (const RobotView& r : robots) {
+    if (!r.lost) by_team[r.specialty].push_back(&r);
+  }
+  rank_key_.clear();
+  for (auto& [s, team] : by_team) {
+    std::sort(team.begin(), team.end(), [](const RobotView* a, const RobotView* b) { return a->id < b->id; });
+    const int n = static_cast<int>(team.size());
+    std::vector<bool> placed(team.size(), false);
+    for (int k = 0; k < n; ++k) {
+      const Vec2 p = formation_point(stabilizer_, rest_point_of(s), {k, n}, params_.robot_diameter, free_);
+      std::size_t best = team.size();
+      for (std::size_t i = 0; i < team.size(); ++i) {
+        if (placed[i]) continue;
+        if (best == team.size() || (team[i]->position - p).norm() < (team[best]->position - p).norm()) best = i;
+      }
+      placed[best] = true;
+      rank_key_[team[best]->id] = k;
+      if (std::getenv("RP_EXP_RELEASE")) reposition_order_[team[best]->id] = k;
+    }
+  }
+}
+
+int PathMonitor::push_workers(Specialty s, int team) const {
+  if (s != Specialty::Pusher) return std::clamp(params_.force_pushers, 1, team);
+  const int columns = formation_columns(stabilizer_, PointType::PushBalance, team, params_.robot_diameter);
+  const int rows = std::max(1, (params_.force_pushers + columns - 1) / columns);
+  return std::min(team, rows * columns);
 }
 
 bool PathMonitor::push_spare(std::uint16_t id, Specialty s) const {
-  if (s != Specialty::Pusher || frame_task().type != TaskType::Push) return false;
+  if (frame_task().type != TaskType::Push) return false;
   const TeamSlot sl = slot(id, s);
-  const int columns = formation_columns(stabilizer_, PointType::PushBalance, sl.size, params_.robot_diameter);
-  const int rows = std::max(1, (params_.force_pushers + columns - 1) / columns);
-  return sl.rank / columns >= rows;
+  return sl.rank >= push_workers(s, sl.size);
 }
 
 bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
@@ -347,10 +377,13 @@ bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   const TeamSlot sl = slot(id, s);
   // The push's spares stand by at their rest slots (push_spare).
-  if (t == PointType::PushBalance && push_spare(id, s)) {
-    return formation_point(stabilizer_, PointType::PushRest, sl, params_.robot_diameter, free_);
+  if (t == balance_point_of(s) && push_spare(id, s)) {
+    return formation_point(stabilizer_, rest_point_of(s), sl, params_.robot_diameter, free_);
   }
-  const Vec2 p = formation_point(stabilizer_, t, sl, params_.robot_diameter, free_);
+  // An adjuster's workers stand as a team of their own, centred on the point.
+  const bool adjusting = s != Specialty::Pusher && t == balance_point_of(s) && frame_task().type == TaskType::Push;
+  const TeamSlot work = adjusting ? TeamSlot{sl.rank, push_workers(s, sl.size)} : sl;
+  const Vec2 p = formation_point(stabilizer_, t, work, params_.robot_diameter, free_);
   if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
   if (!standing_by) return p;
@@ -402,12 +435,10 @@ bool PathMonitor::works_next(const RobotView& r) const {
   // Before a rotation everyone counts: a robot still on its way round M
   // when the couple turns it is struck by M's corners.
   if (frame_task().type != TaskType::Push) return true;
-  const PointType work = r.specialty == Specialty::Pusher         ? PointType::PushBalance
-                         : r.specialty == Specialty::LeftAdjuster ? PointType::LeftBalance
-                                                                  : PointType::RightBalance;
   const TeamSlot sl = slot(r.id, r.specialty);
-  if (r.specialty == Specialty::Pusher && sl.rank < params_.force_pushers) return true;
-  return formation_row(stabilizer_, work, sl, params_.robot_diameter) == 0;
+  if (r.specialty != Specialty::Pusher) return sl.rank < push_workers(r.specialty, sl.size);
+  if (sl.rank < params_.force_pushers) return true;
+  return formation_row(stabilizer_, PointType::PushBalance, sl, params_.robot_diameter) == 0;
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {

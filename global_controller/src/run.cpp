@@ -324,9 +324,19 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
 void Run::redeal_for_reposition(std::uint32_t k) {
   if (monitor_->tasks_begun() == redealt_at_) return;
   redealt_at_ = monitor_->tasks_begun();
+  if (monitor_->task().type != TaskType::Reposition) return;
   // Not the first: the teams still stand at the entrance, where no deal
   // is nearer than another.
-  if (monitor_->task().type != TaskType::Reposition || redealt_at_ <= 1) return;
+  if (redealt_at_ > 1) deal_nearest(k);
+  std::vector<RobotView> views;
+  for (const auto& [id, m] : fleet_.members()) {
+    const auto at = positions_.find(id);
+    if (!m.lost && m.specialty && at != positions_.end()) views.push_back({id, *m.specialty, at->second, false});
+  }
+  monitor_->rank_teams(views);
+}
+
+void Run::deal_nearest(std::uint32_t k) {
   std::array<std::vector<Vec2>, 3> teams;
   for (const auto& [id, m] : fleet_.members()) {
     const auto at = positions_.find(id);

@@ -154,8 +154,17 @@ TEST(Realignment, TheSideCDriftedToPushesTheOtherRests) {
   f.info.speed_scale = 0.5;
   const Want w = *realignment_want(Specialty::LeftAdjuster, TaskType::Push, SubTask::DriftedLeft);
   const Proposal p = proposal(realignment(f.situation(Specialty::LeftAdjuster), w));
-  EXPECT_EQ(p.motion.speed, 25.0) << "a balance point is sought at the controller's speed share";
+  EXPECT_EQ(p.motion.speed, 50.0) << "27 px off its point: it closes at MAX_SPEED";
   EXPECT_FALSE(p.motion.arrive) << "a balance point is pushed against, not parked at";
+  f.self.position = {0, 44};  // 11 px off: 3 px of gap to touching, at 30 px/s
+  EXPECT_NEAR(proposal(realignment(f.situation(Specialty::LeftAdjuster), w)).motion.speed, 30.0, 1e-9);
+  f.self.position = {0, 40};  // touching: the controller's share, however far M moves from it
+  EXPECT_EQ(proposal(realignment(f.situation(Specialty::LeftAdjuster), w)).motion.speed, 25.0)
+      << "a balance point is pushed at the controller's speed share";
+  f.info.speed_scale = 0.0;
+  f.self.position = {0, 60};
+  EXPECT_EQ(proposal(realignment(f.situation(Specialty::LeftAdjuster), w)).motion.speed, 0.0)
+      << "told to stand, it does not close either";
 }
 
 TEST(Realignment, APusherToldToStandYieldsToM) {

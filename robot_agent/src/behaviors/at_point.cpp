@@ -13,6 +13,23 @@ constexpr double kStallSpeedShare = 0.25;  ///< below this share of its desired 
 /// less than what one adjuster at MAX_FORCE has left over M's floor
 /// friction (5.9 N for the default 2 kg at 0.3), so it yields to a push on M.
 constexpr double kStandForceShare = 0.1;
+/// Robot diameters from a point on M within which a robot touches it:
+/// a disk's half plus 0.3 of slack.
+constexpr double kTouchRadius = 0.8;
+/// s: a robot closing on its point goes no faster than its gap to touching
+/// covered in this time. Its drive stops it from MAX_SPEED in two steps,
+/// within a pixel (10 N on 0.5 kg: 33 px/s a step), so it reaches M at its
+/// point's own share and not faster.
+constexpr double kApproachTime = 0.1;
+
+/// px/s: how fast a robot `dist` px from its point on M may close. Zero
+/// once it touches: a robot that kept closing at its gap's pace would
+/// follow M wherever M went and keep it going (an adjuster chased a
+/// realignment's coast 0.65 px past the line).
+double approach_speed(const RobotParams& p, double dist) {
+  return std::clamp((dist - kTouchRadius * p.diameter) / kApproachTime, 0.0, p.max_speed);
+}
+
 
 }  // namespace
 
@@ -50,7 +67,14 @@ bool parked(const Situation& s, const Want& want) {
 Motion point_motion(const Situation& s, const Want& want) {
   const RobotParams& p = s.params;
   const geom::Vec2 target = s.info.points.at(want.point);
-  const double speed = p.max_speed * (want.balance ? std::clamp(s.info.speed_scale, 0.0, 1.0) : 1.0);
+  const double share = p.max_speed * (want.balance ? std::clamp(s.info.speed_scale, 0.0, 1.0) : 1.0);
+  // The share is for the work at the point, not for the way there: an
+  // adjuster called to realign walked the 50 px from its rest slot at the
+  // correction's 12 px/s, 240 steps in which its pushers crept at 30%
+  // (exp1 at 3 robots: a third of the run realigning). A robot told to
+  // stand (share 0) stays where it is.
+  const double dist = (target - s.self.position).norm();
+  const double speed = want.balance && share > 0.0 ? std::max(share, approach_speed(p, dist)) : share;
   // Avoiding's force boost for a robot pressed against M (§4.3.1), given to
   // a couple: at the rotation points of a short or uneven edge the levers
   // can be too short for two robots at MAX_FORCE to beat the floor's
@@ -59,8 +83,8 @@ Motion point_motion(const Situation& s, const Want& want) {
   // whenever pressed; a reorientation's only while stalled, because there
   // the couple's unbalanced part, doubled, slides M off the line as it turns
   // (exp3 at 48: 2.8 px).
-  const bool touching = want.balance && (target - s.self.position).norm() < 0.5 * p.diameter + 0.3 * p.diameter;
-  const bool stalled = s.self.velocity.norm() < kStallSpeedShare * speed;
+  const bool touching = want.balance && dist < kTouchRadius * p.diameter;
+  const bool stalled = s.self.velocity.norm() < kStallSpeedShare * share;
   const bool pressed =
       touching && (want.behavior == Behavior::Rotating || (want.behavior == Behavior::Reorientation && stalled));
   // Told to stand (a pusher while an adjuster realigns, a couple side that

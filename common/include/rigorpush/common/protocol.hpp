@@ -108,6 +108,19 @@ constexpr PointType rest_point_of(Specialty s) {
   return PointType::PushRest;
 }
 
+/// The balance point a robot of specialty `s` pushes at (p_b, l_ab, r_ab).
+constexpr PointType balance_point_of(Specialty s) {
+  switch (s) {
+    case Specialty::Pusher:
+      return PointType::PushBalance;
+    case Specialty::LeftAdjuster:
+      return PointType::LeftBalance;
+    case Specialty::RightAdjuster:
+      return PointType::RightBalance;
+  }
+  return PointType::PushBalance;
+}
+
 /// The rotation point an adjuster of `s` pushes at in a couple that turns M
 /// counter-clockwise (`ccw`) or clockwise (l_r / l_l, r_r / r_l).
 constexpr PointType couple_point_of(Specialty s, bool ccw) {

@@ -23,18 +23,22 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <vector>
 
 namespace rp::controller {
 
-/// A member's place in its team: rank 0..size-1 in ascending id order.
+/// A member's place in its team: rank 0..size-1 (rank 0 nearest the point).
 struct TeamSlot {
   int rank = 0;
   int size = 1;
 };
 
-/// Rank of `id` among `team_ids` (the active members of its specialty).
-TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids);
+/// Rank of `id` among `team_ids` (the active members of its specialty):
+/// in ascending `order` (id -> key), members without a key after those
+/// with one, ties and keyless members in ascending id order.
+TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids,
+                   const std::map<std::uint16_t, int>& order = {});
 
 /// Where a robot may park: `p` inside the workspace, clear of obstacles and
 /// reachable in a straight line from `from` (a slot behind a wall is free

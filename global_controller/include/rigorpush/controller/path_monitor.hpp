@@ -96,12 +96,23 @@ class PathMonitor {
   /// its force needs); the rest queue behind and may still be on their way.
   /// Before a rotation, everyone.
   bool works_next(const RobotView& r) const;
-  /// True if pusher `id` is a spare of this push: beyond the whole rows of
-  /// columns its force needs (one row for a light M). A part row behind
-  /// the first pushes off C: 16 pushers in rows of 6 left 4 in a third
-  /// row, and exp5 at 48 robots spent 5430 of its 8878 push steps
-  /// realigning at 30% speed. Spares stand by at their rest slots.
+  /// True if robot `id` is a spare of this push: beyond the whole rows of
+  /// its balance point's columns that the push's force needs (one row for
+  /// a light M). A part row behind the first pushes off C: 16 pushers in
+  /// rows of 6 left 4 in a third row, and exp5 at 48 robots spent 5430 of
+  /// its 8878 push steps realigning at 30% speed. An adjuster's rows
+  /// behind the first pushed the first into M: 16 left adjusters of exp1
+  /// at 48 robots overshot every realignment, and the right side's took it
+  /// back (push deviation 2.43%). Spares stand by at their rest slots.
   bool push_spare(std::uint16_t id, Specialty s) const;
+  /// How many of a team of `team` robots of specialty `s` work at its
+  /// balance point in a push: the pushers' whole rows that give the force
+  /// (push_spare), and as many adjusters as the force needs, standing as a
+  /// team of that size centred on the point. More adjusters than that
+  /// overshot: a row of 5 of exp1's 16 left adjusters at 48 robots threw C
+  /// from 0.5 px left to 0.5 px right in every realignment, one alone does
+  /// not.
+  int push_workers(Specialty s, int team) const;
   /// True if the robot's working point now is a place to stand by (a
   /// push's spare, a couple's members beyond its first row): its reply says
   /// so and it counts as waiting there, not working.
@@ -136,6 +147,15 @@ class PathMonitor {
   void set_free_space(FreePoint free) { free_ = std::move(free); }
   /// A member's place in its team as of the last update (formation.hpp).
   TeamSlot slot(std::uint16_t id, Specialty s) const;
+  /// Ranks every team anew for the reposition that has just begun (call it
+  /// after the new deal, with the specialties it dealt): the team's rest
+  /// slots, front row first, each take the nearest member not yet placed,
+  /// and the ranks hold until the next reposition. A team standing at its
+  /// slots keeps them; a team coming from elsewhere fills the front row
+  /// with the members that get there first, so the push does not wait for
+  /// the last ones to set off (by id, exp1's 48 robots waited 400 steps a
+  /// reposition for the front row while the rest had arrived).
+  void rank_teams(const std::vector<RobotView>& robots);
   /// Where robot `id` of specialty `s` stands for point `t` now, px.
   geom::Vec2 point_for(PointType t, std::uint16_t id, Specialty s) const;
 
@@ -277,6 +297,7 @@ class PathMonitor {
   std::map<Specialty, std::vector<std::uint16_t>> teams_;  ///< active members by specialty
   std::map<std::uint16_t, geom::Vec2> positions_;          ///< active members' positions this step, px
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
+  std::map<std::uint16_t, int> rank_key_;                  ///< rank in its team since the last rank_teams
   FreePoint free_;
   double sweep_radius_ = 0.0;  ///< px from C to M's farthest vertex
   std::vector<std::pair<std::uint16_t, double>> timed_out_;

@@ -179,8 +179,11 @@ class Run {
   /// The world's robots as the monitor sees them; books their behaviours and
   /// notes the ones physics reports lost.
   std::vector<RobotView> robot_views(const WorldView& w);
-  // At a reposition's start, deals the teams anew so they walk least.
+  // At a reposition's start, deals the teams anew so they walk least, and
+  // ranks each team's members for their new slots.
   void redeal_for_reposition(std::uint32_t k);
+  // The new deal itself (nearest_deal), at every reposition but the first.
+  void deal_nearest(std::uint32_t k);
   // Lends idle robots to the specialties this step needs and nobody holds.
   void switch_roles_now(std::uint32_t k);
   void lose(std::uint16_t id, std::uint32_t step);
