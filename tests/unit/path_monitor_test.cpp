@@ -659,3 +659,56 @@ TEST(PathMonitor, APushsSparePushersStandByAtTheirRestSlots) {
   EXPECT_FALSE(h.push_spare(9, Specialty::Pusher));
   EXPECT_TRUE(h.push_spare(12, Specialty::Pusher));
 }
+
+TEST(PathMonitor, AnAdjusterTeamWorksWithTheForcesCountCentredOnItsPoint) {
+  // 12 left adjusters, a light M: one robot slides it, so one works, at the
+  // balance point itself; the other 11 stand by at their rest slots and the
+  // reposition does not wait for them. An 18-kg M's 7 work.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 12; ++id) team.push_back({id, Specialty::LeftAdjuster, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  EXPECT_EQ(m.push_workers(Specialty::LeftAdjuster, 12), 1);
+  EXPECT_EQ(m.point_for(PointType::LeftBalance, 1, Specialty::LeftAdjuster), m.stabilizer().point(PointType::LeftBalance));
+  EXPECT_TRUE(m.push_spare(2, Specialty::LeftAdjuster));
+  EXPECT_EQ(m.point_for(PointType::LeftBalance, 2, Specialty::LeftAdjuster),
+            m.point_for(PointType::LeftRest, 2, Specialty::LeftAdjuster));
+  EXPECT_TRUE(m.works_next(team[0]));
+  EXPECT_FALSE(m.works_next(team[1])) << "a spare is not waited for";
+  MonitorParams heavy = monitor_params();
+  heavy.force_pushers = 7;
+  PathMonitor h(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
+  h.update(0, {0, 0, 0}, {0, 0}, team);
+  EXPECT_EQ(h.push_workers(Specialty::LeftAdjuster, 12), 7);
+  EXPECT_EQ(h.push_workers(Specialty::LeftAdjuster, 3), 3) << "never more than the team";
+  EXPECT_FALSE(h.push_spare(7, Specialty::LeftAdjuster));
+  EXPECT_TRUE(h.push_spare(8, Specialty::LeftAdjuster));
+}
+
+TEST(PathMonitor, EachRepositionRanksATeamByNearnessToItsSlots) {
+  // By id, robot 1 takes the front row's middle however far it stands.
+  // Ranked at the reposition, a team standing at its slots keeps them in
+  // any id order, and a team coming from afar fills its front row with the
+  // members nearest it.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 6; ++id) team.push_back({id, Specialty::Pusher, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  // Stand them at the slots of ranks 5, 4, ..., 0 (id 1 at rank 5's slot).
+  std::vector<RobotView> placed = team;
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    placed[i].position = formation_point(m.stabilizer(), PointType::PushRest, {static_cast<int>(5 - i), 6}, 10.0);
+  }
+  m.rank_teams(placed);
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    EXPECT_EQ(m.slot(placed[i].id, Specialty::Pusher).rank, static_cast<int>(5 - i)) << "robot " << placed[i].id;
+  }
+  // Robot 6 alone near the front row's middle, the rest far off: it ranks 0.
+  std::vector<RobotView> coming = team;
+  coming[5].position = m.stabilizer().point(PointType::PushRest) + Vec2{-3, 0};
+  m.rank_teams(coming);
+  EXPECT_EQ(m.slot(6, Specialty::Pusher).rank, 0);
+  EXPECT_EQ(m.slot(1, Specialty::Pusher).rank, 1) << "equally far: by id";
+}
