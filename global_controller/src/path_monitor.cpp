@@ -356,9 +356,9 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
 }
 
 int PathMonitor::push_workers(Specialty s, int team) const {
-  if (s != Specialty::Pusher) return std::clamp(params_.force_pushers, 1, team);
-  const int columns = formation_columns(stabilizer_, PointType::PushBalance, team, params_.robot_diameter);
-  const int rows = std::max(1, (params_.force_pushers + columns - 1) / columns);
+  const int force = std::clamp(params_.force_pushers, 1, std::max(1, team));
+  const int columns = formation_columns(stabilizer_, balance_point_of(s), force, params_.robot_diameter);
+  const int rows = (force + columns - 1) / columns;
   return std::min(team, rows * columns);
 }
 
@@ -380,9 +380,9 @@ Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   if (t == balance_point_of(s) && push_spare(id, s)) {
     return formation_point(stabilizer_, rest_point_of(s), sl, params_.robot_diameter, free_);
   }
-  // An adjuster's workers stand as a team of their own, centred on the point.
-  const bool adjusting = s != Specialty::Pusher && t == balance_point_of(s) && frame_task().type == TaskType::Push;
-  const TeamSlot work = adjusting ? TeamSlot{sl.rank, push_workers(s, sl.size)} : sl;
+  // A push's workers stand as a team of their own, centred on the point.
+  const bool working = t == balance_point_of(s) && frame_task().type == TaskType::Push;
+  const TeamSlot work = working ? TeamSlot{sl.rank, push_workers(s, sl.size)} : sl;
   const Vec2 p = formation_point(stabilizer_, t, work, params_.robot_diameter, free_);
   if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
@@ -436,9 +436,7 @@ bool PathMonitor::works_next(const RobotView& r) const {
   // when the couple turns it is struck by M's corners.
   if (frame_task().type != TaskType::Push) return true;
   const TeamSlot sl = slot(r.id, r.specialty);
-  if (r.specialty != Specialty::Pusher) return sl.rank < push_workers(r.specialty, sl.size);
-  if (sl.rank < params_.force_pushers) return true;
-  return formation_row(stabilizer_, PointType::PushBalance, sl, params_.robot_diameter) == 0;
+  return sl.rank < push_workers(r.specialty, sl.size);
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {

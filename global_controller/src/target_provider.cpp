@@ -65,7 +65,7 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
         nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target), object);
   }
   if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, pose.position(), robots);
-  if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose);
+  if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose, robots);
   if (q.queries & query::kCollision) a.collision = crowded(q, robots, object);
   return a;
 }
@@ -121,7 +121,7 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
 }
 
 std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, const geom::Polygon& object,
-                                            const geom::Pose& pose) const {
+                                            const geom::Pose& pose, const RobotPositions& robots) const {
   // The thesis taxis every robot to q0, the lane point behind M, and
   // repositions it from there; a whole team arriving at one point jams it
   // and shoves M. Each robot taxis towards its own rest slot instead,
@@ -135,11 +135,22 @@ std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, con
   };
   std::size_t order = 0;
   for (const auto& [id, member] : fleet_.members()) order += earlier(member) ? 1 : 0;
-  if (q.step != kNoStep && q.step < order * static_cast<std::size_t>(taxi_interval_steps_)) {
-    return {};  // an empty taxiing path means: not yet
-  }
+  const bool turn_come = q.step == kNoStep || q.step >= order * static_cast<std::size_t>(taxi_interval_steps_);
+  // Before its turn a robot leaves as soon as nobody stands in its way:
+  // the lattice's front leaves at once and each robot behind follows as
+  // its way clears, instead of one every 15 steps (48 robots took 705
+  // steps only to leave). Checked every kTaxiCheckSteps: a path costs a
+  // visibility graph.
+  if (!turn_come && q.step % kTaxiCheckSteps != 0) return {};
   const Specialty s = *m.specialty;
-  return nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object, pose.position());
+  auto path = nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object, pose.position());
+  if (turn_come) return path;
+  std::vector<Vec2> others;
+  for (const auto& [id, p] : robots) {
+    if (id != q.robot_id) others.push_back(p);
+  }
+  if (!Navigator::way_clear(q.position, path, others, kTaxiLookAhead * robot_diameter_, robot_diameter_)) return {};
+  return path;
 }
 
 bool TargetProvider::crowded(const Query& q, const RobotPositions& robots, const geom::Polygon& object) const {

@@ -92,9 +92,8 @@ class PathMonitor {
   /// Task whose frame the robots use now: the next task during a reposition.
   const Task& frame_task() const;
   /// True if the next task needs `r` in place when it starts: before a
-  /// push, the members in its working point's first row (and the pushers
-  /// its force needs); the rest queue behind and may still be on their way.
-  /// Before a rotation, everyone.
+  /// push, its workers (push_workers); the spares may still be on their
+  /// way. Before a rotation, everyone.
   bool works_next(const RobotView& r) const;
   /// True if robot `id` is a spare of this push: beyond the whole rows of
   /// its balance point's columns that the push's force needs (one row for
@@ -106,12 +105,13 @@ class PathMonitor {
   /// back (push deviation 2.43%). Spares stand by at their rest slots.
   bool push_spare(std::uint16_t id, Specialty s) const;
   /// How many of a team of `team` robots of specialty `s` work at its
-  /// balance point in a push: the pushers' whole rows that give the force
-  /// (push_spare), and as many adjusters as the force needs, standing as a
-  /// team of that size centred on the point. More adjusters than that
-  /// overshot: a row of 5 of exp1's 16 left adjusters at 48 robots threw C
-  /// from 0.5 px left to 0.5 px right in every realignment, one alone does
-  /// not.
+  /// balance point in a push: the force's count (cruise_pushers) in whole
+  /// rows of the columns that many stand in, centred on the point as a team
+  /// of that size. A part row behind the first pushes off C (16 pushers in
+  /// rows of 6 left 4 in a third row: exp5 at 48 robots realigned 5430 of
+  /// its 8878 push steps); more workers than the force needs only shove M
+  /// off its line (a row of 5 of exp1's 16 left adjusters at 48 robots threw
+  /// C from 0.5 px left to 0.5 px right in every realignment; one does not).
   int push_workers(Specialty s, int team) const;
   /// True if the robot's working point now is a place to stand by (a
   /// push's spare, a couple's members beyond its first row): its reply says

@@ -69,9 +69,16 @@ class TargetProvider {
   /// Its lane round M to its target, empty while its turn has not come.
   std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object, const geom::Vec2& centre,
                                           const RobotPositions& robots) const;
-  /// Its way from the entrance to its rest slot, empty until it is released.
+  /// Its way from the entrance to its rest slot, empty until it is
+  /// released: at its turn, or earlier once nobody else (`robots`) stands
+  /// within a diameter of the first kTaxiLookAhead diameters of its way.
   std::vector<geom::Vec2> taxi_path(const Query& q, const Member& m, const geom::Polygon& object,
-                                    const geom::Pose& pose) const;
+                                    const geom::Pose& pose, const RobotPositions& robots) const;
+  static constexpr int kTaxiCheckSteps = 5;
+  /// Robot diameters of its way a robot leaving early needs clear: a
+  /// spawn lattice's two rows ahead (1.5 diameters apart) and a diameter
+  /// more, so it never sets off into a robot still waiting.
+  static constexpr double kTaxiLookAhead = 4.0;
   /// The collision check of Behaviour 4.10: another robot within 1.05
   /// diameters, unless the robot touches M (`object`, world px): within
   /// kTouchingM diameters of it, a spin would drive M like a wheel.
