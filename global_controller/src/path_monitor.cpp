@@ -6,7 +6,7 @@
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
-#include <cstdlib>
+#include <tuple>
 #include <cmath>
 
 namespace rp::controller {
@@ -196,26 +196,7 @@ double PathMonitor::progress() const {
 void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& robots) {
   task_started_ = step;
   ++tasks_begun_;
-  reposition_order_.clear();
-  if (index_ < tasks_.size() && tasks_[index_].type == TaskType::Reposition) {
-    // The order each team leaves in: outermost first. Each goes round in a
-    // lane no nearer M than itself (Navigator::reposition_path), so it passes
-    // outside the inner ones still holding; leaving nearest first, the inner
-    // ones stepped out into the rows behind them and a row pushed its inner
-    // neighbour into M (the maze at 48 robots: 3.9% push deviation, 1.4%
-    // outermost first).
-    const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
-    std::map<Specialty, std::vector<std::pair<double, std::uint16_t>>> by_team;
-    for (const RobotView& r : robots) {
-      if (r.lost) continue;
-      const double d = geom::distance_point_convex(r.position, m);
-      by_team[r.specialty].emplace_back(-d, r.id);
-    }
-    for (auto& [s, team] : by_team) {
-      std::sort(team.begin(), team.end());
-      for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[team[i].second] = static_cast<int>(i);
-    }
-  }
+  order_reposition(robots);
   subtask_ = SubTask::None;
   couple_.restart(step);
   stabilizer_.reset_memory();
@@ -350,8 +331,31 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
       }
       placed[best] = true;
       rank_key_[team[best]->id] = k;
-      if (std::getenv("RP_EXP_RELEASE")) reposition_order_[team[best]->id] = k;
     }
+  }
+  order_reposition(robots);
+}
+
+void PathMonitor::order_reposition(const std::vector<RobotView>& robots) {
+  // The order each team leaves in: the next task's workers first, then
+  // outermost first. Each goes round in a lane no nearer M than itself
+  // (Navigator::reposition_path), so it passes outside the inner ones still
+  // holding; leaving nearest first, the inner ones stepped out into the
+  // rows behind them and a row pushed its inner neighbour into M (the maze
+  // at 48 robots: 3.9% push deviation, 1.4% outermost first). The workers
+  // are few (a light M's push needs one a team), and a team of 16 leaving
+  // one every 12 steps made the push wait 190 steps for its last.
+  reposition_order_.clear();
+  if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Reposition) return;
+  const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
+  std::map<Specialty, std::vector<std::tuple<bool, double, std::uint16_t>>> by_team;
+  for (const RobotView& r : robots) {
+    if (r.lost) continue;
+    by_team[r.specialty].emplace_back(!works_next(r), -geom::distance_point_convex(r.position, m), r.id);
+  }
+  for (auto& [s, team] : by_team) {
+    std::sort(team.begin(), team.end());
+    for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[std::get<2>(team[i])] = static_cast<int>(i);
   }
 }
 
@@ -432,20 +436,33 @@ double PathMonitor::off_slot(PointType t, const RobotView& r) const {
 }
 
 bool PathMonitor::works_next(const RobotView& r) const {
-  // Before a rotation everyone counts: a robot still on its way round M
-  // when the couple turns it is struck by M's corners.
-  if (frame_task().type != TaskType::Push) return true;
+  const Task& next = frame_task();
+  if (next.type == TaskType::Rotate) {
+    // A couple's first row turns M; the rest stand by outside its sweep.
+    return r.specialty != Specialty::Pusher &&
+           !formation_standby(stabilizer_, couple_point(r.specialty), slot(r.id, r.specialty), params_.robot_diameter);
+  }
+  if (next.type != TaskType::Push) return true;
   const TeamSlot sl = slot(r.id, r.specialty);
   return sl.rank < push_workers(r.specialty, sl.size);
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
+  const bool rotation = frame_task().type == TaskType::Rotate;
+  const Vec2 c = object_.position();
   for (const RobotView& r : robots) {
-    if (r.lost || !works_next(r)) continue;
+    if (r.lost) continue;
     // Each member has a rest slot of its own (formation.hpp): ready means at it.
-    if (off_slot(rest_point(r.specialty), r) > kReadyRadius * params_.robot_diameter) {
-      return false;
-    }
+    const Vec2 slot = point_for(rest_point(r.specialty), r.id, r.specialty);
+    if ((r.position - slot).norm() <= kReadyRadius * params_.robot_diameter) continue;
+    if (works_next(r)) return false;
+    // Before a rotation a robot on its way round M is struck by its corners,
+    // but one still taxiing from afar to a place outside the sweep goes round
+    // the sweep (Navigator::taxi_path): the couple need not wait for it (48
+    // robots leaving the entrance held exp1's first rotation 680 steps).
+    const bool afar = (r.position - c).norm() > sweep_edge() + kSpareBand * params_.robot_diameter &&
+                      (slot - c).norm() >= sweep_edge() - 1e-6;
+    if (rotation && !afar) return false;
   }
   return true;
 }

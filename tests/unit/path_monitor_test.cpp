@@ -101,9 +101,10 @@ TEST(PathMonitor, RepositionTimesOut) {
   EXPECT_EQ(m.task().type, TaskType::Push);
 }
 
-TEST(PathMonitor, TeamsGoRoundMOneByOneOutermostFirst) {
+TEST(PathMonitor, TeamsGoRoundMOneByOneWorkersFirstThenOutermost) {
   // Three pushers 5, 30 and 60 px behind M and a left adjuster: each team
-  // sets off one member every reposition_interval_steps, outermost first
+  // sets off one member every reposition_interval_steps, the push's workers
+  // first (a light M's one pusher: rank 0, robot 1), then outermost first
   // (the inner ones would otherwise be squeezed into M by those passing).
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
   const std::vector<RobotView> robots{{1, Specialty::Pusher, {-55, 0}, false},
@@ -112,14 +113,16 @@ TEST(PathMonitor, TeamsGoRoundMOneByOneOutermostFirst) {
                                       {4, Specialty::LeftAdjuster, {0, 40}, false}};
   m.update(10, {0, 0, 0}, {0, 0}, robots);
   ASSERT_EQ(m.task().type, TaskType::Reposition);
+  ASSERT_TRUE(m.works_next(robots[0]));
+  ASSERT_FALSE(m.works_next(robots[2]));
   const int every = monitor_params().reposition_interval_steps;
-  EXPECT_EQ(m.steps_since_turn(3, 10), 0);
-  EXPECT_EQ(m.steps_since_turn(2, 10), -every);
-  EXPECT_EQ(m.steps_since_turn(1, 10), -2 * every);
+  EXPECT_EQ(m.steps_since_turn(1, 10), 0) << "the worker first";
+  EXPECT_EQ(m.steps_since_turn(3, 10), -every) << "then the outermost";
+  EXPECT_EQ(m.steps_since_turn(2, 10), -2 * every);
   EXPECT_EQ(m.steps_since_turn(4, 10), 0);                         // first of its own team
   EXPECT_EQ(m.steps_since_turn(99, 10), PathMonitor::kLongSince);  // not in this reposition
-  EXPECT_FALSE(m.reposition_released(1, 10 + 2 * every - 1));
-  EXPECT_TRUE(m.reposition_released(1, 10 + 2 * every));
+  EXPECT_FALSE(m.reposition_released(2, 10 + 2 * every - 1));
+  EXPECT_TRUE(m.reposition_released(2, 10 + 2 * every));
 }
 
 TEST(PathMonitor, ACoupleWaitsForBothSidesButNotForEver) {
@@ -591,7 +594,9 @@ TEST(PathMonitor, ALastRotationRunPastItsTargetIsTurnedBackInPlace) {
   ASSERT_EQ(m.task().type, TaskType::Rotate);
   ASSERT_EQ(m.task_count(), 4u);
   const double past = geom::deg_to_rad(1.5);
-  const std::vector<RobotView> far{{1, Specialty::Pusher, {-500, 0}, false}};
+  // A couple's side far off: the turn waits for it (a pusher so far off
+  // stands by outside the sweep and is not waited for).
+  const std::vector<RobotView> far{{1, Specialty::LeftAdjuster, {-500, 0}, false}};
   m.update(3, {100, 0, -geom::kPi / 3 - past}, {0, 0}, far);
   ASSERT_EQ(m.task_count(), 6u);
   ASSERT_EQ(m.task().type, TaskType::Reposition);
@@ -711,4 +716,30 @@ TEST(PathMonitor, EachRepositionRanksATeamByNearnessToItsSlots) {
   m.rank_teams(coming);
   EXPECT_EQ(m.slot(6, Specialty::Pusher).rank, 0);
   EXPECT_EQ(m.slot(1, Specialty::Pusher).rank, 1) << "equally far: by id";
+}
+
+TEST(PathMonitor, ARotationWaitsForItsCoupleAndForWhoeverIsNearItsSweep) {
+  // Before a rotation the couple's first rows must be at their slots, and
+  // every other robot near M too (on its way round M it would be struck),
+  // but a pusher still taxiing from afar is not waited for.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {100, 0, 0}, {100, 0, 0.5}, {200, 0, 0.5}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  const RobotView left_afar{2, Specialty::LeftAdjuster, {100, 400}, false};
+  m.update(2, {100, 0, 0}, {0, 0}, {left_afar});
+  ASSERT_EQ(m.task().type, TaskType::Reposition) << "a couple's side afar holds the turn";
+  ASSERT_EQ(m.frame_task().type, TaskType::Rotate);
+  auto at_rest = [&](std::uint16_t id, Specialty s) {
+    return RobotView{id, s, m.point_for(m.rest_point(s), id, s), false};
+  };
+  const RobotView left = at_rest(2, Specialty::LeftAdjuster), right = at_rest(3, Specialty::RightAdjuster);
+  const RobotView pusher_afar{1, Specialty::Pusher, {100, -400}, false};
+  const RobotView pusher_near{1, Specialty::Pusher, {100, -60}, false};
+  EXPECT_TRUE(m.works_next(left));
+  EXPECT_FALSE(m.works_next(pusher_afar));
+  m.update(3, {100, 0, 0}, {0, 0}, {pusher_near, left, right});
+  EXPECT_EQ(m.task().type, TaskType::Reposition) << "a pusher on its way near M holds the turn";
+  m.update(5, {100, 0, 0}, {0, 0}, {pusher_afar, left, right});
+  EXPECT_EQ(m.task().type, TaskType::Rotate) << "a pusher still taxiing from afar does not";
 }

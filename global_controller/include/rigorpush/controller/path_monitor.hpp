@@ -91,9 +91,10 @@ class PathMonitor {
   SubTask subtask() const { return subtask_; }
   /// Task whose frame the robots use now: the next task during a reposition.
   const Task& frame_task() const;
-  /// True if the next task needs `r` in place when it starts: before a
-  /// push, its workers (push_workers); the spares may still be on their
-  /// way. Before a rotation, everyone.
+  /// True if the next task needs `r` at its slot when it starts: before a
+  /// push, its workers (push_workers); before a rotation, the couple's first
+  /// rows. The others may still be on their way, a push's spares anywhere,
+  /// a rotation's only from beyond the repositioning lanes round the sweep.
   bool works_next(const RobotView& r) const;
   /// True if robot `id` is a spare of this push: beyond the whole rows of
   /// its balance point's columns that the push's force needs (one row for
@@ -228,6 +229,9 @@ class PathMonitor {
   double couple_speed(Specialty s, const std::optional<RobotView>& robot) const;
 
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
+  /// The order each team sets off in the current reposition: the next
+  /// task's workers first, then outermost first.
+  void order_reposition(const std::vector<RobotView>& robots);
   /// A path whose last task left C off the goal (a rotation's drift, a push
   /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
