@@ -373,9 +373,13 @@ bool PathMonitor::push_spare(std::uint16_t id, Specialty s) const {
 }
 
 bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
-  if (push_spare(id, s)) return true;
-  if (s == Specialty::Pusher || !couple_active()) return false;
-  return formation_standby(stabilizer_, couple_point(s), slot(id, s), params_.robot_diameter);
+  // In a couple an adjuster works by the couple's rows, whatever the push's
+  // workers are: a push's spare adjuster in a reorientation's first row
+  // turns M and is not waiting.
+  if (s != Specialty::Pusher && couple_active()) {
+    return formation_standby(stabilizer_, couple_point(s), slot(id, s), params_.robot_diameter);
+  }
+  return push_spare(id, s);
 }
 
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {

@@ -743,3 +743,23 @@ TEST(PathMonitor, ARotationWaitsForItsCoupleAndForWhoeverIsNearItsSweep) {
   m.update(5, {100, 0, 0}, {0, 0}, {pusher_afar, left, right});
   EXPECT_EQ(m.task().type, TaskType::Rotate) << "a pusher still taxiing from afar does not";
 }
+
+TEST(PathMonitor, InAReorientationAnAdjusterStandsByByTheCouplesRowsNotThePushs) {
+  // 6 left adjusters: a push works with one, the other 5 stand by. In a
+  // reorientation the couple's first row turns M, and a push's spare in
+  // it is not standing by (its reply must not count it as waiting).
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 6; ++id) team.push_back({id, Specialty::LeftAdjuster, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  m.update(2, {50, 0, 0}, {0, 0}, team);
+  EXPECT_TRUE(m.standing_by(2, Specialty::LeftAdjuster)) << "a push's spare";
+  m.update(3, {50, 0, geom::deg_to_rad(-1)}, {0, 0}, team);
+  ASSERT_EQ(m.subtask(), SubTask::TurnedCw);
+  const PointType couple = PointType::LeftRotCcw;
+  ASSERT_FALSE(formation_standby(m.stabilizer(), couple, m.slot(2, Specialty::LeftAdjuster), 10.0));
+  EXPECT_FALSE(m.standing_by(2, Specialty::LeftAdjuster)) << "in the couple's first row: it turns M";
+  EXPECT_TRUE(m.push_spare(2, Specialty::LeftAdjuster));
+}
