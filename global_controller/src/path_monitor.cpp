@@ -384,13 +384,13 @@ bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
 
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
   const TeamSlot sl = slot(id, s);
-  // The push's spares stand by at their rest slots (push_spare).
-  if (t == balance_point_of(s) && push_spare(id, s)) {
-    return formation_point(stabilizer_, rest_point_of(s), sl, params_.robot_diameter, free_);
+  TeamSlot work = sl;
+  if (t == balance_point_of(s) && frame_task().type == TaskType::Push) {
+    // The push's spares stand by at their rest slots (push_spare); its
+    // workers stand as a team of their own, centred on the point.
+    work.size = push_workers(s, sl.size);
+    if (sl.rank >= work.size) return formation_point(stabilizer_, rest_point_of(s), sl, params_.robot_diameter, free_);
   }
-  // A push's workers stand as a team of their own, centred on the point.
-  const bool working = t == balance_point_of(s) && frame_task().type == TaskType::Push;
-  const TeamSlot work = working ? TeamSlot{sl.rank, push_workers(s, sl.size)} : sl;
   const Vec2 p = formation_point(stabilizer_, t, work, params_.robot_diameter, free_);
   if (frame_task().type != TaskType::Rotate) return p;
   const bool standing_by = t == rest_point_of(s) || formation_standby(stabilizer_, t, sl, params_.robot_diameter);
