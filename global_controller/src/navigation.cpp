@@ -27,6 +27,11 @@ constexpr double kLanePitchRadii = 2.4;  // lanes a pitch apart: a diameter and 
 constexpr int kSweepSides = 24;
 }  // namespace
 
+int lane_index(double distance, double clearance, double robot_diameter) {
+  const double pitch = kLanePitchRadii * 0.5 * robot_diameter;
+  return std::clamp(static_cast<int>(std::ceil((distance - clearance) / pitch - kLaneSlack)), 0, kLanes - 1);
+}
+
 using geom::Polygon;
 using geom::Vec2;
 
@@ -188,9 +193,7 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // next lane in.
   const double here = geom::distance_point_convex(robot, object);
   const double pitch = kLanePitchRadii * params_.robot_radius;
-  int k = std::clamp(static_cast<int>(std::ceil((here - params_.reposition_clearance) / pitch - kLaneSlack)), 0,
-                     kLanes - 1);
-  for (; k >= 0; --k) {
+  for (int k = lane_index(here, params_.reposition_clearance, 2.0 * params_.robot_radius); k >= 0; --k) {
     if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch)) return *way;
   }
   // Blocked both ways in the innermost lane too: the shorter way.

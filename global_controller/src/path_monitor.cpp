@@ -312,7 +312,22 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
 }
 
+void PathMonitor::see_teams(const std::vector<RobotView>& robots) {
+  teams_.clear();
+  positions_.clear();
+  for (const RobotView& r : robots) {
+    if (r.lost) continue;
+    teams_[r.specialty].push_back(r.id);
+    positions_[r.id] = r.position;
+  }
+}
+
 void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
+  // The teams as just dealt: ranked and ordered by the last update's, a
+  // newly dealt member was no member at all, so every one of them counted
+  // as its team's rank 0 and a worker, and the real worker (the nearest)
+  // left last (exp1 at 48 robots: 180 steps after its turn should have come).
+  see_teams(robots);
   std::map<Specialty, std::vector<const RobotView*>> by_team;
   for (const RobotView& r : robots) {
     if (!r.lost) by_team[r.specialty].push_back(&r);
@@ -348,14 +363,19 @@ void PathMonitor::order_reposition(const std::vector<RobotView>& robots) {
   reposition_order_.clear();
   if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Reposition) return;
   const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
-  std::map<Specialty, std::vector<std::tuple<bool, double, std::uint16_t>>> by_team;
+  const bool push = frame_task().type == TaskType::Push;
+  const double d = params_.robot_diameter;
+  std::map<std::pair<Specialty, int>, std::vector<std::tuple<bool, bool, double, std::uint16_t>>> by_team;
   for (const RobotView& r : robots) {
     if (r.lost) continue;
-    by_team[r.specialty].emplace_back(!works_next(r), -geom::distance_point_convex(r.position, m), r.id);
+    const bool in_way = push && in_push_way(r.position);
+    const double off = geom::distance_point_convex(r.position, m);
+    by_team[{r.specialty, lane_index(off, kRepositionClearance * d, d)}].emplace_back(!works_next(r), !in_way, -off,
+                                                                                     r.id);
   }
   for (auto& [s, team] : by_team) {
     std::sort(team.begin(), team.end());
-    for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[std::get<2>(team[i])] = static_cast<int>(i);
+    for (std::size_t i = 0; i < team.size(); ++i) reposition_order_[std::get<3>(team[i])] = static_cast<int>(i);
   }
 }
 
@@ -451,8 +471,29 @@ bool PathMonitor::works_next(const RobotView& r) const {
   return sl.rank < push_workers(r.specialty, sl.size);
 }
 
+bool PathMonitor::in_push_way(const Vec2& p) const {
+  // Ahead of M's front face, within the innermost repositioning lane of
+  // where M goes in the next kRepositionClearance diameters: a robot going
+  // round M's front corner there is run into as M sets off (exp1 at 48
+  // robots: a team coming round to the left side, still at the front
+  // corner when the push began, turned M 2.4° and threw C 2.4 px off).
+  // Beside M, a lane runs along the push and M does not close on it.
+  const Task& next = frame_task();
+  const double d = params_.robot_diameter;
+  const Vec2 c = object_.position();
+  const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
+  double front = -std::numeric_limits<double>::infinity();
+  for (const Vec2& v : m) front = std::max(front, (v - c).dot(next.axis));
+  if ((p - c).dot(next.axis) < front - 0.5 * d) return false;
+  std::vector<Vec2> hull = m;
+  const double ahead = std::min(next.length(), kRepositionClearance * d);
+  for (const Vec2& v : geom::translate(m, next.axis * ahead)) hull.push_back(v);
+  return geom::distance_point_convex(p, geom::convex_hull(std::move(hull))) < (kRepositionClearance + kInWayRadius) * d;
+}
+
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   const bool rotation = frame_task().type == TaskType::Rotate;
+  const bool push = frame_task().type == TaskType::Push;
   const Vec2 c = object_.position();
   for (const RobotView& r : robots) {
     if (r.lost) continue;
@@ -460,6 +501,10 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
     const Vec2 slot = point_for(rest_point(r.specialty), r.id, r.specialty);
     if ((r.position - slot).norm() <= kReadyRadius * params_.robot_diameter) continue;
     if (works_next(r)) return false;
+    // A push's spares may be anywhere but in M's way: a team going round M
+    // from ahead of it to a side, still in front when the workers were
+    // ready, was run into (exp1 at 48 robots: push deviation 0.54% to 1.76%).
+    if (push && in_push_way(r.position)) return false;
     // Before a rotation a robot on its way round M is struck by its corners,
     // but one still taxiing from afar to a place outside the sweep goes round
     // the sweep (Navigator::taxi_path): the couple need not wait for it (48
@@ -475,13 +520,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
                          const std::vector<RobotView>& robots, double omega) {
   object_ = object;
   omega_ = omega;
-  teams_.clear();
-  positions_.clear();
-  for (const RobotView& r : robots) {
-    if (r.lost) continue;
-    teams_[r.specialty].push_back(r.id);
-    positions_[r.id] = r.position;
-  }
+  see_teams(robots);
   if (!started_) {
     started_ = true;
     begin_task(step, robots);

@@ -101,15 +101,18 @@ TEST(PathMonitor, RepositionTimesOut) {
   EXPECT_EQ(m.task().type, TaskType::Push);
 }
 
-TEST(PathMonitor, TeamsGoRoundMOneByOneWorkersFirstThenOutermost) {
-  // Three pushers 5, 30 and 60 px behind M and a left adjuster: each team
-  // sets off one member every reposition_interval_steps, the push's workers
-  // first (a light M's one pusher: rank 0, robot 1), then outermost first
-  // (the inner ones would otherwise be squeezed into M by those passing).
+TEST(PathMonitor, TeamsGoRoundMOneByOneInALaneWorkersFirstThenOutermost) {
+  // Three pushers in a row 5 px behind M, a fourth 60 px behind, and a
+  // left adjuster. The row shares M's innermost lane: it sets off one
+  // member every reposition_interval_steps, the push's worker first (a
+  // light M's one pusher: rank 0, robot 1), then outermost first (the
+  // inner ones would otherwise be squeezed into M by those passing). The
+  // fourth goes round in a lane of its own at once.
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
   const std::vector<RobotView> robots{{1, Specialty::Pusher, {-55, 0}, false},
-                                      {2, Specialty::Pusher, {-80, 0}, false},
-                                      {3, Specialty::Pusher, {-110, 0}, false},
+                                      {2, Specialty::Pusher, {-55, 12}, false},
+                                      {3, Specialty::Pusher, {-56, -12}, false},
+                                      {5, Specialty::Pusher, {-110, 0}, false},
                                       {4, Specialty::LeftAdjuster, {0, 40}, false}};
   m.update(10, {0, 0, 0}, {0, 0}, robots);
   ASSERT_EQ(m.task().type, TaskType::Reposition);
@@ -119,6 +122,7 @@ TEST(PathMonitor, TeamsGoRoundMOneByOneWorkersFirstThenOutermost) {
   EXPECT_EQ(m.steps_since_turn(1, 10), 0) << "the worker first";
   EXPECT_EQ(m.steps_since_turn(3, 10), -every) << "then the outermost";
   EXPECT_EQ(m.steps_since_turn(2, 10), -2 * every);
+  EXPECT_EQ(m.steps_since_turn(5, 10), 0) << "a lane of its own";
   EXPECT_EQ(m.steps_since_turn(4, 10), 0);                         // first of its own team
   EXPECT_EQ(m.steps_since_turn(99, 10), PathMonitor::kLongSince);  // not in this reposition
   EXPECT_FALSE(m.reposition_released(2, 10 + 2 * every - 1));
@@ -716,6 +720,53 @@ TEST(PathMonitor, EachRepositionRanksATeamByNearnessToItsSlots) {
   m.rank_teams(coming);
   EXPECT_EQ(m.slot(6, Specialty::Pusher).rank, 0);
   EXPECT_EQ(m.slot(1, Specialty::Pusher).rank, 1) << "equally far: by id";
+}
+
+TEST(PathMonitor, ANewlyDealtTeamsWorkerSetsOffFirst) {
+  // Six robots in a row behind M (one lane) were pushers at the last
+  // update; the new deal makes them left adjusters. The one nearest the
+  // left rest row's front works the push and leaves first, the others
+  // after it (ranked by the old teams, every newly dealt member counted as
+  // rank 0 and the worker left by the order of the rest).
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 6; ++id) {
+    team.push_back({id, Specialty::Pusher, {-56.0 + 0.1 * id, 12.0 * id - 36.0}, false});
+  }
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  std::vector<RobotView> dealt = team;
+  for (RobotView& r : dealt) r.specialty = Specialty::LeftAdjuster;
+  // Robot 6 is the nearest the left rest row (above M), robot 1 the outermost.
+  m.rank_teams(dealt);
+  EXPECT_EQ(m.slot(6, Specialty::LeftAdjuster).rank, 0);
+  EXPECT_EQ(m.slot(6, Specialty::LeftAdjuster).size, 6);
+  EXPECT_TRUE(m.works_next(dealt[5]));
+  EXPECT_FALSE(m.works_next(dealt[0]));
+  EXPECT_EQ(m.steps_since_turn(6, 0), 0) << "the worker leaves first";
+  EXPECT_EQ(m.steps_since_turn(1, 0), -monitor_params().reposition_interval_steps) << "then the outermost";
+}
+
+TEST(PathMonitor, APushWaitsForASpareInItsWayNotForOneBesideM) {
+  // Two pushers: robot 1 works the push from its slot, robot 2 is a spare
+  // on its way. Ahead of M's front face within the innermost lane it holds
+  // the push (M would run into it); beside M or far ahead it does not.
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  const RobotView far1{1, Specialty::Pusher, {-500, 0}, false}, far2{2, Specialty::Pusher, {-500, 10}, false};
+  m.update(0, {0, 0, 0}, {0, 0}, {far1, far2});
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  const RobotView worker{1, Specialty::Pusher, m.point_for(PointType::PushRest, 1, Specialty::Pusher), false};
+  ASSERT_TRUE(m.works_next(worker));
+  const RobotView ahead{2, Specialty::Pusher, {65, 20}, false};    // 15 px off the front face
+  const RobotView beside{2, Specialty::Pusher, {20, 50}, false};   // in the lane along the top edge
+  const RobotView far_on{2, Specialty::Pusher, {120, 0}, false};   // 70 px ahead
+  EXPECT_TRUE(m.in_push_way(ahead.position));
+  EXPECT_FALSE(m.in_push_way(beside.position));
+  EXPECT_FALSE(m.in_push_way(far_on.position));
+  m.update(1, {0, 0, 0}, {0, 0}, {worker, ahead});
+  EXPECT_EQ(m.task().type, TaskType::Reposition) << "a spare in M's way holds the push";
+  m.update(2, {0, 0, 0}, {0, 0}, {worker, beside});
+  EXPECT_EQ(m.task().type, TaskType::Push) << "a spare beside M does not";
 }
 
 TEST(PathMonitor, ARotationWaitsForItsCoupleAndForWhoeverIsNearItsSweep) {

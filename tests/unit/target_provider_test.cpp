@@ -94,7 +94,7 @@ TEST(TargetProvider, APointBehindMIsNotVisible) {
 
 TEST(TargetProvider, TheRepositioningPathIsEmptyUntilTheRobotsTurnComes) {
   World w;
-  w.positions[4] = {100, 300};  // a second pusher, further out: it leaves after the push's one worker
+  w.positions[4] = {210, 335};  // a second pusher in robot 1's lane: it leaves after the push's one worker
   w.fleet.register_robot(4);
   std::vector<RobotView> views;
   for (const auto& [id, p] : w.positions) views.push_back({id, *w.fleet.find(id)->specialty, p, false});
@@ -108,7 +108,7 @@ TEST(TargetProvider, TheRepositioningPathIsEmptyUntilTheRobotsTurnComes) {
   ASSERT_EQ(*w.fleet.find(4)->specialty, Specialty::Pusher);
   EXPECT_FALSE(path_of(1, 0).empty()) << "the worker first";
   EXPECT_TRUE(path_of(4, 5).empty()) << "not its turn before 12 steps";
-  EXPECT_FALSE(path_of(4, 12).empty());
+  ASSERT_FALSE(path_of(4, 12).empty());
   EXPECT_EQ(path_of(4, 12).back(), m.point_for(PointType::PushRest, 4, Specialty::Pusher));
   EXPECT_FALSE(path_of(2, 0).empty()) << "each team has its own queue";
 }

@@ -16,6 +16,11 @@ namespace rp::controller {
 /// Robot diameters from M's boundary to its innermost repositioning lane.
 inline constexpr double kRepositionClearance = 1.4;
 
+/// The repositioning lane a robot `distance` px off M goes round in: the
+/// first lane not nearer M than itself, 0 the innermost (`clearance` px
+/// off M), the lanes 1.2 diameters apart, at most 4.
+int lane_index(double distance, double clearance, double robot_diameter);
+
 struct NavigationParams {
   double robot_radius = 5.0;           ///< px
   double obstacle_clearance = 3.0;     ///< px kept between a taxiing robot and obstacles

@@ -96,6 +96,10 @@ class PathMonitor {
   /// rows. The others may still be on their way, a push's spares anywhere,
   /// a rotation's only from beyond the repositioning lanes round the sweep.
   bool works_next(const RobotView& r) const;
+  /// True if a robot at `p` (px) stands in the next push (while the frame is a push)'s way: ahead of
+  /// M's front face and within the innermost lane of the hull of M now and
+  /// M moved kRepositionClearance diameters along the push.
+  bool in_push_way(const geom::Vec2& p) const;
   /// True if robot `id` is a spare of this push: beyond the whole rows of
   /// its balance point's columns that the push's force needs (one row for
   /// a light M). A part row behind the first pushes off C: 16 pushers in
@@ -228,6 +232,8 @@ class PathMonitor {
   /// The share of a robot in the couple (couple_active()).
   double couple_speed(Specialty s, const std::optional<RobotView>& robot) const;
 
+  /// The active members by specialty and their positions, from `robots`.
+  void see_teams(const std::vector<RobotView>& robots);
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
   /// The order each team sets off in the current reposition: the next
   /// task's workers first, then outermost first.
@@ -247,6 +253,9 @@ class PathMonitor {
   /// The frame robots keep after the last task.
   void set_done_task();
   bool robots_ready(const std::vector<RobotView>& robots) const;
+  /// Robot diameters beyond the lane a robot still counts as in it: its
+  /// radius and a tenth of a diameter.
+  static constexpr double kInWayRadius = 0.6;
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.
   geom::Vec2 outside_sweep(const geom::Vec2& p) const;
