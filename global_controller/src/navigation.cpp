@@ -51,19 +51,30 @@ bool Navigator::segment_clear(const Vec2& a, const Vec2& b, const std::vector<Po
   return true;
 }
 
-std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object,
-                                      const Vec2& centre) const {
+std::vector<Vec2> Navigator::path_around(const Vec2& from, const Vec2& to, const Polygon& keep_out) const {
   std::vector<Polygon> blocks = grown_;
-  // Round the disk M sweeps turning about its centre, outside its
-  // repositioning lane: the path is fixed when the robot leaves the entrance,
-  // and a rotation that begins while it is on its way swings M's corners
-  // into a path planned round M's sides (a rectangle at 48 robots, whose
-  // late arrivals shoved it 7 px off p_i in mid-turn). Where its slot lies
-  // inside the disk, the taxi ends on the disk and the robot goes on to its
-  // slot the way every robot near M does, round M's current lanes.
-  const double reach = geom::sweep_radius(object, centre);
-  const double margin = std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance);
-  blocks.push_back(geom::translate(geom::disk_polygon(reach + margin, kSweepSides), centre));
+  blocks.push_back(keep_out);
+  // From inside the keep-out (shoved into it by the crowd), straight out to
+  // its edge first: a way from inside a block may cross it, along M's side.
+  std::vector<Vec2> path;
+  Vec2 start = from;
+  if (geom::point_strictly_in_convex(from, keep_out, 1e-6)) {
+    const Vec2 edge = geom::closest_boundary_point(from, keep_out);
+    const Vec2 out = edge - from;
+    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+    path.push_back(start);
+  }
+  int to_inside = -1;
+  const std::vector<Vec2> way = shortest_path(start, to, blocks, &to_inside);
+  if (way.size() == 1 && !segment_clear(start, to, blocks, -1, -1)) return {};  // no way round
+  path.insert(path.end(), way.begin(), way.end());
+  return path;
+}
+
+std::vector<Vec2> Navigator::shortest_path(const Vec2& start, const Vec2& to, const std::vector<Polygon>& blocks,
+                                           int* to_inside) const {
+  // A visibility graph over the blocks' corners (those inside the
+  // workspace and outside every block), searched by Dijkstra.
   auto containing = [&](const Vec2& p) {
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
@@ -74,26 +85,6 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
     Vec2 p;
     int inside;  // block the node sits in (start or goal may), or -1
   };
-  // A robot inside the sweep leaves it straight away from M's centre first,
-  // rather than along M's side.
-  Vec2 start = from;
-  std::vector<Vec2> prefix;
-  if (geom::point_strictly_in_convex(from, blocks.back(), 1e-6)) {
-    const Vec2 away = (from - centre).norm() > 1e-9 ? Vec2((from - centre).normalized()) : Vec2{1, 0};
-    if (const auto hit = geom::ray_exit(from, away, blocks.back())) {
-      start = hit->point + away * 1.0;
-      prefix.push_back(start);
-    }
-  }
-  // A robot pressed into an obstacle's clearance (caught on a wall's corner
-  // as M went through a gap) steps out to it first: a way from inside a
-  // block may cross it, and straight through the corner is no way.
-  if (const int in = containing(start); in >= 0 && in + 1 < static_cast<int>(blocks.size())) {
-    const Vec2 edge = geom::closest_boundary_point(start, blocks[static_cast<std::size_t>(in)]);
-    const Vec2 out = edge - start;
-    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
-    prefix.push_back(start);
-  }
   std::vector<Node> nodes{{start, containing(start)}, {to, containing(to)}};
   const double r = params_.robot_radius;
   for (const Polygon& b : blocks) {
@@ -134,11 +125,56 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
     for (int v = 1; v > 0; v = parent[static_cast<std::size_t>(v)])
       path.push_back(nodes[static_cast<std::size_t>(v)].p);
   }
-  path.insert(path.end(), prefix.begin(), prefix.end());
   std::reverse(path.begin(), path.end());
+  if (to_inside) *to_inside = parent[1] < 0 ? -1 : nodes[1].inside;
+  return path;
+}
+
+std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const Polygon& object,
+                                      const Vec2& centre) const {
+  std::vector<Polygon> blocks = grown_;
+  // Round the disk M sweeps turning about its centre, outside its
+  // repositioning lane: the path is fixed when the robot leaves the entrance,
+  // and a rotation that begins while it is on its way swings M's corners
+  // into a path planned round M's sides (a rectangle at 48 robots, whose
+  // late arrivals shoved it 7 px off p_i in mid-turn). Where its slot lies
+  // inside the disk, the taxi ends on the disk and the robot goes on to its
+  // slot the way every robot near M does, round M's current lanes.
+  const double reach = geom::sweep_radius(object, centre);
+  const double margin = std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance);
+  blocks.push_back(geom::translate(geom::disk_polygon(reach + margin, kSweepSides), centre));
+  auto containing = [&](const Vec2& p) {
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  // A robot inside the sweep leaves it straight away from M's centre first,
+  // rather than along M's side.
+  Vec2 start = from;
+  std::vector<Vec2> prefix;
+  if (geom::point_strictly_in_convex(from, blocks.back(), 1e-6)) {
+    const Vec2 away = (from - centre).norm() > 1e-9 ? Vec2((from - centre).normalized()) : Vec2{1, 0};
+    if (const auto hit = geom::ray_exit(from, away, blocks.back())) {
+      start = hit->point + away * 1.0;
+      prefix.push_back(start);
+    }
+  }
+  // A robot pressed into an obstacle's clearance (caught on a wall's corner
+  // as M went through a gap) steps out to it first: a way from inside a
+  // block may cross it, and straight through the corner is no way.
+  if (const int in = containing(start); in >= 0 && in + 1 < static_cast<int>(blocks.size())) {
+    const Vec2 edge = geom::closest_boundary_point(start, blocks[static_cast<std::size_t>(in)]);
+    const Vec2 out = edge - start;
+    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+    prefix.push_back(start);
+  }
+  int to_inside = -1;
+  std::vector<Vec2> path = shortest_path(start, to, blocks, &to_inside);
+  path.insert(path.begin(), prefix.begin(), prefix.end());
   // The last leg into a slot inside the sweep ends where it enters it.
-  const bool slot_inside = nodes[1].inside == static_cast<int>(blocks.size()) - 1;
-  if (slot_inside && parent[1] >= 0) {
+  const bool slot_inside = to_inside == static_cast<int>(blocks.size()) - 1;
+  if (slot_inside) {
     const Vec2 prev = path.size() >= 2 ? path[path.size() - 2] : start;
     if (const auto cut = geom::clip_segment(prev, to, blocks.back())) {
       path.back() = prev + (to - prev) * cut->first;

@@ -1,6 +1,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
 #include "rigorpush/common/push_rule.hpp"
+#include "rigorpush/controller/role_switch.hpp"
 #include "rigorpush/controller/team_sizing.hpp"
 
 #include <spdlog/fmt/fmt.h>
@@ -90,6 +91,7 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   }
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
   p.force_pushers = force_needs(s).cruise_pushers;
+  p.min_pushers = force_needs(s).min_pushers;
   p.robot_diameter = s.robots.diameter;
   p.slow_distance = 3.0 * s.robots.diameter;
   return p;
@@ -197,6 +199,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
   task_started_ = step;
   ++tasks_begun_;
   order_reposition(robots);
+  plan_staging();
   subtask_ = SubTask::None;
   couple_.restart(step);
   stabilizer_.reset_memory();
@@ -393,6 +396,7 @@ bool PathMonitor::push_spare(std::uint16_t id, Specialty s) const {
 }
 
 bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
+  if (staged(id)) return true;
   // In a couple an adjuster works by the couple's rows, whatever the push's
   // workers are: a push's spare adjuster in a reorientation's first row
   // turns M and is not waiting.
@@ -403,6 +407,7 @@ bool PathMonitor::standing_by(std::uint16_t id, Specialty s) const {
 }
 
 Vec2 PathMonitor::point_for(PointType t, std::uint16_t id, Specialty s) const {
+  if (const auto st = staged(id)) return *st;
   const TeamSlot sl = slot(id, s);
   TeamSlot work = sl;
   if (t == balance_point_of(s) && frame_task().type == TaskType::Push) {
@@ -457,6 +462,79 @@ Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
 
 double PathMonitor::off_slot(PointType t, const RobotView& r) const {
   return (r.position - point_for(t, r.id, r.specialty)).norm();
+}
+
+std::optional<Vec2> PathMonitor::staged(std::uint16_t id) const {
+  const auto it = staged_.find(id);
+  if (it == staged_.end() || index_ >= tasks_.size() || tasks_[index_].type != TaskType::Push) return std::nullopt;
+  return it->second;
+}
+
+geom::Polygon PathMonitor::staging_keep_out() const {
+  // What M still sweeps in this push (M now and M at the push's end), out
+  // to the innermost repositioning lane.
+  const Task& t = tasks_[std::min(index_, tasks_.size() - 1)];
+  const geom::Polygon now = geom::transform(stabilizer_.shape(), object_);
+  std::vector<Vec2> hull = now;
+  for (const Vec2& v : geom::translate(now, t.to - object_.position())) hull.push_back(v);
+  return geom::offset_convex(geom::convex_hull(std::move(hull)), kRepositionClearance * params_.robot_diameter);
+}
+
+bool PathMonitor::can_stage(std::uint16_t id, Specialty s) const {
+  // A push's spare, but not one a reorientation's couple calls on.
+  if (!push_spare(id, s)) return false;
+  if (s == Specialty::Pusher) return true;
+  const TeamSlot sl = slot(id, s);
+  const double d = params_.robot_diameter;
+  return formation_standby(stabilizer_, couple_point_of(s, true), sl, d) &&
+         formation_standby(stabilizer_, couple_point_of(s, false), sl, d);
+}
+
+void PathMonitor::plan_staging() {
+  // A push followed by another push (no turn between): its spares go ahead
+  // to the next push's rest slots at this push's end, in the specialty the
+  // new deal will give their team (nearest_deal, as Run deals it), round
+  // the way M still goes. A team that changes sides then need not go round
+  // M in the reposition: exp1 at 48 robots spent 265-370 steps a
+  // reposition while a team of 16 went round M's front corner one by one.
+  // A slot M passes on its way (a team that stays behind M) is not staged.
+  staged_.clear();
+  if (index_ + 2 >= tasks_.size()) return;
+  const Task& cur = tasks_[index_];
+  const Task& next = tasks_[index_ + 2];
+  if (cur.type != TaskType::Push || tasks_[index_ + 1].type != TaskType::Reposition || next.type != TaskType::Push) {
+    return;
+  }
+  Stabilizer ahead = stabilizer_;
+  ahead.update({next.from.x(), next.from.y(), next.theta}, geom::rotate(next.axis, -next.theta));
+  const Vec2 shift = cur.to - object_.position();
+  std::array<std::vector<Vec2>, 3> teams;
+  std::array<Vec2, 3> rest;
+  for (Specialty s : kSpecialties) {
+    rest[static_cast<std::size_t>(s)] = ahead.point(rest_point_of(s));
+    const auto it = teams_.find(s);
+    if (it == teams_.end()) continue;
+    for (std::uint16_t id : it->second) teams[static_cast<std::size_t>(s)].push_back(positions_.at(id) + shift);
+  }
+  const auto to = nearest_deal(teams, rest, params_.min_pushers);
+  const geom::Polygon keep_out = staging_keep_out();
+  for (const auto& [s, ids] : teams_) {
+    std::vector<std::uint16_t> stagers;
+    for (std::uint16_t id : ids) {
+      if (can_stage(id, s) && !geom::point_in_convex(positions_.at(id), keep_out)) stagers.push_back(id);
+    }
+    const int n = static_cast<int>(ids.size());
+    for (int k = 0; k < n && !stagers.empty(); ++k) {
+      const Vec2 p =
+          formation_point(ahead, rest_point_of(to[static_cast<std::size_t>(s)]), {k, n}, params_.robot_diameter, free_);
+      if (geom::point_in_convex(p, keep_out)) continue;
+      const auto best = std::min_element(stagers.begin(), stagers.end(), [&](std::uint16_t a, std::uint16_t b) {
+        return (positions_.at(a) - p).norm() < (positions_.at(b) - p).norm();
+      });
+      staged_[*best] = p;
+      stagers.erase(best);
+    }
+  }
 }
 
 bool PathMonitor::works_next(const RobotView& r) const {

@@ -60,14 +60,22 @@ Answer TargetProvider::answer(const Query& q, const geom::Polygon& object, const
   if (q.queries & query::kTargets) {
     for (PointType p : q.targets) a.points.emplace_back(p, point_for(q, spec, p));
   }
-  if (q.queries & query::kVisibility) {
-    a.visible =
-        nav_.visible(q.position, point_for(q, spec, q.visibility_target), outward_normal(q.visibility_target), object);
-  }
+  if (q.queries & query::kVisibility) a.visible = visible(q, spec, object);
   if (q.queries & query::kRepositionPath) a.path = reposition_path(q, spec, object, pose.position(), robots);
   if (q.queries & query::kTaxiPath) a.path = taxi_path(q, *m, object, pose, robots);
   if (q.queries & query::kCollision) a.collision = crowded(q, robots, object);
   return a;
+}
+
+bool TargetProvider::visible(const Query& q, Specialty s, const geom::Polygon& object) const {
+  const Vec2 target = point_for(q, s, q.visibility_target);
+  // A robot sent ahead sees its slot once its straight way there keeps out
+  // of M's way (and the walls): crossing in front of M it would be run into.
+  if (monitor_.staged(q.robot_id)) {
+    return !geom::segment_intersects_convex(q.position, target, monitor_.staging_keep_out()) &&
+           nav_.line_free(q.position, target);
+  }
+  return nav_.visible(q.position, target, outward_normal(q.visibility_target), object);
 }
 
 Vec2 TargetProvider::point_for(const Query& q, Specialty s, PointType t) const {
@@ -85,6 +93,7 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
                                  : monitor_.steps_since_turn(q.robot_id, static_cast<std::uint32_t>(q.step));
   if (since < 0) return {};
   const Vec2 target = point_for(q, s, q.visibility_target);
+  if (monitor_.staged(q.robot_id)) return nav_.path_around(q.position, target, monitor_.staging_keep_out());
   // While M turns, its corners sweep the lanes round its sides: a robot
   // going to a place outside that disk (standing by) goes round the disk,
   // as a taxi does. Right adjusters following their standby slots round a

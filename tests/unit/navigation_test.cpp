@@ -132,3 +132,30 @@ TEST(Navigation, TheWayIsClearUnlessSomeoneStandsInItsFirstStretch) {
   // The stretch follows the path round its corner.
   EXPECT_FALSE(Navigator::way_clear({0, 0}, {{10, 0}, {10, 100}}, {{12, 20}}, look, clearance));
 }
+
+TEST(Navigation, APathAroundAKeepOutGoesRoundItStepsOutOfItAndIsEmptyWithoutAWay) {
+  // A push's way from (300, 300) to (300, 500), kRect grown by the lane: a
+  // robot east of it goes to a slot north-west of its end round it, never
+  // through it; shoved into it, it steps out first; walled in, no way.
+  const NavigationParams p = workspace();
+  Navigator nav({}, p);
+  const Polygon way = geom::offset_convex(
+      geom::convex_hull({{250, 267}, {350, 267}, {350, 533}, {250, 533}}), 14.0);
+  const Vec2 to{280, 580};
+  for (const Vec2 from : {Vec2{400, 320}, Vec2{360, 320}}) {
+    const auto path = nav.path_around(from, to, way);
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_EQ(path.back(), to);
+    Vec2 prev = path.front();
+    EXPECT_FALSE(geom::point_strictly_in_convex(prev, way, 1e-6)) << "out of it first";
+    for (const Vec2& q : path) {
+      EXPECT_FALSE(geom::segment_crosses_interior(prev, q, way, 1e-6)) << q.x() << ", " << q.y();
+      prev = q;
+    }
+  }
+  // Walls close the gaps both sides of the way: no way round.
+  const Polygon north{{0, 540}, {1000, 540}, {1000, 560}, {0, 560}};
+  const Polygon south{{0, 240}, {1000, 240}, {1000, 250}, {0, 250}};
+  Navigator walled({north, south}, p);
+  EXPECT_TRUE(walled.path_around({400, 320}, {200, 320}, way).empty());
+}

@@ -814,3 +814,46 @@ TEST(PathMonitor, InAReorientationAnAdjusterStandsByByTheCouplesRowsNotThePushs)
   EXPECT_FALSE(m.standing_by(2, Specialty::LeftAdjuster)) << "in the couple's first row: it turns M";
   EXPECT_TRUE(m.push_spare(2, Specialty::LeftAdjuster));
 }
+
+TEST(PathMonitor, APushSendsItsSparesAheadToTheNextPushsRestSlotsOutOfMsWay) {
+  // A push north, then one east. Twelve robots a team at their rest slots.
+  // The next push's deal (nearest_deal): the left team (west) pushes, the
+  // right team (east) becomes its left adjusters (north of M at the end),
+  // the pushers (south) its right adjusters. Only spares go ahead, never
+  // into the way M still goes: the right team's spares stage north of the
+  // end, the pushers' stay behind M (their slots are in M's way).
+  PathMonitor m(build_tasks({{0, 0, 0}, {0, 300, 0}, {300, 300, 0}}), kRect, params(), monitor_params());
+  std::vector<RobotView> far;
+  std::uint16_t id = 1;
+  for (Specialty s : kSpecialties) {
+    for (int k = 0; k < 12; ++k) far.push_back({id++, s, {-500.0, 10.0 * id}, false});
+  }
+  m.update(0, {0, 0, 0}, {0, 0}, far);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  std::vector<RobotView> placed = far;
+  for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
+  m.rank_teams(placed);
+  m.update(1, {0, 0, 0}, {0, 0}, placed);
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  const geom::Polygon keep_out = m.staging_keep_out();
+  int right_staged = 0;
+  for (const RobotView& r : placed) {
+    const auto st = m.staged(r.id);
+    if (!st) continue;
+    EXPECT_FALSE(geom::point_in_convex(*st, keep_out)) << "robot " << r.id;
+    EXPECT_NE(r.specialty, Specialty::Pusher) << "robot " << r.id << ": its slot is in M's way";
+    EXPECT_FALSE(m.works_next(r) && m.slot(r.id, r.specialty).rank == 0) << "a worker stays at work";
+    EXPECT_TRUE(m.standing_by(r.id, r.specialty));
+    EXPECT_EQ(m.point_for(balance_point_of(r.specialty), r.id, r.specialty), *st);
+    if (r.specialty == Specialty::RightAdjuster) {
+      ++right_staged;
+      EXPECT_GT(st->y(), 300.0 + 33.0) << "north of M at the push's end";
+    }
+  }
+  EXPECT_GT(right_staged, 0);
+  EXPECT_FALSE(m.staged(placed[0].id)) << "the pushers' worker";
+  // The push done, nobody is staged in the reposition.
+  m.update(2, {0, 299.9, 0}, {0, 0}, placed);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  for (const RobotView& r : placed) EXPECT_FALSE(m.staged(r.id)) << "robot " << r.id;
+}

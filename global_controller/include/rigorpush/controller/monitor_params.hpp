@@ -41,6 +41,9 @@ struct MonitorParams {
   int ready_timeout_steps = 1200;
   /// Pushers a push needs for its force (team_sizing.hpp cruise_pushers).
   int force_pushers = 1;
+  /// Pushers that can slide M at all (team_sizing.hpp min_pushers): a new
+  /// deal keeps at least this many in the pushers' team.
+  int min_pushers = 1;
   /// Steps between two members of a team setting off in a reposition (one
   /// diameter apart at MAX_SPEED): a whole team going round M at once jams
   /// the lane and squeezes its inner members into M.

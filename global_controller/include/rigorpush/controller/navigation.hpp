@@ -74,6 +74,12 @@ class Navigator {
   /// True if the straight way from a to b crosses no obstacle (grown by a
   /// robot radius and the clearance).
   bool line_free(const geom::Vec2& a, const geom::Vec2& b) const { return segment_clear(a, b, grown_, -1, -1); }
+  /// Shortest collision-free polyline from `from` to `to` (px) round the
+  /// obstacles and the convex `keep_out` (a push's way, grown): the first
+  /// point is the first waypoint after `from` (out of `keep_out` first if
+  /// it is in it), the last `to`; empty when there is no way.
+  std::vector<geom::Vec2> path_around(const geom::Vec2& from, const geom::Vec2& to,
+                                      const geom::Polygon& keep_out) const;
 
  private:
   // Both ways round M at `clearance` px from it, the shorter first.
@@ -86,6 +92,10 @@ class Navigator {
                                                    const geom::Polygon& object, double clearance) const;
   // True if a robot on `path` would touch an obstacle.
   bool blocked(const std::vector<geom::Vec2>& path) const;
+  /// Dijkstra over the visibility graph of `blocks`' corners from `start`
+  /// to `to`; `to_inside` gets the block `to` lies in (-1: none, or no way).
+  std::vector<geom::Vec2> shortest_path(const geom::Vec2& start, const geom::Vec2& to,
+                                        const std::vector<geom::Polygon>& blocks, int* to_inside) const;
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
                      int skip_b) const;
 

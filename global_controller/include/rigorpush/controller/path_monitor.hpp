@@ -122,6 +122,15 @@ class PathMonitor {
   /// push's spare, a couple's members beyond its first row): its reply says
   /// so and it counts as waiting there, not working.
   bool standing_by(std::uint16_t id, Specialty s) const;
+  /// Where robot `id` waits for the next push, px, if this push sent it
+  /// ahead (plan_staging): a spare of this push, at a rest slot of the next
+  /// push's frame at this push's end, in the specialty the new deal will
+  /// give its team. It stands by there.
+  std::optional<geom::Vec2> staged(std::uint16_t id) const;
+  /// The way M still goes in this push (the hull of M now and M at the
+  /// push's end), grown by the innermost repositioning lane, px: a staged
+  /// robot goes round it and sees its slot only past it.
+  geom::Polygon staging_keep_out() const;
   /// Tasks begun so far (a re-issued task begins again): changes exactly
   /// when a new task starts.
   std::uint32_t tasks_begun() const { return tasks_begun_; }
@@ -235,6 +244,11 @@ class PathMonitor {
   /// The active members by specialty and their positions, from `robots`.
   void see_teams(const std::vector<RobotView>& robots);
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
+  /// Sends a push's spares ahead to the next push's rest slots (staged).
+  void plan_staging();
+  /// True if a spare of this push may be sent ahead: never one of a
+  /// reorientation couple's first rows.
+  bool can_stage(std::uint16_t id, Specialty s) const;
   /// The order each team sets off in the current reposition: the next
   /// task's workers first, then outermost first.
   void order_reposition(const std::vector<RobotView>& robots);
@@ -311,6 +325,7 @@ class PathMonitor {
   std::map<std::uint16_t, geom::Vec2> positions_;          ///< active members' positions this step, px
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   std::map<std::uint16_t, int> rank_key_;                  ///< rank in its team since the last rank_teams
+  std::map<std::uint16_t, geom::Vec2> staged_;             ///< spares sent ahead in this push, to their slot (px)
   FreePoint free_;
   double sweep_radius_ = 0.0;  ///< px from C to M's farthest vertex
   std::vector<std::pair<std::uint16_t, double>> timed_out_;

@@ -64,6 +64,8 @@ class TargetProvider {
 
  private:
   geom::Vec2 outward_normal(PointType t) const;
+  /// Whether the asking robot sees its point `q.visibility_target`.
+  bool visible(const Query& q, Specialty s, const geom::Polygon& object) const;
   /// The asking robot's own slot of point `t`, px.
   geom::Vec2 point_for(const Query& q, Specialty s, PointType t) const;
   /// Its lane round M to its target, empty while its turn has not come.
