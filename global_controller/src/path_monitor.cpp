@@ -491,8 +491,9 @@ bool PathMonitor::can_stage(std::uint16_t id, Specialty s) const {
 }
 
 void PathMonitor::plan_staging() {
-  // A push followed by another push (no turn between): its spares go ahead
-  // to the next push's rest slots at this push's end, in the specialty the
+  // A push followed by another push or a turn: its spares go ahead to the
+  // next task's rest slots at this push's end (before a turn, beyond the
+  // disk M sweeps), in the specialty the
   // new deal will give their team (nearest_deal, as Run deals it), round
   // the way M still goes. A team that changes sides then need not go round
   // M in the reposition: exp1 at 48 robots spent 265-370 steps a
@@ -502,11 +503,13 @@ void PathMonitor::plan_staging() {
   if (index_ + 2 >= tasks_.size()) return;
   const Task& cur = tasks_[index_];
   const Task& next = tasks_[index_ + 2];
-  if (cur.type != TaskType::Push || tasks_[index_ + 1].type != TaskType::Reposition || next.type != TaskType::Push) {
+  const bool turn = next.type == TaskType::Rotate;
+  if (cur.type != TaskType::Push || tasks_[index_ + 1].type != TaskType::Reposition ||
+      (next.type != TaskType::Push && !turn)) {
     return;
   }
   Stabilizer ahead = stabilizer_;
-  ahead.update({next.from.x(), next.from.y(), next.theta}, geom::rotate(next.axis, -next.theta));
+  ahead.update({next.from.x(), next.from.y(), next.theta}, geom::rotate(next.axis, -next.theta), turn);
   const Vec2 shift = cur.to - object_.position();
   std::array<std::vector<Vec2>, 3> teams;
   std::array<Vec2, 3> rest;
@@ -525,8 +528,10 @@ void PathMonitor::plan_staging() {
     }
     const int n = static_cast<int>(ids.size());
     for (int k = 0; k < n && !stagers.empty(); ++k) {
-      const Vec2 p =
+      Vec2 p =
           formation_point(ahead, rest_point_of(to[static_cast<std::size_t>(s)]), {k, n}, params_.robot_diameter, free_);
+      // Before a turn, a rest slot is beyond the disk M sweeps (outside_sweep).
+      if (turn && !out_of_sweep_at(next.from, p)) continue;
       if (geom::point_in_convex(p, keep_out)) continue;
       const auto best = std::min_element(stagers.begin(), stagers.end(), [&](std::uint16_t a, std::uint16_t b) {
         return (positions_.at(a) - p).norm() < (positions_.at(b) - p).norm();
@@ -535,6 +540,17 @@ void PathMonitor::plan_staging() {
       stagers.erase(best);
     }
   }
+}
+
+bool PathMonitor::out_of_sweep_at(const Vec2& c, Vec2& p) const {
+  const Vec2 out = p - c;
+  const double r = sweep_edge();
+  if (out.norm() >= r) return true;
+  if (out.norm() < 1e-9) return false;
+  const Vec2 q = c + out.normalized() * r;
+  if (free_ && !free_(p, q)) return false;
+  p = q;
+  return true;
 }
 
 bool PathMonitor::works_next(const RobotView& r) const {

@@ -246,6 +246,9 @@ class PathMonitor {
   void begin_task(std::uint32_t step, const std::vector<RobotView>& robots);
   /// Sends a push's spares ahead to the next push's rest slots (staged).
   void plan_staging();
+  /// Moves `p` out along the ray from `c` (M's centre at a turn to come) to
+  /// beyond the disk M sweeps; false if a wall stands in that way.
+  bool out_of_sweep_at(const geom::Vec2& c, geom::Vec2& p) const;
   /// True if a spare of this push may be sent ahead: never one of a
   /// reorientation couple's first rows.
   bool can_stage(std::uint16_t id, Specialty s) const;
