@@ -566,12 +566,14 @@ bool PathMonitor::works_next(const RobotView& r) const {
 }
 
 bool PathMonitor::in_push_way(const Vec2& p) const {
-  // Ahead of M's front face, within the innermost repositioning lane of
-  // where M goes in the next kRepositionClearance diameters: a robot going
-  // round M's front corner there is run into as M sets off (exp1 at 48
-  // robots: a team coming round to the left side, still at the front
-  // corner when the push began, turned M 2.4° and threw C 2.4 px off).
-  // Beside M, a lane runs along the push and M does not close on it.
+  // Ahead of M's front face, where M runs into it in its first
+  // kRepositionClearance diameters (within a robot's radius and a tenth):
+  // a row of a rotation's couple still against M's front when the push
+  // began, or a team going round M's front corner, turned M 2.4° and threw
+  // C 2.4 px off (exp1 at 48 robots). One in the lane a little farther out
+  // gets away as M comes (waiting for those held exp1's repositions
+  // 300-370 steps at 48 robots); beside M, a lane runs along the push and
+  // M does not close on it.
   const Task& next = frame_task();
   const double d = params_.robot_diameter;
   const Vec2 c = object_.position();
@@ -582,7 +584,7 @@ bool PathMonitor::in_push_way(const Vec2& p) const {
   std::vector<Vec2> hull = m;
   const double ahead = std::min(next.length(), kRepositionClearance * d);
   for (const Vec2& v : geom::translate(m, next.axis * ahead)) hull.push_back(v);
-  return geom::distance_point_convex(p, geom::convex_hull(std::move(hull))) < (kRepositionClearance + kInWayRadius) * d;
+  return geom::distance_point_convex(p, geom::convex_hull(std::move(hull))) < kInWayRadius * d;
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {

@@ -121,6 +121,10 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   // through would squeeze one of the two into M. Not for ever (two may
   // stand in each other's way).
   if (since >= kWayWaitSteps) return path;
+  // In the next push's way it goes at once, through a row of its own team
+  // leaving too: waiting for its way there held a rotation's couple row
+  // against M's front, and with it the push, 170 steps.
+  if (monitor_.frame_task().type == TaskType::Push && monitor_.in_push_way(q.position)) return path;
   std::vector<Vec2> others;
   for (const auto& [id, p] : robots) {
     if (id != q.robot_id) others.push_back(p);

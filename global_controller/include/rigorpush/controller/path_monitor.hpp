@@ -96,9 +96,11 @@ class PathMonitor {
   /// rows. The others may still be on their way, a push's spares anywhere,
   /// a rotation's only from beyond the repositioning lanes round the sweep.
   bool works_next(const RobotView& r) const;
-  /// True if a robot at `p` (px) stands in the next push (while the frame is a push)'s way: ahead of
-  /// M's front face and within the innermost lane of the hull of M now and
-  /// M moved kRepositionClearance diameters along the push.
+  /// True if a robot at `p` (px) stands in the next push's way (while the
+  /// frame is a push): ahead of M's front face and within kInWayRadius
+  /// diameters of the hull of M now and M moved kRepositionClearance
+  /// diameters along the push. The push waits for it to leave, and it
+  /// leaves at once, through its own team's row leaving too.
   bool in_push_way(const geom::Vec2& p) const;
   /// True if robot `id` is a spare of this push: beyond the whole rows of
   /// its balance point's columns that the push's force needs (one row for
@@ -270,7 +272,7 @@ class PathMonitor {
   /// The frame robots keep after the last task.
   void set_done_task();
   bool robots_ready(const std::vector<RobotView>& robots) const;
-  /// Robot diameters beyond the lane a robot still counts as in it: its
+  /// Robot diameters from M's way a robot still counts as in it: its
   /// radius and a tenth of a diameter.
   static constexpr double kInWayRadius = 0.6;
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
