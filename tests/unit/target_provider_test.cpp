@@ -171,3 +171,38 @@ TEST(TargetProvider, ARobotTouchingMIsNeverToldToSpin) {
   EXPECT_FALSE(w.ask(1, query::kCollision).collision);
   EXPECT_TRUE(w.ask(2, query::kCollision).collision);
 }
+
+TEST(TargetProvider, ARobotInThePushsWayLeavesAtOnceThroughAnotherInItsWay) {
+  // A second pusher against M's front face (the push goes east): another
+  // robot stands in its way out, yet it goes at once, for the push waits
+  // for it. The same robot beside M, out of the push's way, waits for its
+  // way to clear as every robot does.
+  World w;
+  w.fleet.register_robot(4);
+  PathMonitor m(build_tasks({{300, 300, 0}, {500, 300, 0}}), kRect, params(), monitor_params());
+  TargetProvider p(w.fleet, m, w.nav, 10.0);
+  RobotPositions pos;
+  auto place = [&](const Vec2& at, const Vec2& blocker) {
+    pos = w.positions;
+    pos[4] = at;
+    pos[9] = blocker;
+    std::vector<RobotView> views;
+    for (const auto& [id, q] : pos) {
+      if (const Member* mem = w.fleet.find(id); mem && mem->specialty) views.push_back({id, *mem->specialty, q, false});
+    }
+    m.update(0, kPose, {0, 0}, views);
+  };
+  auto path_of_4 = [&]() {
+    Query q{4, 0, query::kRepositionPath, pos.at(4), {}, PointType::PushRest};
+    return p.answer(q, w.placed, kPose, pos).path;
+  };
+  ASSERT_EQ(*w.fleet.find(4)->specialty, Specialty::Pusher);
+  const Vec2 front{356, 300}, beside{300, 339};
+  place(front, front + Vec2{11, 0});
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  ASSERT_TRUE(m.in_push_way(front));
+  EXPECT_FALSE(path_of_4().empty()) << "in the way: it goes";
+  place(beside, beside + Vec2{0, 11});
+  ASSERT_FALSE(m.in_push_way(beside));
+  EXPECT_TRUE(path_of_4().empty()) << "beside M: it waits for its way";
+}
