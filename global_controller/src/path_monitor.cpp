@@ -605,8 +605,14 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
     // but one still taxiing from afar to a place outside the sweep goes round
     // the sweep (Navigator::taxi_path): the couple need not wait for it (48
     // robots leaving the entrance held exp1's first rotation 680 steps).
-    const bool afar = (r.position - c).norm() > sweep_edge() + kSpareBand * params_.robot_diameter &&
-                      (slot - c).norm() >= sweep_edge() - 1e-6;
+    // Nor for one still on its taxi from the entrance anywhere outside the
+    // sweep, while M has not moved since that taxi was planned round M's
+    // sweep where it stands (no move done yet): exp1's first rotation at 48
+    // robots waited 240 steps for the lattice's last robots coming in.
+    const bool outside = (slot - c).norm() >= sweep_edge() - 1e-6;
+    const double here = (r.position - c).norm();
+    const bool afar = outside && (here > sweep_edge() + kSpareBand * params_.robot_diameter ||
+                                  (r.taxiing && moves_completed_ == 0 && here > sweep_edge()));
     if (rotation && !afar) return false;
   }
   return true;

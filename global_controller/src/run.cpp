@@ -308,7 +308,7 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
     const Member* m = fleet_.find(rk.id);
     if (!m || !m->specialty) continue;
     if (rk.lost && !m->lost) lose(rk.id, w.step);
-    const RobotView v{rk.id, *m->specialty, rk.position, rk.lost};
+    const RobotView v{rk.id, *m->specialty, rk.position, rk.lost, rk.behavior == Behavior::Taxiing};
     views.push_back(v);
     if (rk.lost) continue;
     positions_[rk.id] = v.position;

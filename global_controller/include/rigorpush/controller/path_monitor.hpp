@@ -70,6 +70,7 @@ struct RobotView {
   Specialty specialty = Specialty::Pusher;
   geom::Vec2 position{0, 0};
   bool lost = false;
+  bool taxiing = false;  ///< still on (or waiting for) its taxi from the entrance
 };
 
 class PathMonitor {
