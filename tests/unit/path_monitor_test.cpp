@@ -857,3 +857,31 @@ TEST(PathMonitor, APushSendsItsSparesAheadToTheNextPushsRestSlotsOutOfMsWay) {
   ASSERT_EQ(m.task().type, TaskType::Reposition);
   for (const RobotView& r : placed) EXPECT_FALSE(m.staged(r.id)) << "robot " << r.id;
 }
+
+TEST(PathMonitor, TheFirstRotationDoesNotWaitForARobotStillTaxiingOutsideItsSweep) {
+  // The plan begins with a turn in place. Its couple stands at its slots;
+  // a pusher coming in from the entrance is just outside the sweep. On its
+  // taxi (planned round the sweep, M not moved since) the turn begins; the
+  // same robot walking round M's lanes there holds it.
+  const std::vector<geom::Pose> path{{0, 0, 0}, {0, 0, 0.5}, {100, 0, 0.5}};
+  PathMonitor m(build_tasks(path), kRect, params(), monitor_params());
+  const RobotView left_far{2, Specialty::LeftAdjuster, {0, 500}, false},
+      right_far{3, Specialty::RightAdjuster, {0, -500}, false}, pusher_far{1, Specialty::Pusher, {-500, 0}, false};
+  m.update(0, {0, 0, 0}, {0, 0}, {pusher_far, left_far, right_far});
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  ASSERT_EQ(m.frame_task().type, TaskType::Rotate);
+  auto at_rest = [&](std::uint16_t id, Specialty s) {
+    return RobotView{id, s, m.point_for(m.rest_point(s), id, s), false};
+  };
+  const RobotView left = at_rest(2, Specialty::LeftAdjuster), right = at_rest(3, Specialty::RightAdjuster);
+  const Vec2 slot = m.point_for(m.rest_point(Specialty::Pusher), 1, Specialty::Pusher);
+  // Outside the sweep but well inside the outermost lane, 40 px off its slot.
+  const Vec2 near = slot + (slot - Vec2{0, 0}).normalized() * 40.0;
+  const RobotView walking{1, Specialty::Pusher, near, false};
+  RobotView taxiing = walking;
+  taxiing.taxiing = true;
+  m.update(1, {0, 0, 0}, {0, 0}, {walking, left, right});
+  EXPECT_EQ(m.task().type, TaskType::Reposition) << "walking round M's lanes, it holds the turn";
+  m.update(2, {0, 0, 0}, {0, 0}, {taxiing, left, right});
+  EXPECT_EQ(m.task().type, TaskType::Rotate) << "on its taxi round the sweep, it does not";
+}
