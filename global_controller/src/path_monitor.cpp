@@ -705,9 +705,13 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
   switch (tasks_[index_].type) {
     case TaskType::Push:
       // The last push also waits for the adjusters to bring C onto the
-      // line: its end is the goal.
+      // line, its end being the goal; but C within the goal's tolerance is
+      // on the goal. At rest, a heavy M's adjusters may not slide it at all
+      // (exp7_heavy at 12 robots: C 0.54 px off the line at the goal, two
+      // adjusters of 10 N against 53 N, two stalls of 2036 steps).
       return measure_.remaining <= params_.push_end_tolerance &&
-             (index_ + 1 < tasks_.size() || std::abs(measure_.lateral) <= params_.align_epsilon);
+             (index_ + 1 < tasks_.size() || std::abs(measure_.lateral) <= params_.align_epsilon ||
+              std::hypot(measure_.remaining, measure_.lateral) <= params_.final_tolerance);
     case TaskType::Rotate:
       // Past the target counts as done too: the next push's reorientation
       // takes back a small overshoot, where waiting for the window again

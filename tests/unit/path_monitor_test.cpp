@@ -45,6 +45,23 @@ TEST(PathMonitor, RepositionThenPushThenSettle) {
   EXPECT_TRUE(m.finished());
 }
 
+TEST(PathMonitor, TheLastPushEndsWithCWithinTheGoalsToleranceThoughOffTheLine) {
+  // At the goal with C 0.54 px off the line (align_epsilon 0.5): within the
+  // goal's 0.71 px it is done (a heavy M's adjusters may not slide it at
+  // rest); 0.8 px off, it still waits for the adjusters.
+  auto at_goal = [](double lateral) {
+    PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {99.6, lateral, 0}, {0, 0}, {});
+    return m.settling() || m.finished();
+  };
+  ASSERT_LE(monitor_params().final_tolerance, 0.71 + 1e-9);
+  EXPECT_TRUE(at_goal(0.3));
+  EXPECT_TRUE(at_goal(0.54));
+  EXPECT_FALSE(at_goal(0.8));
+}
+
 TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
   m.update(0, {0, 0, 0}, {0, 0}, {});
