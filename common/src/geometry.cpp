@@ -127,6 +127,12 @@ Circle smallest_enclosing_circle(const std::vector<Vec2>& points) {
   return c;
 }
 
+Polygon convex_hull(const Polygon& a, const Polygon& b) {
+  std::vector<Vec2> pts = a;
+  pts.insert(pts.end(), b.begin(), b.end());
+  return convex_hull(std::move(pts));
+}
+
 Polygon convex_hull(std::vector<Vec2> pts) {
   std::sort(pts.begin(), pts.end(),
             [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });

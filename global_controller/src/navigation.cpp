@@ -27,13 +27,31 @@ constexpr double kLanePitchRadii = 2.4;  // lanes a pitch apart: a diameter and 
 constexpr int kSweepSides = 24;
 }  // namespace
 
+using geom::Polygon;
+using geom::Vec2;
+
+namespace {
+// The block `p` lies strictly inside, or -1.
+int block_containing(const Vec2& p, const std::vector<Polygon>& blocks) {
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+// From inside a convex block, the nearest point just outside it (a pixel
+// past its edge): a way from inside a block may cross it.
+Vec2 step_out(const Vec2& p, const Polygon& block) {
+  const Vec2 edge = geom::closest_boundary_point(p, block);
+  const Vec2 out = edge - p;
+  return out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+}
+}  // namespace
+
 int lane_index(double distance, double clearance, double robot_diameter) {
   const double pitch = kLanePitchRadii * 0.5 * robot_diameter;
   return std::clamp(static_cast<int>(std::ceil((distance - clearance) / pitch - kLaneSlack)), 0, kLanes - 1);
 }
-
-using geom::Polygon;
-using geom::Vec2;
 
 Navigator::Navigator(std::vector<Polygon> obstacles, NavigationParams params)
     : obstacles_(std::move(obstacles)), params_(params) {
@@ -59,13 +77,10 @@ std::vector<Vec2> Navigator::path_around(const Vec2& from, const Vec2& to, const
   std::vector<Vec2> path;
   Vec2 start = from;
   if (geom::point_strictly_in_convex(from, keep_out, 1e-6)) {
-    const Vec2 edge = geom::closest_boundary_point(from, keep_out);
-    const Vec2 out = edge - from;
-    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+    start = step_out(from, keep_out);
     path.push_back(start);
   }
-  int to_inside = -1;
-  const std::vector<Vec2> way = shortest_path(start, to, blocks, &to_inside);
+  const std::vector<Vec2> way = shortest_path(start, to, blocks, nullptr);
   if (way.size() == 1 && !segment_clear(start, to, blocks, -1, -1)) return {};  // no way round
   path.insert(path.end(), way.begin(), way.end());
   return path;
@@ -75,22 +90,16 @@ std::vector<Vec2> Navigator::shortest_path(const Vec2& start, const Vec2& to, co
                                            int* to_inside) const {
   // A visibility graph over the blocks' corners (those inside the
   // workspace and outside every block), searched by Dijkstra.
-  auto containing = [&](const Vec2& p) {
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-      if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
-    }
-    return -1;
-  };
   struct Node {
     Vec2 p;
     int inside;  // block the node sits in (start or goal may), or -1
   };
-  std::vector<Node> nodes{{start, containing(start)}, {to, containing(to)}};
+  std::vector<Node> nodes{{start, block_containing(start, blocks)}, {to, block_containing(to, blocks)}};
   const double r = params_.robot_radius;
   for (const Polygon& b : blocks) {
     for (const Vec2& v : b) {
       if (v.x() < r || v.y() < r || v.x() > params_.width - r || v.y() > params_.height - r) continue;
-      if (containing(v) >= 0) continue;
+      if (block_containing(v, blocks) >= 0) continue;
       nodes.push_back({v, -1});
     }
   }
@@ -143,12 +152,6 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
   const double reach = geom::sweep_radius(object, centre);
   const double margin = std::max(params_.robot_radius + params_.obstacle_clearance, params_.reposition_clearance);
   blocks.push_back(geom::translate(geom::disk_polygon(reach + margin, kSweepSides), centre));
-  auto containing = [&](const Vec2& p) {
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-      if (geom::point_strictly_in_convex(p, blocks[i], 1e-6)) return static_cast<int>(i);
-    }
-    return -1;
-  };
   // A robot inside the sweep leaves it straight away from M's centre first,
   // rather than along M's side.
   Vec2 start = from;
@@ -163,10 +166,8 @@ std::vector<Vec2> Navigator::taxi_path(const Vec2& from, const Vec2& to, const P
   // A robot pressed into an obstacle's clearance (caught on a wall's corner
   // as M went through a gap) steps out to it first: a way from inside a
   // block may cross it, and straight through the corner is no way.
-  if (const int in = containing(start); in >= 0 && in + 1 < static_cast<int>(blocks.size())) {
-    const Vec2 edge = geom::closest_boundary_point(start, blocks[static_cast<std::size_t>(in)]);
-    const Vec2 out = edge - start;
-    start = out.norm() > 1e-9 ? Vec2(edge + out.normalized() * 1.0) : edge;
+  if (const int in = block_containing(start, blocks); in >= 0 && in + 1 < static_cast<int>(blocks.size())) {
+    start = step_out(start, blocks[static_cast<std::size_t>(in)]);
     prefix.push_back(start);
   }
   int to_inside = -1;

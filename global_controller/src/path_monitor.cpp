@@ -326,18 +326,14 @@ void PathMonitor::see_teams(const std::vector<RobotView>& robots) {
 }
 
 void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
-  // The teams as just dealt: ranked and ordered by the last update's, a
+  // The teams as just dealt (teams_, by id): ranked and ordered by the last update's, a
   // newly dealt member was no member at all, so every one of them counted
   // as its team's rank 0 and a worker, and the real worker (the nearest)
   // left last (exp1 at 48 robots: 180 steps after its turn should have come).
   see_teams(robots);
-  std::map<Specialty, std::vector<const RobotView*>> by_team;
-  for (const RobotView& r : robots) {
-    if (!r.lost) by_team[r.specialty].push_back(&r);
-  }
   rank_key_.clear();
-  for (auto& [s, team] : by_team) {
-    std::sort(team.begin(), team.end(), [](const RobotView* a, const RobotView* b) { return a->id < b->id; });
+  for (auto [s, team] : teams_) {
+    std::sort(team.begin(), team.end());
     const int n = static_cast<int>(team.size());
     std::vector<bool> placed(team.size(), false);
     for (int k = 0; k < n; ++k) {
@@ -345,10 +341,12 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
       std::size_t best = team.size();
       for (std::size_t i = 0; i < team.size(); ++i) {
         if (placed[i]) continue;
-        if (best == team.size() || (team[i]->position - p).norm() < (team[best]->position - p).norm()) best = i;
+        if (best == team.size() || (positions_.at(team[i]) - p).norm() < (positions_.at(team[best]) - p).norm()) {
+          best = i;
+        }
       }
       placed[best] = true;
-      rank_key_[team[best]->id] = k;
+      rank_key_[team[best]] = k;
     }
   }
   order_reposition(robots);
@@ -452,12 +450,9 @@ Vec2 PathMonitor::outside_sweep(const Vec2& p) const {
   // a rotation (and the reposition before it) those standing by wait on
   // the ray from C through their slot, beyond the sweep and the innermost
   // lane's clearance, unless that place is walled off.
-  const Vec2 c = object_.position();
-  const Vec2 out = p - c;
-  const double r = sweep_edge();
-  if (out.norm() >= r || out.norm() < 1e-9) return p;
-  const Vec2 q = c + out.normalized() * r;
-  return !free_ || free_(p, q) ? q : p;
+  Vec2 q = p;
+  out_of_sweep_at(object_.position(), q);
+  return q;
 }
 
 double PathMonitor::off_slot(PointType t, const RobotView& r) const {
@@ -465,8 +460,9 @@ double PathMonitor::off_slot(PointType t, const RobotView& r) const {
 }
 
 std::optional<Vec2> PathMonitor::staged(std::uint16_t id) const {
+  // plan_staging clears it as every task begins and fills it only for a push.
   const auto it = staged_.find(id);
-  if (it == staged_.end() || index_ >= tasks_.size() || tasks_[index_].type != TaskType::Push) return std::nullopt;
+  if (it == staged_.end()) return std::nullopt;
   return it->second;
 }
 
@@ -475,9 +471,8 @@ geom::Polygon PathMonitor::staging_keep_out() const {
   // to the innermost repositioning lane.
   const Task& t = tasks_[std::min(index_, tasks_.size() - 1)];
   const geom::Polygon now = geom::transform(stabilizer_.shape(), object_);
-  std::vector<Vec2> hull = now;
-  for (const Vec2& v : geom::translate(now, t.to - object_.position())) hull.push_back(v);
-  return geom::offset_convex(geom::convex_hull(std::move(hull)), kRepositionClearance * params_.robot_diameter);
+  return geom::offset_convex(geom::convex_hull(now, geom::translate(now, t.to - object_.position())),
+                             kRepositionClearance * params_.robot_diameter);
 }
 
 bool PathMonitor::can_stage(std::uint16_t id, Specialty s) const {
@@ -581,10 +576,8 @@ bool PathMonitor::in_push_way(const Vec2& p) const {
   double front = -std::numeric_limits<double>::infinity();
   for (const Vec2& v : m) front = std::max(front, (v - c).dot(next.axis));
   if ((p - c).dot(next.axis) < front - 0.5 * d) return false;
-  std::vector<Vec2> hull = m;
   const double ahead = std::min(next.length(), kRepositionClearance * d);
-  for (const Vec2& v : geom::translate(m, next.axis * ahead)) hull.push_back(v);
-  return geom::distance_point_convex(p, geom::convex_hull(std::move(hull))) < kInWayRadius * d;
+  return geom::distance_point_convex(p, geom::convex_hull(m, geom::translate(m, next.axis * ahead))) < kInWayRadius * d;
 }
 
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {

@@ -87,10 +87,7 @@ bool PolygonValidityChecker::pose_valid(const Pose& pose) const { return placed_
 
 bool PolygonValidityChecker::translation_valid(const Pose& a, const Pose& b) const {
   // The region M' sweeps on a straight move is the hull of its two ends.
-  Polygon pts = geom::transform(shape_, a);
-  const Polygon pb = geom::transform(shape_, Pose{b.x, b.y, a.theta});
-  pts.insert(pts.end(), pb.begin(), pb.end());
-  return placed_valid(geom::convex_hull(pts));
+  return placed_valid(geom::convex_hull(geom::transform(shape_, a), geom::transform(shape_, Pose{b.x, b.y, a.theta})));
 }
 
 bool PolygonValidityChecker::rotation_valid(const Pose& a, const Pose& b) const {

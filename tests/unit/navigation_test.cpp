@@ -142,7 +142,7 @@ TEST(Navigation, APathAroundAKeepOutGoesRoundItStepsOutOfItAndIsEmptyWithoutAWay
   const Polygon way = geom::offset_convex(
       geom::convex_hull({{250, 267}, {350, 267}, {350, 533}, {250, 533}}), 14.0);
   const Vec2 to{280, 580};
-  for (const Vec2 from : {Vec2{400, 320}, Vec2{360, 320}}) {
+  for (const Vec2& from : {Vec2{400, 320}, Vec2{360, 320}}) {
     const auto path = nav.path_around(from, to, way);
     ASSERT_GE(path.size(), 2u);
     EXPECT_EQ(path.back(), to);

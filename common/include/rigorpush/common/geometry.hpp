@@ -69,6 +69,9 @@ Circle smallest_enclosing_circle(const std::vector<Vec2>& points);
 /// lowest (then leftmost) point. Fewer than 3 distinct non-collinear points
 /// give the distinct extreme points (0, 1 or 2 of them).
 Polygon convex_hull(std::vector<Vec2> points);
+/// Convex hull of two polygons together: what a convex polygon sweeps moving
+/// straight from `a` to `b` (the same polygon translated).
+Polygon convex_hull(const Polygon& a, const Polygon& b);
 
 /// True if the polygon has >= 3 vertices, is simple and turns only left
 /// (collinear vertices allowed). Clockwise polygons are not convex here.

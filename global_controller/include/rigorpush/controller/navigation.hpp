@@ -93,7 +93,8 @@ class Navigator {
   // True if a robot on `path` would touch an obstacle.
   bool blocked(const std::vector<geom::Vec2>& path) const;
   /// Dijkstra over the visibility graph of `blocks`' corners from `start`
-  /// to `to`; `to_inside` gets the block `to` lies in (-1: none, or no way).
+  /// to `to`; `to_inside` (if given) gets the block `to` lies in (-1: none,
+  /// or no way).
   std::vector<geom::Vec2> shortest_path(const geom::Vec2& start, const geom::Vec2& to,
                                         const std::vector<geom::Polygon>& blocks, int* to_inside) const;
   bool segment_clear(const geom::Vec2& a, const geom::Vec2& b, const std::vector<geom::Polygon>& blocks, int skip_a,
