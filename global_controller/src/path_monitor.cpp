@@ -79,8 +79,8 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   // The last push may end hypot(end tolerance, ε) off the goal, more than
   // the final-error bound of an M under 71 px (a 61-px 9-gon ended 0.66 px
   // off, 1.08%): there one re-centring push follows from three quarters of it.
-  p.final_tolerance =
-      std::min(std::hypot(p.push_end_tolerance, p.align_epsilon), 0.75 * scenario::kFinalErrorBound * d);
+  p.final_window = 0.75 * scenario::kFinalErrorBound * d;
+  p.final_tolerance = std::min(std::hypot(p.push_end_tolerance, p.align_epsilon), p.final_window);
   p.angle_tolerance = s.controller.angle_tolerance;
   // The friction joint's torque limit μ m g r̄ over M's moment m k² (both
   // in metres, physics_world.cpp): the rate a spin let go of decays at.
@@ -90,8 +90,7 @@ MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
                    geom::mean_radius(s.object.vertices) / k2;
   }
   p.ready_timeout_steps = s.controller.ready_timeout_steps;
-  p.force_pushers = force_needs(s).cruise_pushers;
-  p.min_pushers = force_needs(s).min_pushers;
+  p.force = force_needs(s);
   p.robot_diameter = s.robots.diameter;
   p.slow_distance = 3.0 * s.robots.diameter;
   return p;
@@ -142,8 +141,23 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   if (t.type == TaskType::Rotate) return speed_.temporary_push(s, measure_);
   if (t.type != TaskType::Push) return 1.0;
   if (robot && push_spare(robot->id, s)) return speed_.standby(off_slot(rest_point_of(s), *robot));
-  if (s == Specialty::Pusher && correction_pushes_back()) return 0.0;
-  return speed_.push(s, subtask_, measure_);
+  // Standing pushers leave a side too weak to slide M on its own stalled.
+  Measure m = measure_;
+  m.correction_slides = correction_slides();
+  if (s == Specialty::Pusher && correction_pushes_back() && m.correction_slides) return 0.0;
+  return speed_.push(s, subtask_, m);
+}
+
+bool PathMonitor::on_goal(double off) const {
+  return off <= params_.final_tolerance || (!correction_slides() && off <= params_.final_window);
+}
+
+bool PathMonitor::correction_slides() const {
+  if (subtask_ != SubTask::DriftedLeft && subtask_ != SubTask::DriftedRight) return true;
+  const Specialty side = subtask_ == SubTask::DriftedLeft ? Specialty::LeftAdjuster : Specialty::RightAdjuster;
+  const auto it = teams_.find(side);
+  const int team = it == teams_.end() ? 1 : std::max<int>(1, static_cast<int>(it->second.size()));
+  return push_workers(side, team) * params_.force.per_pusher > params_.force.slide;
 }
 
 bool PathMonitor::correction_pushes_back() const {
@@ -151,10 +165,13 @@ bool PathMonitor::correction_pushes_back() const {
   // triangle's hypotenuse) presses M into the pushers: pushing on, however
   // slowly, a blocked pusher's drive presses with all of MAX_FORCE, and a
   // right triangle at 3 robots stood 2400 steps between the two. They stand
-  // (and yield, robot side) while it realigns.
+  // (and yield, robot side) while it realigns. An edge within the heading
+  // tolerance of square to the push is square: a box's side tilted 0.4°
+  // counted as leaning back, and its 8 pushers stood while its two
+  // adjusters could not slide the 18-kg M (exp7_heavy, 12,000 steps).
   if (subtask_ != SubTask::DriftedLeft && subtask_ != SubTask::DriftedRight) return false;
   const PointType side = subtask_ == SubTask::DriftedLeft ? PointType::LeftBalance : PointType::RightBalance;
-  return -stabilizer_.world_normal(side).dot(frame_task().axis) < 0.0;
+  return stabilizer_.world_normal(side).dot(frame_task().axis) > std::sin(params_.orient_epsilon);
 }
 
 double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& robot) const {
@@ -381,7 +398,7 @@ void PathMonitor::order_reposition(const std::vector<RobotView>& robots) {
 }
 
 int PathMonitor::push_workers(Specialty s, int team) const {
-  const int force = std::clamp(params_.force_pushers, 1, std::max(1, team));
+  const int force = std::clamp(params_.force.cruise_pushers, 1, std::max(1, team));
   const int columns = formation_columns(stabilizer_, balance_point_of(s), force, params_.robot_diameter);
   const int rows = (force + columns - 1) / columns;
   return std::min(team, rows * columns);
@@ -514,7 +531,7 @@ void PathMonitor::plan_staging() {
     if (it == teams_.end()) continue;
     for (std::uint16_t id : it->second) teams[static_cast<std::size_t>(s)].push_back(positions_.at(id) + shift);
   }
-  const auto to = nearest_deal(teams, rest, params_.min_pushers);
+  const auto to = nearest_deal(teams, rest, params_.force.min_pushers);
   const geom::Polygon keep_out = staging_keep_out();
   for (const auto& [s, ids] : teams_) {
     std::vector<std::uint16_t> stagers;
@@ -675,6 +692,9 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     m.heading_error = geom::wrap_angle(theta - ft.theta);
     m.deviation = std::abs(m.lateral);
     m.deviation_rotate = false;
+    const auto pushers = teams_.find(Specialty::Pusher);
+    const int team = pushers == teams_.end() ? 1 : static_cast<int>(pushers->second.size());
+    m.cruise = cruise_share(params_.force, push_workers(Specialty::Pusher, team));
   } else {
     // rotation_remaining keeps its value through a push frame.
     m.lateral = 0.0;
@@ -701,10 +721,13 @@ bool PathMonitor::task_complete(std::uint32_t step, const std::vector<RobotView>
       // line, its end being the goal; but C within the goal's tolerance is
       // on the goal. At rest, a heavy M's adjusters may not slide it at all
       // (exp7_heavy at 12 robots: C 0.54 px off the line at the goal, two
-      // adjusters of 10 N against 53 N, two stalls of 2036 steps).
+      // adjusters of 10 N against 53 N, two stalls of 2036 steps). Where the
+      // correcting side cannot slide M at rest, nobody can bring C nearer:
+      // within three quarters of the final-error bound it is done (at the
+      // top cruise the same run ended 0.75 px off and stalled twice again).
       return measure_.remaining <= params_.push_end_tolerance &&
              (index_ + 1 < tasks_.size() || std::abs(measure_.lateral) <= params_.align_epsilon ||
-              std::hypot(measure_.remaining, measure_.lateral) <= params_.final_tolerance);
+              on_goal(std::hypot(measure_.remaining, measure_.lateral)));
     case TaskType::Rotate:
       // Past the target counts as done too: the next push's reorientation
       // takes back a small overshoot, where waiting for the window again
@@ -744,7 +767,7 @@ void PathMonitor::advance(std::uint32_t step, const std::vector<RobotView>& robo
     // last rotation run past its target: a bar at 12 robots ended 1.35°
     // past 210°) is turned back in place.
     const double heading_off = geom::wrap_angle(object_.theta - t.target_theta);
-    if ((c - t.to).norm() > params_.final_tolerance) {
+    if (!on_goal((c - t.to).norm())) {
       append_final_recentre(c);
     } else if (std::abs(heading_off) > params_.angle_tolerance) {
       append_final_turn(object_.theta);

@@ -48,14 +48,19 @@ double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   if (realigning && s != Specialty::Pusher) return ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);
   if (s != Specialty::Pusher) return 1.0;
   if (m.remaining <= p_.push_end_tolerance) return 0.0;  // at the end: hold while the adjusters finish
-  if (!realigning) return std::min(p_.cruise_speed_scale, ramp(m.remaining, p_.slow_distance));
+  if (!realigning) return std::min(std::max(m.cruise, p_.min_speed_scale), ramp(m.remaining, p_.slow_distance));
   // A back edge that is not square to the push (a diamond, a polygon's
   // oblique side) pushes M sideways as well as forward: the pushers ease off
   // as the drift grows and stand still beyond push_stop_lateral, so the adjuster's
   // correction wins instead of chasing it.
+  // An 18-kg M's two adjusters give 20 N against 53 N of friction: at rest
+  // it never moves sideways (exp7_heavy at 12 robots stalled 12,000 steps),
+  // while moving their push turns its slide. There the pushers keep going,
+  // slowest.
   const double span = std::max(1e-6, p_.push_stop_lateral - p_.align_epsilon);
   const double ease = std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / span, 0.0, 1.0);
-  return ease * std::min(p_.correcting_speed_scale, ramp(m.remaining, p_.slow_distance));
+  const double share = ease * std::min(p_.correcting_speed_scale, ramp(m.remaining, p_.slow_distance));
+  return m.correction_slides ? share : std::max(p_.min_speed_scale, share);
 }
 
 }  // namespace rp::controller

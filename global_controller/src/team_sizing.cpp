@@ -7,13 +7,24 @@
 
 namespace rp::controller {
 
-double cruise_speed(const scenario::Scenario& s) { return 0.6 * s.robots.max_speed; }
+double top_cruise_share() { return std::sqrt(1.0 - kCorrectingSpeedShare * kCorrectingSpeedShare); }
+
+double cruise_speed(const scenario::Scenario& s) { return top_cruise_share() * s.robots.max_speed; }
+
+double cruise_share(const ForceNeeds& f, int pushers) {
+  const double beyond = pushers * f.per_pusher - f.slide;
+  if (beyond <= 0.0 || f.max_speed <= 0.0) return 0.0;
+  return std::min(top_cruise_share(), std::sqrt(2.0 * f.run_up * beyond / f.mass) / f.max_speed);
+}
 
 ForceNeeds force_needs(const scenario::Scenario& s) {
   ForceNeeds f;
   const double v = cruise_speed(s) / s.physics.px_per_metre;          // m/s
   const double d = s.robots.diameter / s.physics.px_per_metre;        // m
   f.slide = s.slide_force();
+  f.mass = s.object.mass;
+  f.run_up = d;
+  f.max_speed = s.robots.max_speed / s.physics.px_per_metre;
   // M from rest to v over one robot diameter: a = v²/2d. Without it a team
   // that only just beats friction creeps and the stall watch takes it for
   // a stall.

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 using namespace rp;
 using namespace rp::controller;
@@ -67,7 +68,7 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   m.update(0, {0, 0, 0}, {0, 0}, {});
   m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
   m.update(2, {10, 0, 0}, {0, 0}, {});
-  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.6);  // cruise
+  EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), top_cruise_share());  // cruise: a light M's pusher has the force
   m.update(3, {85, 0, 0}, {0, 0}, {});
   EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.5, 1e-9);  // 15 px left of a 30 px slow zone
   m.update(4, {90, 0.7, 0}, {0, 0}, {});
@@ -79,6 +80,70 @@ TEST(PathMonitor, PusherSlowsNearTheSegmentEnd) {
   m.update(5, {91, 1.6, 0}, {0, 0}, {});
   EXPECT_EQ(m.subtask(), SubTask::DriftedLeft);
   EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.0);  // beyond 3ε they stand still
+}
+
+TEST(PathMonitor, APushCruisesAtWhatItsWorkersForceAllows) {
+  // One pusher of 10 N against 5 N of friction on 18 kg: 5 N over 0.1 m
+  // take M to 0.236 m/s, 0.47 of MAX_SPEED, not the top cruise.
+  MonitorParams heavy = monitor_params();
+  heavy.force.slide = 5.0;
+  heavy.force.per_pusher = 10.0;
+  heavy.force.mass = 18.0;
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {10, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), std::sqrt(2.0 * 0.1 * 5.0 / 18.0) / 0.5, 1e-9);
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), cruise_share(heavy.force, 1), 1e-12);
+}
+
+TEST(PathMonitor, AHeavyMsPushersKeepItMovingWhileASideTooWeakToSlideItRealigns) {
+  // One adjuster a side, 9.8 N against 53 N of friction: at rest it never
+  // slides M sideways, so the pushers never stand still for it, and the
+  // last push ends within three quarters of the final-error bound (0.9 px
+  // on this 120-px box) where a light M's waits for C to come within ε.
+  MonitorParams heavy = monitor_params();
+  heavy.force.slide = 53.0;
+  heavy.force.per_pusher = 9.8;
+  heavy.force.mass = 18.0;
+  auto drifted = [](const MonitorParams& mp, double lateral) {
+    auto m = std::make_unique<PathMonitor>(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), mp);
+    m->update(0, {0, 0, 0}, {0, 0}, {});
+    m->update(1, {0, 0, 0}, {0, 0}, robots_at(m->stabilizer()));
+    m->update(2, {90, lateral, 0}, {0, 0}, {});
+    return m;
+  };
+  auto light = drifted(monitor_params(), 1.6);
+  ASSERT_EQ(light->subtask(), SubTask::DriftedLeft);
+  EXPECT_DOUBLE_EQ(light->speed_scale(Specialty::Pusher), 0.0) << "beyond 3ε the adjuster slides M alone";
+  auto weak = drifted(heavy, 1.6);
+  ASSERT_EQ(weak->subtask(), SubTask::DriftedLeft);
+  EXPECT_DOUBLE_EQ(weak->speed_scale(Specialty::Pusher), 0.1) << "the slowest push, never standing";
+  auto at_goal = [](const MonitorParams& mp, double lateral) {
+    PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), mp);
+    m.update(0, {0, 0, 0}, {0, 0}, {});
+    m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+    m.update(2, {99.6, lateral, 0}, {0, 0}, {});
+    m.update(3, {99.6, lateral, 0}, {0, 0}, {});
+    return m.settling() || m.finished();
+  };
+  ASSERT_NEAR(monitor_params().final_window, 0.9, 1e-9);
+  EXPECT_FALSE(at_goal(monitor_params(), 0.8));
+  EXPECT_TRUE(at_goal(heavy, 0.8)) << "0.89 px off the goal";
+  EXPECT_FALSE(at_goal(heavy, 0.9)) << "0.98 px: past the window";
+}
+
+TEST(PathMonitor, AnEdgeSquareWithinTheHeadingToleranceDoesNotHoldThePushers) {
+  // M tilted 0.3° (within the 0.5° reorientation threshold): its left side
+  // leans back along the push by sin 0.3°, which is square. The pushers
+  // ease off with the drift as for a square side instead of standing.
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), monitor_params());
+  m.update(0, {0, 0, 0}, {0, 0}, {});
+  m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
+  m.update(2, {90, 0.7, -0.3 * geom::kPi / 180.0}, {0, 0}, {});
+  ASSERT_EQ(m.subtask(), SubTask::DriftedLeft);
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher), 0.3 * 0.8, 1e-9);
 }
 
 TEST(PathMonitor, SubTasksStartAboveThresholdAndEndWellInside) {
@@ -679,7 +744,7 @@ TEST(PathMonitor, APushsSparePushersStandByAtTheirRestSlots) {
   EXPECT_FALSE(m.works_next(team[11])) << "a spare is not waited for";
   EXPECT_TRUE(m.works_next(team[0]));
   MonitorParams heavy = monitor_params();
-  heavy.force_pushers = 7;  // two whole rows of 5
+  heavy.force.cruise_pushers = 7;  // two whole rows of 5
   PathMonitor h(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
   h.update(0, {0, 0, 0}, {0, 0}, team);
   EXPECT_FALSE(h.push_spare(9, Specialty::Pusher));
@@ -703,7 +768,7 @@ TEST(PathMonitor, AnAdjusterTeamWorksWithTheForcesCountCentredOnItsPoint) {
   EXPECT_TRUE(m.works_next(team[0]));
   EXPECT_FALSE(m.works_next(team[1])) << "a spare is not waited for";
   MonitorParams heavy = monitor_params();
-  heavy.force_pushers = 7;
+  heavy.force.cruise_pushers = 7;
   PathMonitor h(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
   h.update(0, {0, 0, 0}, {0, 0}, team);
   EXPECT_EQ(h.push_workers(Specialty::LeftAdjuster, 12), 7);

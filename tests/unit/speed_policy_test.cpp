@@ -20,11 +20,23 @@ Measure push_at(double remaining, double lateral = 0.0) {
 
 TEST(SpeedPolicy, PushersCruiseThenSlowIntoTheSegmentEndAndHoldThere) {
   const SpeedPolicy p = policy();
-  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(200)), 0.6);
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, push_at(200)), 0.954, 1e-3) << "the top cruise, √(1 − 0.3²)";
   EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, push_at(15)), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(1)), 0.1) << "never below the slowest push";
   EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, push_at(0.5)), 0.0) << "at the end they hold";
   EXPECT_DOUBLE_EQ(p.push(Specialty::LeftAdjuster, SubTask::None, push_at(200)), 1.0);
+}
+
+TEST(SpeedPolicy, PushersCruiseAtWhatTheirForceAllows) {
+  const SpeedPolicy p = policy();
+  Measure m = push_at(200);
+  m.cruise = 0.7;
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, m), 0.7);
+  m.cruise = 0.0;  // too weak to slide M: they still push, slowest, and the physics judges
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, m), 0.1);
+  m.cruise = 0.7;
+  m.remaining = 15.0;
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, m), 0.5, 1e-12) << "they still slow into the end";
 }
 
 TEST(SpeedPolicy, ARealignmentSlowsThePushersAndEasesThemOffAsTheDriftGrows) {

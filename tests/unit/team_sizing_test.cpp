@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 using rp::Specialty;
@@ -33,11 +34,24 @@ std::map<Specialty, int> dealt(const rp::scenario::Scenario& s, int robots) {
 TEST(TeamSizing, TheForcesFollowFromMsMassAndTheRobots) {
   const ForceNeeds f = force_needs(box(18.0));
   EXPECT_NEAR(f.slide, 0.3 * 18 * 9.81, 1e-9);
-  // 0.3 m/s reached over 0.1 m: a = 0.45 m/s² on 18 kg.
-  EXPECT_NEAR(f.accelerate, 18 * 0.3 * 0.3 / 0.2, 1e-9);
-  EXPECT_NEAR(f.per_pusher, 10.0 - 0.5 * 1.0 * 0.3, 1e-9);
+  // The top cruise, 0.954 × 0.5 m/s = 0.477 m/s, reached over 0.1 m.
+  const double v = std::sqrt(1.0 - 0.09) * 0.5;
+  EXPECT_NEAR(f.accelerate, 18 * v * v / 0.2, 1e-9);
+  EXPECT_NEAR(f.per_pusher, 10.0 - 0.5 * 1.0 * v, 1e-9);
   EXPECT_EQ(f.min_pushers, 6) << "53 N: five robots give 50";
-  EXPECT_EQ(f.cruise_pushers, 7) << "61.1 N over 9.85 N a pusher";
+  EXPECT_EQ(f.cruise_pushers, 8) << "73.5 N over 9.76 N a pusher";
+}
+
+TEST(TeamSizing, APushCruisesAtWhatItsPushersForceAllows) {
+  const ForceNeeds heavy = force_needs(box(18.0));
+  EXPECT_EQ(cruise_share(heavy, 5), 0.0) << "50 N do not slide 53 N";
+  // 6 pushers: 58.6 - 53.0 = 5.6 N on 18 kg over 0.1 m: 0.25 m/s, half MAX_SPEED.
+  const double six = std::sqrt(2.0 * 0.1 * (6 * heavy.per_pusher - heavy.slide) / 18.0) / 0.5;
+  EXPECT_NEAR(cruise_share(heavy, 6), six, 1e-12);
+  EXPECT_GT(cruise_share(heavy, 7), cruise_share(heavy, 6)) << "more force, faster";
+  EXPECT_DOUBLE_EQ(cruise_share(heavy, heavy.cruise_pushers), top_cruise_share()) << "the cruise team";
+  EXPECT_DOUBLE_EQ(cruise_share(heavy, 16), top_cruise_share()) << "never past the top cruise";
+  EXPECT_DOUBLE_EQ(cruise_share(force_needs(box(2.0)), 1), top_cruise_share()) << "a light M's one pusher";
 }
 
 TEST(TeamSizing, ALightMNeedsOnePusher) {
@@ -78,8 +92,8 @@ TEST(TeamSizing, ALightMKeepsTheBalancedDeal) {
 TEST(TeamSizing, AHeavyMGetsItsPushersAndAnAdjusterEachSide) {
   const ForceNeeds f = force_needs(box(18.0));
   const TeamSizes t12 = size_teams(f, 12);
-  EXPECT_EQ(t12.pushers, 7);
-  EXPECT_EQ(t12.left, 3);
+  EXPECT_EQ(t12.pushers, 8);
+  EXPECT_EQ(t12.left, 2);
   EXPECT_EQ(t12.right, 2);
   const TeamSizes t8 = size_teams(f, 8);
   EXPECT_EQ(t8.pushers, 6) << "the cruise team does not fit: the adjusters come first";
@@ -94,8 +108,8 @@ TEST(TeamSizing, AHeavyMGetsItsPushersAndAnAdjusterEachSide) {
 
 TEST(TeamSizing, TheFleetDealsTheSizes) {
   const auto heavy = dealt(box(18.0), 12);
-  EXPECT_EQ(heavy.at(Specialty::Pusher), 7);
-  EXPECT_EQ(heavy.at(Specialty::LeftAdjuster), 3);
+  EXPECT_EQ(heavy.at(Specialty::Pusher), 8);
+  EXPECT_EQ(heavy.at(Specialty::LeftAdjuster), 2);
   EXPECT_EQ(heavy.at(Specialty::RightAdjuster), 2);
   const auto light = dealt(box(2.0), 12);
   EXPECT_EQ(light.at(Specialty::Pusher), 4);

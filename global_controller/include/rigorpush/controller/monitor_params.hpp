@@ -4,6 +4,7 @@
 // radians, steps, shares of MAX_SPEED.
 
 #include "rigorpush/common/scenario.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
 
 namespace rp::controller {
 
@@ -22,28 +23,28 @@ struct MonitorParams {
   /// re-centring push follows (from_scenario: the last push's own end
   /// window, hypot(push_end_tolerance, align_epsilon)).
   double final_tolerance = 0.71;
+  /// px: three quarters of the final-error bound (1% of M's diameter). A
+  /// last push whose correcting side cannot slide M at rest ends within it.
+  double final_window = 0.9;
   double angle_tolerance = 0.0087;  ///< rad
   /// rad/s²: how fast the floor's friction torque alone stops M spinning
   /// (μ g r̄ / k², from_scenario); 0: unknown, a couple never lets go early.
   double spin_decel = 0.0;
   double slow_distance = 30.0;      ///< px before a segment end where the pushers slow down
   double min_speed_scale = 0.1;     ///< slowest push, as a share of MAX_SPEED
-  /// Cruise speed of the pushers as a share of MAX_SPEED: the adjusters ride
-  /// along beside M and need speed to spare to push it sideways.
-  double cruise_speed_scale = 0.6;
   /// Pushers' share while a realignment or reorientation is under way, so
   /// the adjusters' correction is not outrun.
-  double correcting_speed_scale = 0.3;
+  double correcting_speed_scale = kCorrectingSpeedShare;
   /// Rotating adjusters' top speed as a share of MAX_SPEED, and the
   /// remaining turn (rad) below which they slow down towards min_speed_scale.
   double rotate_speed_scale = 0.5;
   double rotate_slow_angle = 0.35;
   int ready_timeout_steps = 1200;
-  /// Pushers a push needs for its force (team_sizing.hpp cruise_pushers).
-  int force_pushers = 1;
-  /// Pushers that can slide M at all (team_sizing.hpp min_pushers): a new
-  /// deal keeps at least this many in the pushers' team.
-  int min_pushers = 1;
+  /// What M needs and a pusher gives (team_sizing.hpp): a push works with
+  /// `cruise_pushers` a balance point and cruises at what its workers'
+  /// force allows; a new deal keeps at least `min_pushers` in the pushers'
+  /// team.
+  ForceNeeds force;
   /// Steps between two members of a team setting off in a reposition (one
   /// diameter apart at MAX_SPEED): a whole team going round M at once jams
   /// the lane and squeezes its inner members into M.

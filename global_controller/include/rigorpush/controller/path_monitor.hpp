@@ -241,6 +241,12 @@ class PathMonitor {
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// True while a realignment's push has a component back along the push.
   bool correction_pushes_back() const;
+  /// False while a realignment's correcting side is too weak to slide M at
+  /// rest on its own (its workers' force against μ·m·g).
+  bool correction_slides() const;
+  /// C `off` px from the goal is on it: within the final tolerance, or
+  /// within the final window where nobody can bring it nearer at rest.
+  bool on_goal(double off) const;
   /// The share of a robot in the couple (couple_active()).
   double couple_speed(Specialty s, const std::optional<RobotView>& robot) const;
 

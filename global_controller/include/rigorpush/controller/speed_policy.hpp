@@ -8,6 +8,7 @@
 
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/controller/monitor_params.hpp"
+#include "rigorpush/controller/team_sizing.hpp"
 
 namespace rp::controller {
 
@@ -22,6 +23,13 @@ struct Measure {
   /// rad M would still turn towards its target heading if let go now (its
   /// spin against the floor's friction torque alone); 0 turning away.
   double coast = 0.0;
+  /// Share of MAX_SPEED the push's pushers cruise at: what their force
+  /// allows, at most the top cruise (team_sizing.hpp cruise_share).
+  double cruise = top_cruise_share();
+  /// The correcting side of a realignment slides M at rest on its own. A
+  /// heavy M's side that cannot steers it only while the pushers keep it
+  /// moving, so they never stand still.
+  bool correction_slides = true;
 };
 
 class SpeedPolicy {

@@ -11,17 +11,36 @@
 
 namespace rp::controller {
 
+/// The pushers' share of MAX_SPEED while a realignment or reorientation is
+/// under way, so the adjusters' correction is not outrun.
+inline constexpr double kCorrectingSpeedShare = 0.3;
+
+/// The fastest a push cruises, as a share of MAX_SPEED: an adjuster riding
+/// beside M at the cruise speed must still close on M's side at the
+/// correcting pace, and its own speed is at most MAX_SPEED, so the cruise is
+/// √(1 − 0.3²) = 0.95 of it.
+double top_cruise_share();
+
+/// Cruise speed of a push the sizing plans for, px/s: the top cruise.
+double cruise_speed(const scenario::Scenario& s);
+
 struct ForceNeeds {
   double slide = 0.0;        ///< N: Coulomb floor friction on M, μ·m·g
   double accelerate = 0.0;   ///< N: what takes M to cruise speed within a robot diameter
-  double per_pusher = 0.0;   ///< N: what one pusher has left after its own rolling resistance at cruise
+  double per_pusher = 10.0;  ///< N: what one pusher has left after its own rolling resistance at cruise
   int min_pushers = 1;       ///< pushers that together beat `slide` at all
   int cruise_pushers = 1;    ///< pushers that also give `accelerate`
+  double mass = 2.0;         ///< kg, M's
+  double run_up = 0.1;       ///< m: the distance M reaches cruise speed in, a robot diameter
+  double max_speed = 0.5;    ///< m/s, the robots' MAX_SPEED
 };
 
-/// Cruise speed of a push the sizing plans for, px/s: the path monitor's
-/// (0.6 × MAX_SPEED).
-double cruise_speed(const scenario::Scenario& s);
+/// The share of MAX_SPEED a push with `pushers` working pushers cruises at:
+/// the speed their force beyond M's friction takes M to within the run-up
+/// (v = √(2·run_up·(n·per_pusher − slide)/m)), at most the top cruise, 0
+/// when they cannot slide M. A light M's single pusher has the top cruise;
+/// a heavy M's pushers go as fast as their force allows.
+double cruise_share(const ForceNeeds& f, int pushers);
 
 /// What M needs and what a pusher gives, from the scenario: M's mass and
 /// floor friction, the robots' MAX_FORCE, mass and rolling resistance.
