@@ -219,7 +219,8 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
 
 }  // namespace
 
-std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object) const {
+std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object,
+                                             const std::optional<Vec2>& moving) const {
   // Lanes one pitch apart (a diameter and a fifth), so two robots going
   // round at once are either in one lane, one behind the other, or clear of
   // each other; continuous lanes put two of them 2 px apart, the inner one
@@ -231,17 +232,36 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   const double here = geom::distance_point_convex(robot, object);
   const double pitch = kLanePitchRadii * params_.robot_radius;
   for (int k = lane_index(here, params_.reposition_clearance, 2.0 * params_.robot_radius); k >= 0; --k) {
-    if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch)) return *way;
+    if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch, moving)) return *way;
   }
   // Blocked both ways in the innermost lane too: the shorter way.
   return lane_ways(robot, target, object, params_.reposition_clearance).first;
 }
 
+namespace {
+// True if a way round M passes ahead of its front along `moving`: any of
+// its lane points before the exit (both ways share the exit and target).
+bool ahead_of_front(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving) {
+  double front = -std::numeric_limits<double>::infinity();
+  for (const Vec2& v : object) front = std::max(front, v.dot(moving));
+  for (std::size_t i = 0; i + 2 < way.size(); ++i) {
+    if (way[i].dot(moving) > front) return true;
+  }
+  return false;
+}
+}  // namespace
+
 std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const Vec2& target, const Polygon& object,
-                                                      double clearance) const {
+                                                      double clearance, const std::optional<Vec2>& moving) const {
   auto [a, b] = lane_ways(robot, target, object, clearance);
-  if (!blocked(a)) return a;
-  if (!blocked(b)) return b;
+  const bool a_free = !blocked(a), b_free = !blocked(b);
+  // A spare crossing in front of a push at the top cruise was caught by
+  // M's front and dragged along it, turning a diamond 58° (exp2 at 12).
+  if (moving && a_free && b_free && ahead_of_front(a, object, *moving) && !ahead_of_front(b, object, *moving)) {
+    return b;
+  }
+  if (a_free) return a;
+  if (b_free) return b;
   return std::nullopt;
 }
 

@@ -116,7 +116,11 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
     // trapezoid's pusher, 148 px off its slot through three repositions).
     if (path.empty() || (path.back() - q.position).norm() < robot_diameter_) path.clear();
   }
-  if (path.empty()) path = nav_.reposition_path(q.position, target, object);
+  if (path.empty()) {
+    const Task& t = monitor_.task();
+    path = nav_.reposition_path(q.position, target, object,
+                                t.type == TaskType::Push ? std::optional<Vec2>(t.axis) : std::nullopt);
+  }
   // Its turn come, it still waits while someone stands in its way: going
   // through would squeeze one of the two into M. Not for ever (two may
   // stand in each other's way).

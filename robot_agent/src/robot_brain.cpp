@@ -100,7 +100,16 @@ Outcome RobotBrain::propose(Behavior b, const Situation& s, std::optional<Want>&
 Decision RobotBrain::drive(const Situation& s, const Arbitration& a) {
   const Motion& m = a.motion;
   drive_.retarget(m.key);
-  const Seek sk = seek(s.self.position, s.self.velocity, m.target, m.speed, m.arrive ? 2.0 * params_.diameter : 0.0);
+  // A rest point moves with M; carried, a robot keeps it at any cruise. A
+  // point that jumps further than MAX_SPEED and a half carries it in a
+  // step is a new point.
+  geom::Vec2 carry{0, 0};
+  if (m.arrive && station_ && station_->key == m.key) {
+    carry = target_velocity(station_->target, m.target, params_.time_step, 1.5 * params_.max_speed * params_.time_step);
+  }
+  station_ = m.arrive ? std::optional<Station>(Station{m.key, m.target}) : std::nullopt;
+  const Seek sk =
+      seek(s.self.position, s.self.velocity, m.target, m.speed, m.arrive ? 2.0 * params_.diameter : 0.0, carry);
   Decision d;
   d.force = drive_.force(sk, a.spin ? avoiding_force_limit(params_, m.force_limit) : m.force_limit);
   d.target = m.target;

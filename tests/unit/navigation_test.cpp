@@ -159,3 +159,21 @@ TEST(Navigation, APathAroundAKeepOutGoesRoundItStepsOutOfItAndIsEmptyWithoutAWay
   Navigator walled({north, south}, p);
   EXPECT_TRUE(walled.path_around({400, 320}, {200, 320}, way).empty());
 }
+
+TEST(Navigation, WhileMIsPushedARobotGoesRoundItsBackNotAcrossItsFront) {
+  // East of M a little north of C, its slot west: the shorter way runs
+  // round M's north side. Pushed north, M would meet it there; it goes
+  // round the south (M's back) instead. Pushed south, the north is the back.
+  Navigator nav({}, workspace());
+  const Vec2 from{375, 310}, to{225, 310};
+  double front = -1e9;
+  for (const Vec2& v : kPlacedRect) front = std::max(front, v.y());
+  auto northmost = [](const std::vector<Vec2>& path) {
+    double y = -1e9;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) y = std::max(y, path[i].y());
+    return y;
+  };
+  EXPECT_GT(northmost(nav.reposition_path(from, to, kPlacedRect)), front) << "the shorter way, north";
+  EXPECT_LT(northmost(nav.reposition_path(from, to, kPlacedRect, Vec2{0, 1})), front) << "round the back";
+  EXPECT_GT(northmost(nav.reposition_path(from, to, kPlacedRect, Vec2{0, -1})), front);
+}

@@ -387,3 +387,29 @@ TEST(RobotBrain, ASpareStandingByCountsAsWaitingNotPushing) {
   ASSERT_TRUE(std::holds_alternative<Decision>(working));
   EXPECT_EQ(std::get<Decision>(working).behavior, Behavior::Pushing);
 }
+
+TEST(RobotBrain, ARobotParkedOnARestSlotRidingWithMKeepsItsPace) {
+  // The slot rides beside M at 45 px/s (0.75 px a step). Carried, the robot
+  // on it at the slot's speed is told to keep that speed; uncarried it
+  // would brake to a stop on the slot and trail it by the arrival radius
+  // × its share (18 px) at that cruise.
+  RobotBrain b = working_brain(Specialty::RightAdjuster);
+  ControllerInfo i = working_info(TaskType::Push);
+  const auto at = [](std::uint32_t k) { return Vec2(0.75 * k, -58); };
+  for (std::uint32_t k = 10; k < 20; ++k) {
+    see(i, PointType::RightRest, at(k), true);
+    auto out = b.decide({k, at(k), {45, 0}}, i);
+    ASSERT_TRUE(std::holds_alternative<Decision>(out));
+    EXPECT_EQ(std::get<Decision>(out).behavior, Behavior::Waiting);
+    if (k == 10) {
+      EXPECT_LT(std::get<Decision>(out).force.x(), -1.0) << "no motion seen yet: it brakes";
+    } else {
+      EXPECT_NEAR(std::get<Decision>(out).force.norm(), 0.0, 1e-9) << k;
+    }
+  }
+  // A slot 30 px on in one step is a new slot, not motion: nothing carried.
+  see(i, PointType::RightRest, at(19) + Vec2(30, 0), true);
+  auto out = b.decide({20, at(19) + Vec2(30, 0), {45, 0}}, i);
+  ASSERT_TRUE(std::holds_alternative<Decision>(out));
+  EXPECT_LT(std::get<Decision>(out).force.x(), -1.0);
+}

@@ -23,6 +23,19 @@ TEST(Seek, ArrivingSlowsInsideTheRadiusAndStopsOnTheTarget) {
   EXPECT_EQ(seek({5, 5}, {1, 0}, {5, 5}, 50.0).steer, Vec2(-1, 0));
 }
 
+TEST(Seek, ACarriedTargetsVelocityAddsWithinTheSpeed) {
+  // Parked on a target moving at 30 px/s: the desired velocity is its own.
+  EXPECT_EQ(seek({0, 0}, {0, 0}, {0, 0}, 50.0, 20.0, {30, 0}).desired, Vec2(30, 0));
+  // Behind it, the arrival's closing adds on, within the speed.
+  EXPECT_NEAR(seek({0, 0}, {0, 0}, {4, 0}, 50.0, 20.0, {30, 0}).desired.x(), 40.0, 1e-12);
+  EXPECT_NEAR(seek({0, 0}, {0, 0}, {40, 0}, 50.0, 20.0, {30, 0}).desired.norm(), 50.0, 1e-12);
+}
+
+TEST(Seek, ATargetsVelocityIsItsMoveOverTheStepAndAJumpIsNone) {
+  EXPECT_EQ(target_velocity({0, 0}, {0.5, 0}, 0.5, 1.0), Vec2(1, 0));
+  EXPECT_EQ(target_velocity({0, 0}, {2, 0}, 0.5, 1.0), Vec2(0, 0));
+}
+
 namespace {
 RobotParams params() { return RobotParams{}; }  // 0.5 kg, 10 N, 100 px/m, 1/60 s
 }  // namespace

@@ -47,9 +47,12 @@ class Navigator {
 
   /// Waypoints around M's repositioning lane from the lane point nearest the
   /// robot to the lane point nearest `target`, the shorter way round unless
-  /// an obstacle blocks it, ending at `target`.
+  /// an obstacle blocks it, ending at `target`. While M moves along the unit
+  /// vector `moving` (a push), the way round its back is taken unless
+  /// blocked: a way that runs ahead of M's front meets M.
   std::vector<geom::Vec2> reposition_path(const geom::Vec2& robot, const geom::Vec2& target,
-                                          const geom::Polygon& object) const;
+                                          const geom::Polygon& object,
+                                          const std::optional<geom::Vec2>& moving = std::nullopt) const;
 
   /// True if no robot in `others` stands in the first `look_ahead` px of
   /// `path` from `from`: within `clearance` px of that stretch and not
@@ -89,7 +92,8 @@ class Navigator {
                                                                         double clearance) const;
   // The shorter way round that no obstacle blocks, if any.
   std::optional<std::vector<geom::Vec2>> lane_path(const geom::Vec2& robot, const geom::Vec2& target,
-                                                   const geom::Polygon& object, double clearance) const;
+                                                   const geom::Polygon& object, double clearance,
+                                                   const std::optional<geom::Vec2>& moving) const;
   // True if a robot on `path` would touch an obstacle.
   bool blocked(const std::vector<geom::Vec2>& path) const;
   /// Dijkstra over the visibility graph of `blocks`' corners from `start`

@@ -65,6 +65,12 @@ class RobotBrain {
     bool reached_rest = false;
   };
   std::optional<Detour> detour_;
+  /// The point the robot parked on last step, to carry its motion.
+  struct Station {
+    DriveKey key;
+    geom::Vec2 target;
+  };
+  std::optional<Station> station_;
 };
 
 }  // namespace rp::robot

@@ -14,8 +14,15 @@ struct Seek {
 
 /// Seek `target` from `position` at `speed` (px/s). With `arrive_radius` >
 /// 0 (px) the desired speed falls linearly inside that radius, so a robot
-/// parks on a rest point instead of orbiting it.
+/// parks on a rest point instead of orbiting it. `carry` (px/s) is the
+/// target's own velocity, added so a robot parked on a point that moves
+/// (a rest slot riding beside M) keeps it instead of trailing it by
+/// arrive_radius × its speed share; the desired speed stays within `speed`.
 Seek seek(const geom::Vec2& position, const geom::Vec2& velocity, const geom::Vec2& target, double speed,
-          double arrive_radius = 0.0);
+          double arrive_radius = 0.0, const geom::Vec2& carry = {0, 0});
+
+/// px/s: how fast a target went from `last` to `now` in `dt` s; zero for a
+/// move of more than `max_move` px, which is a new point, not motion.
+geom::Vec2 target_velocity(const geom::Vec2& last, const geom::Vec2& now, double dt, double max_move);
 
 }  // namespace rp::robot
