@@ -160,7 +160,13 @@ std::vector<Vec2> TargetProvider::taxi_path(const Query& q, const Member& m, con
   // visibility graph.
   if (!turn_come && q.step % kTaxiCheckSteps != 0) return {};
   const Specialty s = *m.specialty;
-  auto path = nav_.taxi_path(q.position, point_for(q, s, monitor_.rest_point(s)), object, pose.position());
+  const Vec2 to = point_for(q, s, monitor_.rest_point(s));
+  // A robot staged ahead taxis round the way M goes, not only round where
+  // it stands: two taxiing alongside a push at the top cruise to their
+  // slots at its end were caught by M and drove it 29 px off its line
+  // (exp3 at 48 robots).
+  auto path = monitor_.staged(q.robot_id) ? nav_.path_around(q.position, to, monitor_.staging_keep_out())
+                                          : nav_.taxi_path(q.position, to, object, pose.position());
   if (turn_come) return path;
   std::vector<Vec2> others;
   for (const auto& [id, p] : robots) {

@@ -206,3 +206,49 @@ TEST(TargetProvider, ARobotInThePushsWayLeavesAtOnceThroughAnotherInItsWay) {
   ASSERT_FALSE(m.in_push_way(beside));
   EXPECT_TRUE(path_of_4().empty()) << "beside M: it waits for its way";
 }
+
+TEST(TargetProvider, ARobotStagedAheadTaxisRoundTheWayMGoes) {
+  // 36 robots, a push north from (300, 300) then one east. A spare staged
+  // ahead that is still to taxi from behind M goes to its slot at the
+  // push's end round the way M goes, never across it: taxiing round only
+  // where M stood, two were caught by M coming up the same way.
+  scenario::Scenario sc = fleet_scenario();
+  Fleet fleet{sc};
+  for (std::uint16_t id = 1; id <= 36; ++id) fleet.register_robot(id);
+  fleet.start(1);
+  PathMonitor monitor{build_tasks({{300, 300, 0}, {300, 600, 0}, {600, 600, 0}}), kRect, params(), monitor_params()};
+  Navigator nav{{}, workspace()};
+  TargetProvider provider{fleet, monitor, nav, 10.0, 15};
+  std::vector<RobotView> views;
+  for (const auto& [id, m] : fleet.members()) views.push_back({id, *m.specialty, {30, 30}, false});
+  monitor.update(0, kPose, {0, 0}, views);
+  for (RobotView& r : views) r.position = monitor.point_for(monitor.rest_point(r.specialty), r.id, r.specialty);
+  monitor.rank_teams(views);
+  monitor.update(1, kPose, {0, 0}, views);
+  ASSERT_EQ(monitor.task().type, TaskType::Push);
+  const Polygon keep_out = monitor.staging_keep_out();
+  const Polygon placed = geom::transform(kRect, kPose);
+  int staged = 0;
+  for (const RobotView& r : views) {
+    if (!monitor.staged(r.id)) continue;
+    ++staged;
+    Query q;
+    q.robot_id = r.id;
+    q.step = 100000;
+    q.queries = query::kTaxiPath;
+    q.position = {300, 150};  // behind M: the straight way north runs up M's
+    RobotPositions none;
+    const auto path = provider.answer(q, placed, kPose, none).path;
+    ASSERT_FALSE(path.empty()) << r.id;
+    EXPECT_EQ(path.back(), *monitor.staged(r.id)) << "to its staged slot";
+    Vec2 prev = q.position;
+    for (const Vec2& w : path) {
+      for (double u = 0.0; u <= 1.0; u += 0.01) {
+        EXPECT_FALSE(geom::point_strictly_in_convex(prev + (w - prev) * u, keep_out, 0.5))
+            << "robot " << r.id << " crosses the way at " << (prev + (w - prev) * u).transpose();
+      }
+      prev = w;
+    }
+  }
+  EXPECT_GT(staged, 0);
+}
