@@ -577,21 +577,6 @@ bool PathMonitor::works_next(const RobotView& r) const {
   return sl.rank < push_workers(r.specialty, sl.size);
 }
 
-geom::Polygon PathMonitor::way_ahead() const {
-  if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Push || measure_.remaining <= 0.0) return {};
-  const Task& t = tasks_[index_];
-  const geom::Polygon m = geom::transform(stabilizer_.shape(), object_);
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Vec2& v : m) {
-    lo = std::min(lo, v.dot(t.axis));
-    hi = std::max(hi, v.dot(t.axis));
-  }
-  const double shift = std::min(hi - lo, measure_.remaining);
-  return geom::offset_convex(
-      geom::convex_hull(geom::translate(m, t.axis * shift), geom::translate(m, t.axis * measure_.remaining)),
-      0.5 * params_.robot_diameter);
-}
-
 bool PathMonitor::in_push_way(const Vec2& p) const {
   // Ahead of M's front face, where M runs into it in its first
   // kRepositionClearance diameters (within a robot's radius and a tenth):

@@ -75,37 +75,7 @@ bool TargetProvider::visible(const Query& q, Specialty s, const geom::Polygon& o
     return !geom::segment_intersects_convex(q.position, target, monitor_.staging_keep_out()) &&
            nav_.line_free(q.position, target);
   }
-  // A spare crossing in front of a push to its slot is run into: exp1's
-  // last push at 12 robots struck one coming back from ahead, turned 3.8°
-  // and went back 7 px.
-  if (crosses_way_ahead(q, s, target)) return false;
   return nav_.visible(q.position, target, outward_normal(q.visibility_target), object);
-}
-
-std::vector<Vec2> TargetProvider::way_round_ahead(const Vec2& from, const Vec2& target) const {
-  const geom::Polygon ahead = monitor_.way_ahead();
-  if (!geom::point_in_convex(from, ahead)) return nav_.path_around(from, target, ahead);
-  // In the way ahead of M: out sideways first, towards the target's side
-  // (its nearest edge may be the end M comes from).
-  const Vec2 axis = monitor_.task().axis;
-  Vec2 side{-axis.y(), axis.x()};
-  if ((target - from).dot(side) < 0.0) side = -side;
-  double out = 0.0;
-  for (const Vec2& v : ahead) out = std::max(out, (v - from).dot(side));
-  const Vec2 exit = from + side * (out + 1.0);
-  std::vector<Vec2> path{exit};
-  const auto rest = nav_.path_around(exit, target, ahead);
-  if (rest.empty()) return {};
-  path.insert(path.end(), rest.begin(), rest.end());
-  return path;
-}
-
-bool TargetProvider::crosses_way_ahead(const Query& q, Specialty s, const Vec2& target) const {
-  if (!monitor_.standing_by(q.robot_id, s) && q.visibility_target != monitor_.rest_point(s)) return false;
-  // One against M's front goes round M's lanes (the push waits for it).
-  const geom::Polygon ahead = monitor_.way_ahead();
-  return !ahead.empty() && !monitor_.in_push_way(q.position) &&
-         geom::segment_intersects_convex(q.position, target, ahead);
 }
 
 Vec2 TargetProvider::point_for(const Query& q, Specialty s, PointType t) const {
@@ -124,10 +94,6 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
   if (since < 0) return {};
   const Vec2 target = point_for(q, s, q.visibility_target);
   if (monitor_.staged(q.robot_id)) return nav_.path_around(q.position, target, monitor_.staging_keep_out());
-  if (crosses_way_ahead(q, s, target)) {
-    auto round = way_round_ahead(q.position, target);
-    if (!round.empty()) return round;
-  }
   // While M turns, its corners sweep the lanes round its sides: a robot
   // going to a place outside that disk (standing by) goes round the disk,
   // as a taxi does. Right adjusters following their standby slots round a

@@ -252,37 +252,3 @@ TEST(TargetProvider, ARobotStagedAheadTaxisRoundTheWayMGoes) {
   }
   EXPECT_GT(staged, 0);
 }
-
-TEST(TargetProvider, ARobotAheadOfAPushGoesOutOfItsWaySidewaysThenToItsSlot) {
-  // The push east from (300, 300) under way; the left adjuster stands 70 px
-  // ahead of M's front in the way M goes, its slot beside M to the north.
-  // Straight there it would cross M's way and be run into: it does not see
-  // its slot, and its way steps north out of the way first, then keeps out.
-  World w;
-  std::vector<RobotView> at_slots;
-  for (const auto& [id, m] : w.fleet.members()) {
-    const Specialty s = *m.specialty;
-    at_slots.push_back({id, s, w.monitor.point_for(w.monitor.rest_point(s), id, s), false});
-  }
-  w.monitor.rank_teams(at_slots);
-  w.monitor.update(1, kPose, {0, 0}, at_slots);
-  ASSERT_EQ(w.monitor.task().type, TaskType::Push);
-  const Polygon ahead = w.monitor.way_ahead();
-  ASSERT_FALSE(ahead.empty());
-  EXPECT_FALSE(geom::point_strictly_in_convex({300, 300}, ahead, 6.0)) << "M itself is not ahead of M";
-  EXPECT_TRUE(geom::point_in_convex({500, 300}, ahead)) << "the push's end is";
-  w.positions[2] = {420, 305};
-  const Answer a = w.ask(2, query::kVisibility | query::kRepositionPath, 100, {PointType::LeftRest},
-                         PointType::LeftRest);
-  EXPECT_FALSE(a.visible);
-  ASSERT_FALSE(a.path.empty());
-  EXPECT_GT(a.path.front().y(), 305.0) << "out to the north, its slot's side";
-  EXPECT_NEAR(a.path.front().x(), 420.0, 1e-9) << "sideways";
-  Vec2 prev = a.path.front();
-  for (const Vec2& p : a.path) {
-    for (double u = 0.01; u < 1.0; u += 0.01) {
-      EXPECT_FALSE(geom::point_strictly_in_convex(prev + (p - prev) * u, ahead, 0.5)) << "crosses M's way";
-    }
-    prev = p;
-  }
-}

@@ -134,11 +134,6 @@ class PathMonitor {
   /// push's end), grown by the innermost repositioning lane, px: a staged
   /// robot goes round it and sees its slot only past it.
   geom::Polygon staging_keep_out() const;
-  /// While a push runs, where M still goes beyond its front face (M from
-  /// one length on to the push's end), grown by a robot radius; empty
-  /// otherwise. A spare whose straight way to its slot crosses it goes
-  /// round it instead.
-  geom::Polygon way_ahead() const;
   /// Tasks begun so far (a re-issued task begins again): changes exactly
   /// when a new task starts.
   std::uint32_t tasks_begun() const { return tasks_begun_; }

@@ -69,12 +69,6 @@ class TargetProvider {
   /// The asking robot's own slot of point `t`, px.
   geom::Vec2 point_for(const Query& q, Specialty s, PointType t) const;
   /// Its lane round M to its target, empty while its turn has not come.
-  /// True if robot `q`, going to its rest slot or standing by, would cross
-  /// the way M still goes in this push on its straight way to `target`.
-  bool crosses_way_ahead(const Query& q, Specialty s, const geom::Vec2& target) const;
-  /// The way from `from` to `target` round the way M still goes: from
-  /// inside it, out sideways first, towards the target's side.
-  std::vector<geom::Vec2> way_round_ahead(const geom::Vec2& from, const geom::Vec2& target) const;
   std::vector<geom::Vec2> reposition_path(const Query& q, Specialty s, const geom::Polygon& object, const geom::Vec2& centre,
                                           const RobotPositions& robots) const;
   /// Its way from the entrance to its rest slot, empty until it is
