@@ -356,7 +356,7 @@ TEST(System, AHeavyMIsRefusedByThreeRobotsAndPushedByTwelve) {
   EXPECT_TRUE(r.summary["completed"].get<bool>()) << r.summary.dump(2);
   int pushers = 0;
   for (const json& m : r.summary["fleet"]) pushers += m["dealt"] == "pusher" ? 1 : 0;
-  EXPECT_EQ(pushers, 7) << "sized for 53 N of friction and the push's acceleration";
+  EXPECT_EQ(pushers, 8) << "sized for 53 N of friction and the acceleration to the top cruise";
 }
 
 TEST(System, ATeamOfTwoCompletesExperimentOne) {
