@@ -89,10 +89,13 @@ class BackgroundRun {
   void interrupt() const { kill(pid_, SIGINT); }
 
   /// Waits until the controller logs that the run started.
-  bool wait_for_start(std::chrono::seconds limit) {
+  bool wait_for_start(std::chrono::seconds limit) { return wait_for_log("run starts", limit); }
+
+  /// Waits until the controller's log says `text`, at most `limit`.
+  bool wait_for_log(const std::string& text, std::chrono::seconds limit) {
     const auto end = std::chrono::steady_clock::now() + limit;
     while (std::chrono::steady_clock::now() < end) {
-      if (read_file(fs::path(out_) / "logs" / "controller.log").find("run starts") != std::string::npos) return true;
+      if (read_file(fs::path(out_) / "logs" / "controller.log").find(text) != std::string::npos) return true;
       std::this_thread::sleep_for(50ms);
     }
     return false;
@@ -430,7 +433,10 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
   // The maze, twice exp1's length: at 6 robots exp1 ran on for 4560 steps
   // while the spawned robot was discovered, and it only taxied before the end.
   BackgroundRun run("spawned", "--scenario scenarios/exp6_maze.yaml --robots 6 --domain 76");
-  ASSERT_TRUE(run.wait_for_start(60s));
+  // Spawned as the run starts, a robot discovered before the first step is
+  // applied joins at step 0 (a fresh-clone CI run saw it): spawn it once
+  // the run is under way, at the first reposition's new deal.
+  ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
   const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 76 2>&1");
   EXPECT_NE(said.find("robot 7 started"), std::string::npos) << said;
   const auto r = run.wait(300s);
