@@ -152,12 +152,20 @@ bool PathMonitor::on_goal(double off) const {
   return off <= params_.final_tolerance || (!correction_slides() && off <= params_.final_window);
 }
 
+std::optional<Specialty> PathMonitor::correcting_side() const {
+  if (subtask_ == SubTask::DriftedLeft) return Specialty::LeftAdjuster;
+  if (subtask_ == SubTask::DriftedRight) return Specialty::RightAdjuster;
+  return std::nullopt;
+}
+
+int PathMonitor::team_workers(Specialty s) const {
+  const auto it = teams_.find(s);
+  return push_workers(s, it == teams_.end() ? 1 : std::max<int>(1, static_cast<int>(it->second.size())));
+}
+
 bool PathMonitor::correction_slides() const {
-  if (subtask_ != SubTask::DriftedLeft && subtask_ != SubTask::DriftedRight) return true;
-  const Specialty side = subtask_ == SubTask::DriftedLeft ? Specialty::LeftAdjuster : Specialty::RightAdjuster;
-  const auto it = teams_.find(side);
-  const int team = it == teams_.end() ? 1 : std::max<int>(1, static_cast<int>(it->second.size()));
-  return push_workers(side, team) * params_.force.per_pusher > params_.force.slide;
+  const auto side = correcting_side();
+  return !side || team_workers(*side) * params_.force.per_pusher > params_.force.slide;
 }
 
 bool PathMonitor::correction_pushes_back() const {
@@ -169,9 +177,9 @@ bool PathMonitor::correction_pushes_back() const {
   // tolerance of square to the push is square: a box's side tilted 0.4°
   // counted as leaning back, and its 8 pushers stood while its two
   // adjusters could not slide the 18-kg M (exp7_heavy, 12,000 steps).
-  if (subtask_ != SubTask::DriftedLeft && subtask_ != SubTask::DriftedRight) return false;
-  const PointType side = subtask_ == SubTask::DriftedLeft ? PointType::LeftBalance : PointType::RightBalance;
-  return stabilizer_.world_normal(side).dot(frame_task().axis) > std::sin(params_.orient_epsilon);
+  const auto side = correcting_side();
+  return side && stabilizer_.world_normal(balance_point_of(*side)).dot(frame_task().axis) >
+                     std::sin(params_.orient_epsilon);
 }
 
 double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& robot) const {
@@ -692,9 +700,7 @@ void PathMonitor::measure(const Vec2& c, double theta) {
     m.heading_error = geom::wrap_angle(theta - ft.theta);
     m.deviation = std::abs(m.lateral);
     m.deviation_rotate = false;
-    const auto pushers = teams_.find(Specialty::Pusher);
-    const int team = pushers == teams_.end() ? 1 : static_cast<int>(pushers->second.size());
-    m.cruise = cruise_share(params_.force, push_workers(Specialty::Pusher, team));
+    m.cruise = cruise_share(params_.force, team_workers(Specialty::Pusher));
   } else {
     // rotation_remaining keeps its value through a push frame.
     m.lateral = 0.0;

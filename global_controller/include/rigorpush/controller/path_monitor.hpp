@@ -241,6 +241,10 @@ class PathMonitor {
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// True while a realignment's push has a component back along the push.
   bool correction_pushes_back() const;
+  /// The adjusters a realignment's correction calls on, if one is under way.
+  std::optional<Specialty> correcting_side() const;
+  /// The push workers specialty `s`'s team has now (push_workers).
+  int team_workers(Specialty s) const;
   /// False while a realignment's correcting side is too weak to slide M at
   /// rest on its own (its workers' force against μ·m·g).
   bool correction_slides() const;
