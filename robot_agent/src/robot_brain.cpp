@@ -102,9 +102,11 @@ Decision RobotBrain::drive(const Situation& s, const Arbitration& a) {
   drive_.retarget(m.key);
   // A rest point moves with M; carried, a robot keeps it at any cruise. A
   // point that jumps further than MAX_SPEED and a half carries it in a
-  // step is a new point.
+  // step is a new point. Only a push's slot is carried: a rotation swings
+  // the pusher's slot round M, and a pusher carried round a corner spun
+  // into an adjuster's way (a trapezoid at 3 robots never finished).
   geom::Vec2 carry{0, 0};
-  if (m.arrive && station_ && station_->key == m.key) {
+  if (m.arrive && station_ && station_->key == m.key && s.info.task == TaskType::Push) {
     carry = target_velocity(station_->target, m.target, params_.time_step, 1.5 * params_.max_speed * params_.time_step);
   }
   station_ = m.arrive ? std::optional<Station>(Station{m.key, m.target}) : std::nullopt;

@@ -413,3 +413,19 @@ TEST(RobotBrain, ARobotParkedOnARestSlotRidingWithMKeepsItsPace) {
   ASSERT_TRUE(std::holds_alternative<Decision>(out));
   EXPECT_LT(std::get<Decision>(out).force.x(), -1.0);
 }
+
+TEST(RobotBrain, ARestSlotSwungRoundByARotationIsNotCarried) {
+  // During a rotation the pusher's rest slot swings round M's centre; the
+  // pusher parked on it holds it as a point (brakes onto it) instead of
+  // riding the swing.
+  RobotBrain b = working_brain(Specialty::Pusher);
+  ControllerInfo i = working_info(TaskType::Rotate);
+  i.rotation_dir = 1;
+  const auto at = [](std::uint32_t k) { return Vec2(0.75 * k, -58); };
+  for (std::uint32_t k = 10; k < 14; ++k) {
+    see(i, PointType::PushRest, at(k), true);
+    auto out = b.decide({k, at(k), {45, 0}}, i);
+    ASSERT_TRUE(std::holds_alternative<Decision>(out));
+    EXPECT_LT(std::get<Decision>(out).force.x(), -1.0) << k;
+  }
+}
