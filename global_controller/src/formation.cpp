@@ -199,10 +199,11 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   const auto c = edge_columns(st, t, slot.size, d);
   if (!c) return p;
   const int row = slot.rank / c->columns;
-  if (kind == Kind::Rotation && row > 0) {
-    // A couple needs no more force than one row gives, and a crowd queued
-    // behind a turning edge jams and shoves: the rest stand by at their
-    // rest slots.
+  if (kind == Kind::Rotation && row >= slot.couple_rows) {
+    // A light M's couple needs no more force than one row gives, and a
+    // crowd queued behind a turning edge jams and shoves: beyond the rows
+    // its torque needs, the rest stand by at their rest slots. The rows
+    // behind the first push the robot in front, as a push's columns do.
     return formation_point(st, rest_of_side(t), slot, d, free);
   }
   const int in_row = std::min(c->columns, slot.size - row * c->columns);
@@ -228,7 +229,46 @@ bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, 
   if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
   if (st.vertex_couple()) return slot.rank >= 1;
   const auto c = edge_columns(st, t, slot.size, d);
-  return c && slot.rank >= c->columns;
+  return c && slot.rank >= c->columns * std::max(1, slot.couple_rows);
+}
+
+namespace {
+
+// The levers of a full first row at rotation point t, N·m per N of push.
+std::vector<double> row_levers(const Stabilizer& st, PointType t, double metres_per_px, double d) {
+  std::vector<double> levers;
+  const auto cols = edge_columns(st, t, std::numeric_limits<int>::max(), d);
+  if (!cols) return levers;
+  const Vec2 c = st.body_to_world({0.0, 0.0});
+  const Vec2 in = -st.world_normal(t);
+  for (int k = 0; k < cols->columns; ++k) {
+    const Vec2 p = formation_point(st, t, {k, cols->columns, 1}, d);
+    levers.push_back(std::abs(geom::cross(p - c, in)) * metres_per_px);
+  }
+  return levers;
+}
+
+}  // namespace
+
+CoupleSize couple_size(const Stabilizer& st, PointType left, PointType right, double torque, double force,
+                       double metres_per_px, double d) {
+  CoupleSize out;
+  if (st.vertex_couple() || torque <= 0.0 || force <= 0.0) return out;
+  const std::array<std::vector<double>, 2> levers{row_levers(st, left, metres_per_px, d),
+                                                  row_levers(st, right, metres_per_px, d)};
+  if (levers[0].empty() || levers[1].empty()) return out;
+  // Members fill a side's columns in rank order, then queue behind them and
+  // push through the robot in front: member k acts at column k mod columns.
+  double given = 0.0;
+  for (int n = 1; n <= kMaxCoupleMembers; ++n) {
+    for (const auto& l : levers) given += force * l[static_cast<std::size_t>(n - 1) % l.size()];
+    out.members = n;
+    // A hair of slack, as for the pushers: an exact balance does not turn M.
+    if (given > torque * (1.0 + 1e-9)) break;
+  }
+  const int columns = static_cast<int>(std::min(levers[0].size(), levers[1].size()));
+  out.rows = std::max(1, (out.members + columns - 1) / columns);
+  return out;
 }
 
 }  // namespace rp::controller

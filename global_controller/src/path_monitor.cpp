@@ -337,7 +337,25 @@ PointType PathMonitor::couple_point(Specialty s) const {
 
 TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   const auto it = teams_.find(s);
-  return it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
+  TeamSlot sl = it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
+  sl.couple_rows = couple_needs().rows;
+  return sl;
+}
+
+CoupleSize PathMonitor::couple_needs() const {
+  // A reorientation turns M while it slides, when a small torque turns it:
+  // only a rotation in place must beat the floor's whole friction torque.
+  if (frame_task().type != TaskType::Rotate) return {};
+  return couple_size(stabilizer_, couple_point(Specialty::LeftAdjuster), couple_point(Specialty::RightAdjuster),
+                     params_.force.turn, params_.force.per_pusher, 1.0 / params_.force.px_per_metre,
+                     params_.robot_diameter);
+}
+
+int PathMonitor::couple_shortfall(Specialty s) const {
+  if (s == Specialty::Pusher) return 0;
+  const auto it = teams_.find(s);
+  const int have = it == teams_.end() ? 0 : static_cast<int>(it->second.size());
+  return std::max(0, couple_needs().members - have);
 }
 
 void PathMonitor::see_teams(const std::vector<RobotView>& robots) {

@@ -62,6 +62,25 @@ std::vector<RoleSwitch> switch_roles(const RoleNeeds& needs, std::vector<RoleHol
   return out;
 }
 
+std::vector<RoleSwitch> reinforce_couple(std::array<int, 2> short_by, std::vector<FreePusher> pushers,
+                                         const std::array<geom::Vec2, 2>& points, int keep_pushers) {
+  std::vector<RoleSwitch> out;
+  constexpr std::array<Specialty, 2> kSides{Specialty::LeftAdjuster, Specialty::RightAdjuster};
+  for (std::size_t side = 0; static_cast<int>(pushers.size()) > keep_pushers && (short_by[0] > 0 || short_by[1] > 0);
+       side = 1 - side) {
+    if (short_by[side] <= 0) continue;
+    const geom::Vec2 at = points[side];
+    const auto nearest = std::min_element(pushers.begin(), pushers.end(), [&](const FreePusher& a, const FreePusher& b) {
+      const double da = (a.position - at).norm(), db = (b.position - at).norm();
+      return da < db || (da == db && a.id < b.id);
+    });
+    out.push_back({nearest->id, kSides[side]});
+    pushers.erase(nearest);
+    --short_by[side];
+  }
+  return out;
+}
+
 std::array<Specialty, 3> nearest_deal(const std::array<std::vector<geom::Vec2>, 3>& teams,
                                       const std::array<geom::Vec2, 3>& rest, int min_pushers) {
   std::array<int, 3> perm{0, 1, 2};  // perm[team] = the specialty it takes

@@ -260,6 +260,7 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
   std::vector<RobotView> views = robot_views(w);
   monitor_->update(k, object_pose_, w.object_velocity, views, w.object_omega);
+  call_couple_now(k);
   redeal_for_reposition(k);
   switch_roles_now(k);
   if (monitor_->moves_completed() != moves_seen_) {
@@ -365,6 +366,40 @@ void Run::switch_roles_now(std::uint32_t k) {
   for (const RoleSwitch& sw : switch_roles(needs, holders)) {
     spdlog::info("step {}: robot {} switches to {}", k, sw.id, to_string(sw.to));
     fleet_.set_specialty(sw.id, sw.to);
+  }
+}
+
+void Run::call_couple_now(std::uint32_t k) {
+  const TaskType frame = monitor_->frame_task().type;
+  if (frame != TaskType::Rotate) {
+    // Back to the pushers before the next deal, which moves whole teams.
+    for (const std::uint16_t id : couple_called_) fleet_.set_specialty(id, Specialty::Pusher);
+    if (!couple_called_.empty()) spdlog::info("step {}: {} pusher(s) leave the couple", k, couple_called_.size());
+    couple_called_.clear();
+    return;
+  }
+  if (monitor_->subtask() == SubTask::TemporaryPush) return;
+  const std::array<int, 2> short_by{monitor_->couple_shortfall(Specialty::LeftAdjuster),
+                                    monitor_->couple_shortfall(Specialty::RightAdjuster)};
+  if (short_by[0] == 0 && short_by[1] == 0) return;
+  std::vector<FreePusher> pushers;
+  for (const auto& [id, m] : fleet_.members()) {
+    const auto at = positions_.find(id);
+    if (!m.lost && m.specialty == Specialty::Pusher && m.dealt == Specialty::Pusher && at != positions_.end()) {
+      pushers.push_back({id, at->second});
+    }
+  }
+  const auto calls = reinforce_couple(short_by, pushers,
+                                      {monitor_->couple_point_at(Specialty::LeftAdjuster),
+                                       monitor_->couple_point_at(Specialty::RightAdjuster)},
+                                      force_needs(scenario_).min_pushers);
+  if (calls.empty()) return;
+  const CoupleSize need = monitor_->couple_needs();
+  spdlog::info("step {}: the couple needs {} robot(s) a side in {} row(s); {} pusher(s) join it", k, need.members,
+               need.rows, calls.size());
+  for (const RoleSwitch& c : calls) {
+    fleet_.set_specialty(c.id, c.to);
+    couple_called_.push_back(c.id);
   }
 }
 

@@ -17,6 +17,27 @@ double cruise_share(const ForceNeeds& f, int pushers) {
   return std::min(top_cruise_share(), std::sqrt(2.0 * f.run_up * beyond / f.mass) / f.max_speed);
 }
 
+namespace {
+
+// The torque a rotation's couple needs, N·m. The couple pushes at most at
+// half MAX_SPEED (SpeedPolicy::couple), so M's farthest point turns at most
+// at that pace: reaching it within a robot diameter of arc, M's spin-up
+// takes I·ω²/(2·Δθ) with ω = v/r_max and Δθ = d/r_max.
+double turn_torque(const scenario::Scenario& s) {
+  const double k = 1.0 / s.physics.px_per_metre;  // m per px
+  const geom::Polygon& shape = s.object.vertices;
+  const geom::Vec2 c = geom::centroid(shape);
+  double r_max = 0.0;
+  for (const geom::Vec2& v : shape) r_max = std::max(r_max, (v - c).norm() * k);
+  const double friction = s.slide_force() * geom::mean_radius(shape) * k;
+  if (r_max <= 0.0) return friction;
+  const double omega = 0.5 * s.robots.max_speed * k / r_max;
+  const double arc = s.robots.diameter * k / r_max;
+  return friction + s.object.mass * geom::gyration_sq(shape) * k * k * omega * omega / (2.0 * arc);
+}
+
+}  // namespace
+
 ForceNeeds force_needs(const scenario::Scenario& s) {
   ForceNeeds f;
   const double v = cruise_speed(s) / s.physics.px_per_metre;          // m/s
@@ -29,6 +50,8 @@ ForceNeeds force_needs(const scenario::Scenario& s) {
   // that only just beats friction creeps and the stall watch takes it for
   // a stall.
   f.accelerate = s.object.mass * v * v / (2.0 * d);
+  f.px_per_metre = s.physics.px_per_metre;
+  f.turn = turn_torque(s);
   f.per_pusher = std::max(1e-9, s.robots.max_force - s.robots.mass * s.robots.linear_damping * v);
   // A hair of slack keeps an exact multiple (60 N against 6 × 10 N) from
   // counting as enough: equal forces do not move M.

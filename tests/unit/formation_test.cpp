@@ -155,3 +155,48 @@ TEST(Formation, AVertexCoupleTakesOneRobotASide) {
     }
   }
 }
+
+namespace {
+// The torque (N·m) the first `n` members a side of a couple give at 10 N,
+// 0.01 m per px, each at its column of a full first row (members beyond the
+// columns push through the robot in front of them).
+double couple_torque(const Stabilizer& st, int n) {
+  double t = 0.0;
+  for (const PointType p : {PointType::LeftRotCcw, PointType::RightRotCcw}) {
+    int cols = 0;  // the first row's columns: the members of a big team that do not stand by
+    while (!formation_standby(st, p, {cols, 20, 1}, 10.0)) ++cols;
+    for (int k = 0; k < n; ++k) {
+      const Vec2 at = formation_point(st, p, {k % cols, cols, 1}, 10.0);
+      t += 10.0 * std::abs(geom::cross(at, -st.world_normal(p))) * 0.01;
+    }
+  }
+  return t;
+}
+}  // namespace
+
+TEST(Formation, AHeavyMsCoupleIsTheFewestRobotsWhoseTorqueBeatsItsFriction) {
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  // A light M: one robot a side, in one row (and members beyond the first
+  // row stand by, as ever).
+  const CoupleSize light = couple_size(st, PointType::LeftRotCcw, PointType::RightRotCcw, 1.0, 10.0, 0.01, 10.0);
+  EXPECT_EQ(light.members, 1);
+  EXPECT_EQ(light.rows, 1);
+  EXPECT_TRUE(formation_standby(st, PointType::LeftRotCcw, {4, 6, light.rows}, 10.0));
+  // 50 N·m: four columns a side; the fewest members that beat it, and the
+  // rows they fill.
+  const CoupleSize heavy = couple_size(st, PointType::LeftRotCcw, PointType::RightRotCcw, 50.0, 10.0, 0.01, 10.0);
+  EXPECT_GT(couple_torque(st, heavy.members), 50.0);
+  EXPECT_LE(couple_torque(st, heavy.members - 1), 50.0);
+  EXPECT_EQ(heavy.rows, (heavy.members + 3) / 4);
+  EXPECT_GT(heavy.rows, 1);
+  // Its rows queue in their columns: a second-row member stands at its
+  // column's point (it pushes the robot in front), the ones beyond the
+  // rows stand by at their rest slots.
+  const int team = heavy.rows * 4 + 2;
+  const Vec2 front = formation_point(st, PointType::LeftRotCcw, {1, team, heavy.rows}, 10.0);
+  const Vec2 behind = formation_point(st, PointType::LeftRotCcw, {5, team, heavy.rows}, 10.0);
+  expect_point(behind, front.x(), front.y(), "queued in its column");
+  EXPECT_FALSE(formation_standby(st, PointType::LeftRotCcw, {5, team, heavy.rows}, 10.0));
+  EXPECT_TRUE(formation_standby(st, PointType::LeftRotCcw, {heavy.rows * 4, team, heavy.rows}, 10.0));
+}

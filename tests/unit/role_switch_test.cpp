@@ -6,6 +6,7 @@ using rp::Specialty;
 using rp::SubTask;
 using rp::TaskType;
 using namespace rp::controller;
+using rp::geom::Vec2;
 
 namespace {
 constexpr Specialty P = Specialty::Pusher, L = Specialty::LeftAdjuster, R = Specialty::RightAdjuster;
@@ -98,4 +99,23 @@ TEST(NearestDeal, TiesKeepTheDealAndThePushersKeepTheirForce) {
       std::vector<rp::geom::Vec2>{{-80, 0}, {-80, 10}}, std::vector<rp::geom::Vec2>{{0, 70}}, std::vector<rp::geom::Vec2>{{0, -70}}};
   const std::array<rp::geom::Vec2, 3> north{rp::geom::Vec2{0, -70}, rp::geom::Vec2{-80, 0}, rp::geom::Vec2{80, 0}};
   EXPECT_EQ(nearest_deal(teams, north, 2)[0], P);
+}
+
+TEST(ReinforceCouple, TheNearestPushersJoinTheSidesInTurnAndEnoughStayToPush) {
+  // Left point at (0, 50), right at (0, -50). Pushers 1..5 stand at
+  // y = 40, 30, -45, -10, 20: the left side takes 1 then 2, the right 3.
+  const std::vector<FreePusher> pushers{{1, {0, 40}}, {2, {0, 30}}, {3, {0, -45}}, {4, {0, -10}}, {5, {0, 20}}};
+  const auto calls = reinforce_couple({2, 1}, pushers, {Vec2(0, 50), Vec2(0, -50)}, 1);
+  ASSERT_EQ(calls.size(), 3u);
+  EXPECT_EQ(calls[0].id, 1);
+  EXPECT_EQ(calls[0].to, L);
+  EXPECT_EQ(calls[1].id, 3);
+  EXPECT_EQ(calls[1].to, R);
+  EXPECT_EQ(calls[2].id, 2);
+  EXPECT_EQ(calls[2].to, L);
+  // Keeping four of the five pushers, only one goes, to the left first.
+  const auto few = reinforce_couple({2, 1}, pushers, {Vec2(0, 50), Vec2(0, -50)}, 4);
+  ASSERT_EQ(few.size(), 1u);
+  EXPECT_EQ(few[0].id, 1);
+  EXPECT_TRUE(reinforce_couple({0, 0}, pushers, {Vec2(0, 50), Vec2(0, -50)}, 0).empty()) << "a light M's couple";
 }

@@ -116,3 +116,15 @@ TEST(TeamSizing, TheFleetDealsTheSizes) {
   EXPECT_EQ(light.at(Specialty::LeftAdjuster), 4);
   EXPECT_EQ(light.at(Specialty::RightAdjuster), 4);
 }
+
+TEST(TeamSizing, ARotationNeedsTheFloorsFrictionTorqueAndItsSpinUp) {
+  // μ·m·g times M's mean radius, the torque the physics server's friction
+  // joint holds M with, plus a small spin-up; both grow with the mass.
+  const auto s2 = box(2.0), s60 = box(60.0);
+  const double r = rp::geom::mean_radius(s2.object.vertices) / s2.physics.px_per_metre;  // m
+  const ForceNeeds light = force_needs(s2), heavy = force_needs(s60);
+  EXPECT_GT(light.turn, s2.slide_force() * r);
+  EXPECT_LT(light.turn, 1.2 * s2.slide_force() * r);
+  EXPECT_NEAR(heavy.turn / light.turn, 30.0, 1e-9);
+  EXPECT_DOUBLE_EQ(heavy.px_per_metre, s60.physics.px_per_metre);
+}

@@ -32,6 +32,9 @@ namespace rp::controller {
 struct TeamSlot {
   int rank = 0;
   int size = 1;
+  /// Rows a rotation point's columns keep (couple_rows); the members
+  /// beyond them stand by at their rest slots.
+  int couple_rows = 1;
 };
 
 /// Rank of `id` among `team_ids` (the active members of its specialty):
@@ -59,8 +62,26 @@ int formation_columns(const Stabilizer& st, PointType t, int team, double robot_
 /// queued behind the first row, ... (0 for the other kinds of point).
 int formation_row(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
 
+/// How big a rotation's couple must be: `members` robots a side, in `rows`
+/// rows of the side's columns.
+struct CoupleSize {
+  int members = 1;
+  int rows = 1;
+};
+
+/// Most robots a side of a couple is sized for.
+inline constexpr int kMaxCoupleMembers = 1000;
+
+/// The couple at rotation points `left` and `right` whose pushes beat
+/// `torque` (N·m), each robot pushing with `force` (N) at its column's
+/// lever, through the robots in front of it in a column; `metres_per_px`
+/// scales the levers. A light M's takes one robot a side in one row; so
+/// does a vertex couple (a vertex has room for one).
+CoupleSize couple_size(const Stabilizer& st, PointType left, PointType right, double torque, double force,
+                       double metres_per_px, double robot_diameter);
+
 /// True if member `slot` stands by at its rest slot instead of pushing at
-/// rotation point `t` (beyond the first row of a couple's columns).
+/// rotation point `t` (beyond the couple's rows of its columns).
 bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter);
 
 }  // namespace rp::controller

@@ -112,6 +112,14 @@ class PathMonitor {
   /// at 48 robots overshot every realignment, and the right side's took it
   /// back (push deviation 2.43%). Spares stand by at their rest slots.
   bool push_spare(std::uint16_t id, Specialty s) const;
+  /// The couple the current rotation needs (couple_size: one robot a side
+  /// in one row for a light M; so for every reorientation).
+  CoupleSize couple_needs() const;
+  /// Robots side `s` (an adjuster specialty) lacks for the couple's torque
+  /// now; 0 for the pushers.
+  int couple_shortfall(Specialty s) const;
+  /// Where side `s`'s couple point is now, px.
+  geom::Vec2 couple_point_at(Specialty s) const { return stabilizer_.point(couple_point(s)); }
   /// How many of a team of `team` robots of specialty `s` work at its
   /// balance point in a push: the force's count (cruise_pushers) in whole
   /// rows of the columns that many stand in, centred on the point as a team

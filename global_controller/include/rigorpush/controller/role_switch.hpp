@@ -47,6 +47,21 @@ struct RoleSwitch {
 /// or no robot is idle.
 std::vector<RoleSwitch> switch_roles(const RoleNeeds& needs, std::vector<RoleHolder> holders);
 
+/// A pusher free to join a rotation's couple, and where it stands (px).
+struct FreePusher {
+  std::uint16_t id = 0;
+  geom::Vec2 position{0, 0};
+};
+
+/// Pushers a heavy M's rotation calls into its couple (issue 13: "pushers
+/// rotate during rotations"): side 0 (left) and side 1 (right) lack
+/// `short_by` robots to fill the rows their torque needs, and the pushers
+/// nearest a side's couple point (`points`, px) go to it, the sides taking
+/// one in turn, left first, while more than `keep_pushers` remain (the
+/// temporary push needs them). Deterministic: ties go to the lower id.
+std::vector<RoleSwitch> reinforce_couple(std::array<int, 2> short_by, std::vector<FreePusher> pushers,
+                                         const std::array<geom::Vec2, 2>& points, int keep_pushers);
+
 /// A new deal for a reposition (issue 13: "the next push starts without a
 /// long reposition"): each team, the robots holding one specialty now
 /// (`teams`, indexed by Specialty, their positions in px), takes a whole

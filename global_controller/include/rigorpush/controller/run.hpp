@@ -186,6 +186,9 @@ class Run {
   void deal_nearest(std::uint32_t k);
   // Lends idle robots to the specialties this step needs and nobody holds.
   void switch_roles_now(std::uint32_t k);
+  // Calls pushers into a heavy M's rotation couple (reinforce_couple) and
+  // sends them back once the rotation is over.
+  void call_couple_now(std::uint32_t k);
   void lose(std::uint16_t id, std::uint32_t step);
   void record_step(std::uint32_t k);
   // Recovery (run_recovery.cpp).
@@ -233,6 +236,7 @@ class Run {
   RobotPositions positions_;
   std::map<std::uint16_t, Request> pending_;  ///< requests for a step not applied yet
   std::vector<std::uint16_t> lost_robots_;
+  std::vector<std::uint16_t> couple_called_;  ///< pushers lent to the current rotation's couple
   std::map<std::uint16_t, std::uint32_t> joined_step_;  ///< robots that joined a running experiment
   std::map<std::string, NodeTraffic> reports_;
   std::vector<TraceSample> samples_;  ///< for the plots

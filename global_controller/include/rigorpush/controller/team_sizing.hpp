@@ -33,6 +33,12 @@ struct ForceNeeds {
   double mass = 2.0;         ///< kg, M's
   double run_up = 0.1;       ///< m: the distance M reaches cruise speed in, a robot diameter
   double max_speed = 0.5;    ///< m/s, the robots' MAX_SPEED
+  /// N·m a rotation's couple must beat: the floor's friction torque on M
+  /// (μ·m·g times M's mean radius, as the physics server's friction joint
+  /// holds it) and what spins M up to the couple's pace within a robot
+  /// diameter of arc at its farthest point.
+  double turn = 0.0;
+  double px_per_metre = 100.0;  ///< the scenario's scale, for a couple's levers
 };
 
 /// The share of MAX_SPEED a push with `pushers` working pushers cruises at:
