@@ -224,6 +224,7 @@ void PathMonitor::begin_task(std::uint32_t step, const std::vector<RobotView>& r
   task_started_ = step;
   ++tasks_begun_;
   order_reposition(robots);
+  rank_workers_by_column();
   plan_staging();
   subtask_ = SubTask::None;
   couple_.restart(step);
@@ -393,6 +394,50 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
     }
   }
   order_reposition(robots);
+}
+
+void PathMonitor::rank_workers_by_column() {
+  // A heavy M's pushers walk from their rest rows into the balance point's
+  // columns. Ranked as their rest slots were, a member whose column lay to
+  // its side crossed the others and, packed in, pushed across its column
+  // instead of along it: 25 pushers of a 60-kg M walled in 62 px behind it
+  // gave it less than its friction. Taking the columns in the order the
+  // workers stand across the push, nobody crosses.
+  if (index_ >= tasks_.size() || tasks_[index_].type != TaskType::Push) return;
+  const auto team = teams_.find(Specialty::Pusher);
+  if (team == teams_.end()) return;
+  const int w = push_workers(Specialty::Pusher, static_cast<int>(team->second.size()));
+  if (w <= 1) return;
+  std::vector<std::uint16_t> workers(team->second.size());
+  for (const std::uint16_t id : team->second) {
+    const TeamSlot sl = team_slot(id, team->second, rank_key_);
+    workers[static_cast<std::size_t>(sl.rank)] = id;
+  }
+  workers.resize(static_cast<std::size_t>(w));
+  // Unranked (no deal yet), the team goes by id: its workers take the
+  // first keys and the spares stay after them.
+  const bool unranked = std::none_of(team->second.begin(), team->second.end(),
+                                     [&](std::uint16_t id) { return rank_key_.count(id) > 0; });
+  std::vector<int> keys;
+  for (const std::uint16_t id : workers) {
+    const auto k = rank_key_.find(id);
+    if ((!unranked && k == rank_key_.end()) || !positions_.count(id)) return;
+    keys.push_back(unranked ? static_cast<int>(keys.size()) : k->second);
+  }
+  const Vec2 n = stabilizer_.world_normal(PointType::PushBalance);
+  const Vec2 across(-n.y(), n.x());
+  std::vector<int> slots(static_cast<std::size_t>(w));
+  for (int r = 0; r < w; ++r) slots[static_cast<std::size_t>(r)] = r;
+  auto slot_at = [&](int r) {
+    return formation_point(stabilizer_, PointType::PushBalance, {r, w, 1}, params_.robot_diameter).dot(across);
+  };
+  std::stable_sort(slots.begin(), slots.end(), [&](int a, int b) { return slot_at(a) < slot_at(b) - 1e-9; });
+  std::stable_sort(workers.begin(), workers.end(), [&](std::uint16_t a, std::uint16_t b) {
+    return positions_.at(a).dot(across) < positions_.at(b).dot(across);
+  });
+  for (std::size_t i = 0; i < workers.size(); ++i) {
+    rank_key_[workers[i]] = keys[static_cast<std::size_t>(slots[i])];
+  }
 }
 
 void PathMonitor::order_reposition(const std::vector<RobotView>& robots) {

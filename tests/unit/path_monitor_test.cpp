@@ -751,6 +751,32 @@ TEST(PathMonitor, APushsSparePushersStandByAtTheirRestSlots) {
   EXPECT_TRUE(h.push_spare(12, Specialty::Pusher));
 }
 
+TEST(PathMonitor, AHeavyPushsWorkersTakeTheColumnsInTheOrderTheyStandAcross) {
+  // Five pushers of a heavy M (five a row on kRect's 66-px back edge) wait
+  // in rest rows of four: the fifth stands behind the first. Ranked as
+  // their rest slots, the fifth would walk to the outermost column across
+  // the third's way; at the push's start the columns go in the order the
+  // workers stand across the push, so no two cross.
+  MonitorParams heavy = monitor_params();
+  heavy.force.cruise_pushers = 5;
+  PathMonitor m(build_tasks({{0, 0, 0}, {100, 0, 0}}), kRect, params(), heavy);
+  std::vector<RobotView> team;
+  for (std::uint16_t id = 1; id <= 5; ++id) team.push_back({id, Specialty::Pusher, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  for (auto& r : team) r.position = m.point_for(PointType::PushRest, r.id, Specialty::Pusher);
+  for (std::uint32_t k = 1; k < 400 && m.task().type != TaskType::Push; ++k) m.update(k, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  for (const auto& a : team) {
+    for (const auto& b : team) {
+      if (a.position.y() >= b.position.y() - 1e-9) continue;
+      EXPECT_LE(m.point_for(PointType::PushBalance, a.id, Specialty::Pusher).y(),
+                m.point_for(PointType::PushBalance, b.id, Specialty::Pusher).y())
+          << a.id << " stands below " << b.id;
+    }
+  }
+}
+
 TEST(PathMonitor, AnAdjusterTeamWorksWithTheForcesCountCentredOnItsPoint) {
   // 12 left adjusters, a light M: one robot slides it, so one works, at the
   // balance point itself; the other 11 stand by at their rest slots and the

@@ -276,6 +276,9 @@ class PathMonitor {
   /// The order each team sets off in the current reposition: the next
   /// task's workers first, then outermost first.
   void order_reposition(const std::vector<RobotView>& robots);
+  /// At a push's start, ranks its pushers' workers by where they stand
+  /// across the push, so each takes the column nearest it.
+  void rank_workers_by_column();
   /// A path whose last task left C off the goal (a rotation's drift, a push
   /// overrun): one more push (with its reposition) brings C back onto it.
   void append_final_recentre(const geom::Vec2& c);
