@@ -158,10 +158,12 @@ std::optional<Specialty> PathMonitor::correcting_side() const {
   return std::nullopt;
 }
 
-int PathMonitor::team_workers(Specialty s) const {
+int PathMonitor::team_size(Specialty s) const {
   const auto it = teams_.find(s);
-  return push_workers(s, it == teams_.end() ? 1 : std::max<int>(1, static_cast<int>(it->second.size())));
+  return it == teams_.end() ? 0 : static_cast<int>(it->second.size());
 }
+
+int PathMonitor::team_workers(Specialty s) const { return push_workers(s, std::max(1, team_size(s))); }
 
 bool PathMonitor::correction_slides() const {
   const auto side = correcting_side();
@@ -354,9 +356,7 @@ CoupleSize PathMonitor::couple_needs() const {
 
 int PathMonitor::couple_shortfall(Specialty s) const {
   if (s == Specialty::Pusher) return 0;
-  const auto it = teams_.find(s);
-  const int have = it == teams_.end() ? 0 : static_cast<int>(it->second.size());
-  return std::max(0, couple_needs().members - have);
+  return std::max(0, couple_needs().members - team_size(s));
 }
 
 void PathMonitor::see_teams(const std::vector<RobotView>& robots) {

@@ -26,9 +26,7 @@ namespace {
 double turn_torque(const scenario::Scenario& s) {
   const double k = 1.0 / s.physics.px_per_metre;  // m per px
   const geom::Polygon& shape = s.object.vertices;
-  const geom::Vec2 c = geom::centroid(shape);
-  double r_max = 0.0;
-  for (const geom::Vec2& v : shape) r_max = std::max(r_max, (v - c).norm() * k);
+  const double r_max = geom::sweep_radius(shape, geom::centroid(shape)) * k;
   const double friction = s.slide_force() * geom::mean_radius(shape) * k;
   if (r_max <= 0.0) return friction;
   const double omega = 0.5 * s.robots.max_speed * k / r_max;

@@ -251,6 +251,8 @@ class PathMonitor {
   bool correction_pushes_back() const;
   /// The adjusters a realignment's correction calls on, if one is under way.
   std::optional<Specialty> correcting_side() const;
+  /// Active members of specialty `s` now.
+  int team_size(Specialty s) const;
   /// The push workers specialty `s`'s team has now (push_workers).
   int team_workers(Specialty s) const;
   /// False while a realignment's correcting side is too weak to slide M at
