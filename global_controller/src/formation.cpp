@@ -30,6 +30,7 @@ constexpr int kMaxRestCandidates = 400;
 constexpr int kWideColumns = 8;  // extra columns each side when the rows are walled in
 constexpr int kWideRows = 6;
 constexpr double kColumnSpacing = 1.1;  // robot diameters between two columns on an edge
+constexpr double kRestSpacing = 1.6;    // robot diameters between two places of the rest rows
 
 Kind kind_of(PointType t) {
   switch (t) {
@@ -144,6 +145,112 @@ std::optional<EdgeColumns> edge_columns(const Stabilizer& st, PointType t, int t
   return c;
 }
 
+// The block of rest slots a heavy push's workers take in balance point b's
+// columns: each straight behind the column it pushes in, the first row at
+// the rest point's distance from M, further rows 1.1 diameters apart
+// outwards. Walking up its column, nobody crosses: packed in from rows
+// wider than the edge, 26 pushers of a 60-kg M wedged between each other's
+// columns and gave it less than its friction (a physics probe with the
+// same pushers: from wide rows M does not move; from their columns 20 move
+// it).
+struct ColumnBlock {
+  PointType balance = PointType::PushBalance;
+  Vec2 origin{0, 0}, along{1, 0}, out{0, 1};  // the balance point, its edge, outwards
+  double depth = 0.0;                         // the first row's distance from the edge, px
+  double lo = 0.0, hi = 0.0;                  // the columns' span along the edge, px from origin
+  double end = 0.0;                           // the last row's distance, px
+  int columns = 1;
+  int workers = 0;
+  double spacing = 0.0;
+
+  ColumnBlock(const Stabilizer& st, PointType rest, int team_workers, double d) : workers(team_workers) {
+    const PointType b = balance = balance_of_rest(rest);
+    origin = st.point(b);
+    out = st.world_normal(rest);
+    along = Vec2(-out.y(), out.x());
+    depth = (st.point(rest) - origin).dot(out);
+    columns = formation_columns(st, b, workers, d);
+    spacing = kColumnSpacing * d;
+    lo = std::numeric_limits<double>::max();
+    hi = -lo;
+    for (int k = 0; k < std::min(columns, workers); ++k) {
+      const double s = (formation_point(st, b, {k, workers, 1}, d) - origin).dot(along);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    end = depth + ((workers - 1) / columns) * spacing;
+  }
+  Vec2 slot(const Stabilizer& st, int rank, double d) const {
+    const Vec2 on_edge = formation_point(st, balance, {rank, workers, 1}, d);
+    return on_edge + out * (depth + (rank / columns) * spacing);
+  }
+  // True for a point behind the edge within `gap` (px) of the block.
+  bool covers(const Vec2& p, double gap) const {
+    const Vec2 v = p - origin;
+    const double s = v.dot(along), h = v.dot(out);
+    return h > 0.0 && s > lo - gap && s < hi + gap && h < end + gap;
+  }
+};
+
+// Member `slot`'s place at rest point t: a heavy push's workers in their
+// columns (ColumnBlock), the others in rows parallel to the edge.
+Vec2 rest_slot(const Stabilizer& st, PointType t, const TeamSlot& slot, double d, const FreePoint& free) {
+  const Vec2 p = st.point(t);
+  const Vec2 base = st.point(balance_of_rest(t));
+  const EdgeFrame f = edge_frame(st, t);
+  const double spacing = kRestSpacing * d;
+  const int per_row = std::max(3, static_cast<int>(f.len / spacing));
+  // The place `column` spacings along the edge from p, `row` rows out.
+  auto place = [&](double column, int row) -> Vec2 {
+    return p + f.along * (column * spacing) + st.world_normal(t) * (row * spacing);
+  };
+  auto candidate = [&](int i, int in_row) { return place(centred_offset(i % per_row, in_row), i / per_row); };
+  std::optional<ColumnBlock> block;
+  int index = slot.rank;  // among the rows' places
+  if (slot.workers > 1 && slot.workers <= slot.size) {
+    block.emplace(st, t, slot.workers, d);
+    // A worker whose column place is free rests there; the others (spares,
+    // workers whose place is walled off) take the rows' places in turn.
+    for (int k = 0; k < std::min(slot.rank + 1, slot.workers); ++k) {
+      const Vec2 c = block->slot(st, k, d);
+      if (free && !free(base, c)) continue;
+      if (k == slot.rank) return c;
+      --index;
+    }
+  } else if (!free) {
+    const int row = slot.rank / per_row;
+    return candidate(slot.rank, std::min(per_row, slot.size - row * per_row));
+  }
+  // A place of the rows keeps the rows' spacing from the block.
+  auto open = [&](const Vec2& c) {
+    return (!free || free(base, c)) && !(block && block->covers(c, kRestSpacing * d - 1e-9));
+  };
+  // The index-th open place of the rows (full rows, so skipping one keeps
+  // the others where they were).
+  int seen = 0;
+  for (int i = 0; i < kMaxRestCandidates; ++i) {
+    const Vec2 c = candidate(i, per_row);
+    if (!open(c)) continue;
+    if (seen++ == index) return c;
+  }
+  // A wall close beside the edge leaves room for a row or two: the rest
+  // of the team widens the rows along the edge instead, the columns
+  // nearest the row first (exp4's 16 left adjusters between the 12-gon
+  // and a wall 49 px away; with no place of their own they all crowded
+  // onto the point and pressed the nearest into M).
+  const double half = 0.5 * (per_row - 1);
+  for (int w = 1; w <= kWideColumns; ++w) {
+    for (int row = 0; row < kWideRows; ++row) {
+      for (const double side : {1.0, -1.0}) {
+        const Vec2 c = place(side * (half + w), row);
+        if (!open(c)) continue;
+        if (seen++ == index) return c;
+      }
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double d, const FreePoint& free) {
@@ -153,44 +260,7 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   if (slot.size <= 1 && (!free || kind_of(t) != Kind::Rest || free(base, p))) return p;
   const Kind kind = kind_of(t);
   if (kind == Kind::Orientation) return p;
-  if (kind == Kind::Rest) {
-    const EdgeFrame f = edge_frame(st, t);
-    const double spacing = 1.6 * d;
-    const int per_row = std::max(3, static_cast<int>(f.len / spacing));
-    // The place `column` spacings along the edge from p, `row` rows out.
-    auto place = [&](double column, int row) -> Vec2 {
-      return p + f.along * (column * spacing) + st.world_normal(t) * (row * spacing);
-    };
-    auto candidate = [&](int i, int in_row) { return place(centred_offset(i % per_row, in_row), i / per_row); };
-    if (!free) {
-      const int row = slot.rank / per_row;
-      return candidate(slot.rank, std::min(per_row, slot.size - row * per_row));
-    }
-    // The rank-th free place of the rows (full rows, so skipping one keeps
-    // the others where they were).
-    int seen = 0;
-    for (int i = 0; i < kMaxRestCandidates; ++i) {
-      const Vec2 c = candidate(i, per_row);
-      if (!free(base, c)) continue;
-      if (seen++ == slot.rank) return c;
-    }
-    // A wall close beside the edge leaves room for a row or two: the rest
-    // of the team widens the rows along the edge instead, the columns
-    // nearest the row first (exp4's 16 left adjusters between the 12-gon
-    // and a wall 49 px away; with no place of their own they all crowded
-    // onto the point and pressed the nearest into M).
-    const double half = 0.5 * (per_row - 1);
-    for (int w = 1; w <= kWideColumns; ++w) {
-      for (int row = 0; row < kWideRows; ++row) {
-        for (const double side : {1.0, -1.0}) {
-          const Vec2 c = place(side * (half + w), row);
-          if (!free(base, c)) continue;
-          if (seen++ == slot.rank) return c;
-        }
-      }
-    }
-    return p;
-  }
+  if (kind == Kind::Rest) return rest_slot(st, t, slot, d, free);
   if (kind == Kind::Rotation && st.vertex_couple()) {
     // One robot a side: a vertex has room for one, and a second on the
     // edge side alone would unbalance the pushes that cancel.
@@ -213,6 +283,13 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
   const double centre = std::clamp(c->at, c->lo + half, std::max(c->lo + half, c->hi - half));
   const double s = centre + centred_offset(slot.rank % c->columns, in_row) * spacing;
   return c->a + c->along * std::clamp(s, c->lo, c->hi);
+}
+
+bool in_column_block(const Stabilizer& st, PointType t, const TeamSlot& slot, const Vec2& p, double d) {
+  if (kind_of(t) != Kind::Rest || slot.workers <= 1 || slot.workers > slot.size || slot.rank >= slot.workers) {
+    return false;
+  }
+  return ColumnBlock(st, t, slot.workers, d).covers(p, d);
 }
 
 int formation_columns(const Stabilizer& st, PointType t, int team, double d) {

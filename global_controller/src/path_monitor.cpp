@@ -342,7 +342,12 @@ TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   const auto it = teams_.find(s);
   TeamSlot sl = it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
   sl.couple_rows = couple_needs().rows;
+  sl.workers = resting_workers(s, sl.size);
   return sl;
+}
+
+int PathMonitor::resting_workers(Specialty s, int team) const {
+  return frame_task().type == TaskType::Push ? push_workers(s, team) : 0;
 }
 
 CoupleSize PathMonitor::couple_needs() const {
@@ -381,7 +386,8 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
     const int n = static_cast<int>(team.size());
     std::vector<bool> placed(team.size(), false);
     for (int k = 0; k < n; ++k) {
-      const Vec2 p = formation_point(stabilizer_, rest_point_of(s), {k, n}, params_.robot_diameter, free_);
+      const Vec2 p =
+          formation_point(stabilizer_, rest_point_of(s), {k, n, 1, resting_workers(s, n)}, params_.robot_diameter, free_);
       std::size_t best = team.size();
       for (std::size_t i = 0; i < team.size(); ++i) {
         if (placed[i]) continue;
@@ -677,6 +683,16 @@ bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
     // Each member has a rest slot of its own (formation.hpp): ready means at it.
     const Vec2 slot = point_for(rest_point(r.specialty), r.id, r.specialty);
     if ((r.position - slot).norm() <= kReadyRadius * params_.robot_diameter) continue;
+    // A heavy push's worker anywhere behind the edge by its column's rest
+    // block walks up into its column from there. Waiting for it at its own
+    // slot waited for ever: its block is a wall of robots 11 px apart, and
+    // one that came round M to the wrong side of a row (exp7_heavy at 12
+    // robots: 19 px off, in front of the first row) or two with slots
+    // across each other in the second row spun there until the timeout.
+    if (push && in_column_block(stabilizer_, rest_point(r.specialty), this->slot(r.id, r.specialty), r.position,
+                                params_.robot_diameter)) {
+      continue;
+    }
     if (works_next(r)) return false;
     // A push's spares may be anywhere but in M's way: a team going round M
     // from ahead of it to a side, still in front when the workers were

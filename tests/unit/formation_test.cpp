@@ -138,6 +138,61 @@ TEST(Formation, WalledInRestRowsWidenAlongTheEdge) {
   }
 }
 
+TEST(Formation, AHeavyPushsWorkersRestStraightBehindTheirColumns) {
+  // 12 of 16 pushers work a heavy push on the 66 px back edge x = -50: 5
+  // columns (y = 0, ±11, ±22), 3 rows. Each worker rests in its column, the
+  // first row at the rest point's 25 px, the next 11 px further out, so it
+  // walks straight up to its point; the 4 spares rest clear of that block.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  const double d = 10.0;
+  std::vector<Vec2> slots;
+  for (int r = 0; r < 16; ++r) slots.push_back(formation_point(st, PointType::PushRest, {r, 16, 1, 12}, d));
+  for (int r = 0; r < 12; ++r) {
+    const Vec2 column = formation_point(st, PointType::PushBalance, {r, 12}, d);
+    EXPECT_NEAR(slots[r].y(), column.y(), 1e-9) << "worker " << r;
+    EXPECT_NEAR(slots[r].x(), -75 - 11 * (r / 5), 1e-9) << "worker " << r;
+  }
+  for (int r = 12; r < 16; ++r) {
+    for (int w = 0; w < 12; ++w) EXPECT_GE((slots[r] - slots[w]).norm(), 1.6 * d - 1e-9) << "spare " << r << ", worker " << w;
+  }
+  // A wall 45 px behind the edge takes the third row's places: those two
+  // workers rest where the spares do, every place still its own.
+  auto before_wall = [](const Vec2&, const Vec2& c) { return c.x() > -95; };
+  std::vector<Vec2> walled;
+  for (int r = 0; r < 16; ++r) {
+    walled.push_back(formation_point(st, PointType::PushRest, {r, 16, 1, 12}, d, before_wall));
+    EXPECT_GT(walled.back().x(), -95) << r;
+  }
+  for (int r = 0; r < 10; ++r) EXPECT_NEAR((walled[r] - slots[r]).norm(), 0.0, 1e-9) << r;
+  for (std::size_t i = 0; i < walled.size(); ++i) {
+    for (std::size_t j = i + 1; j < walled.size(); ++j) EXPECT_GE((walled[i] - walled[j]).norm(), d) << i << ", " << j;
+  }
+  // A light push (one worker) keeps the ordinary rows.
+  expect_point(formation_point(st, PointType::PushRest, {1, 16, 1, 1}, d),
+               formation_point(st, PointType::PushRest, {1, 16}, d).x(),
+               formation_point(st, PointType::PushRest, {1, 16}, d).y(), "light");
+}
+
+TEST(Formation, AHeavyPushsWorkerBehindTheEdgeByItsBlockMayWalkUpFromThere) {
+  // The block of 12 workers on the back edge x = -50 (5 columns, y within
+  // ±22, rows at x = -75, -86, -97): a worker between M and the first row or
+  // beside its own slot is where it walks up into its column from; one
+  // beside M, or far behind, is not; nor is a spare, nor a light push's.
+  Stabilizer st(kRect, params());
+  st.update({0, 0, 0}, {1, 0});
+  const double d = 10.0;
+  const TeamSlot worker{7, 16, 1, 12};
+  EXPECT_TRUE(in_column_block(st, PointType::PushRest, worker, {-62, 3}, d));   // in front of the first row
+  EXPECT_TRUE(in_column_block(st, PointType::PushRest, worker, {-100, -28}, d));  // by the last row's corner
+  EXPECT_FALSE(in_column_block(st, PointType::PushRest, worker, {-40, 40}, d));   // beside M
+  EXPECT_FALSE(in_column_block(st, PointType::PushRest, worker, {-120, 0}, d));   // far behind
+  EXPECT_FALSE(in_column_block(st, PointType::PushRest, worker, {-75, 40}, d));   // off to the side
+  EXPECT_FALSE(in_column_block(st, PointType::PushRest, {13, 16, 1, 12}, {-62, 3}, d));  // a spare
+  EXPECT_FALSE(in_column_block(st, PointType::PushRest, {0, 16, 1, 1}, {-62, 3}, d));    // a light push
+  EXPECT_FALSE(in_column_block(st, PointType::PushBalance, worker, {-62, 3}, d));
+}
+
 TEST(Formation, AVertexCoupleTakesOneRobotASide) {
   const Polygon acute{{-48.6, -26.05}, {46.87, -26.05}, {1.73, 52.1}};
   Stabilizer st(acute, StabilizerParams{});

@@ -6,7 +6,8 @@
 // hundreds of such collisions per run and M strays at 48 robots). Here the
 // controller gives each member its own slot around the stabilizer's point:
 //  - rest points: a row parallel to the point's edge, 1.6 diameters apart,
-//    further rows outwards;
+//    further rows outwards; a heavy push's workers (several pushing in
+//    columns) rest in their columns instead, straight behind them;
 //  - balance and rotation points: columns along the point's edge, a little
 //    more than a diameter apart, placed symmetrically about the point so the
 //    team's pushes still act through it (rotation points stay on their side
@@ -35,6 +36,11 @@ struct TeamSlot {
   /// Rows a rotation point's columns keep (couple_rows); the members
   /// beyond them stand by at their rest slots.
   int couple_rows = 1;
+  /// Members of the team a push sets to work at its balance point
+  /// (push_workers); above one, ranks below it rest in that point's columns,
+  /// straight behind the column each pushes in, and the rest of the team in
+  /// the rows beyond. 0 or 1: every rank in the rows.
+  int workers = 0;
 };
 
 /// Rank of `id` among `team_ids` (the active members of its specialty):
@@ -53,6 +59,13 @@ using FreePoint = std::function<bool(const geom::Vec2& from, const geom::Vec2& p
 /// rejects (a row running into a wall or an obstacle) are skipped.
 geom::Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, double robot_diameter,
                            const FreePoint& free = {});
+
+/// True if `p` lies where worker `slot` of a heavy push may walk up into its
+/// column from: behind the balance point's edge, within a diameter of the
+/// block of rest slots in its columns (TeamSlot::workers). False for a
+/// spare, a light push, a point other than a rest point.
+bool in_column_block(const Stabilizer& st, PointType t, const TeamSlot& slot, const geom::Vec2& p,
+                     double robot_diameter);
 
 /// Columns a team of `team` robots stands in at balance point `t` (1 for
 /// the other kinds of point).

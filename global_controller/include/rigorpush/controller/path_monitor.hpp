@@ -129,6 +129,10 @@ class PathMonitor {
   /// off its line (a row of 5 of exp1's 16 left adjusters at 48 robots threw
   /// C from 0.5 px left to 0.5 px right in every realignment; one does not).
   int push_workers(Specialty s, int team) const;
+  /// The workers a team of `team` rests in its balance point's columns
+  /// (TeamSlot::workers): the push's workers while the frame is a push, 0
+  /// otherwise.
+  int resting_workers(Specialty s, int team) const;
   /// True if the robot's working point now is a place to stand by (a
   /// push's spare, a couple's members beyond its first row): its reply says
   /// so and it counts as waiting there, not working.
