@@ -359,6 +359,22 @@ CoupleSize PathMonitor::couple_needs() const {
                      params_.robot_diameter);
 }
 
+int PathMonitor::largest_couple() const {
+  int most = 1;
+  for (const Task& t : tasks_) {
+    if (t.type != TaskType::Rotate) continue;
+    Stabilizer st = stabilizer_;
+    st.reset_memory();
+    st.update({t.from.x(), t.from.y(), t.theta}, geom::rotate(t.axis, -t.theta), true);
+    const bool ccw = t.rotation_dir > 0;
+    const CoupleSize c = couple_size(st, couple_point_of(Specialty::LeftAdjuster, ccw),
+                                     couple_point_of(Specialty::RightAdjuster, ccw), params_.force.turn,
+                                     params_.force.per_pusher, 1.0 / params_.force.px_per_metre, params_.robot_diameter);
+    most = std::max(most, c.members);
+  }
+  return most;
+}
+
 int PathMonitor::couple_shortfall(Specialty s) const {
   if (s == Specialty::Pusher) return 0;
   return std::max(0, couple_needs().members - team_size(s));

@@ -27,7 +27,18 @@ double total_rotation(const std::vector<geom::Pose>& poses) {
 std::optional<std::string> Run::push_force_problem() const {
   int robots = 0;
   for (const auto& [id, m] : fleet_.members()) robots += m.lost ? 0 : 1;
-  return too_weak(scenario_, robots);
+  if (auto weak = too_weak(scenario_, robots)) return weak;
+  // Every robot can join a rotation's couple (role_switch.hpp), but a team
+  // smaller than both sides of it never turns M: refused now, not after a
+  // stall, a re-plan and a second stall (a 60-kg M at 24 robots: a couple
+  // of 13 a side, 4561 steps to fail).
+  const int couple = monitor_ ? monitor_->largest_couple() : 1;
+  if (robots >= 2 * couple) return std::nullopt;
+  return fmt::format(
+      "M's rotation needs {:.1f} N·m against the floor ({:g} kg, floor friction {:g}): a couple of {} robot(s) a "
+      "side of {:.1f} N, {} robots; the team has {}",
+      force_needs(scenario_).turn, scenario_.object.mass, scenario_.object.floor_friction, couple,
+      scenario_.robots.max_force, 2 * couple, robots);
 }
 
 std::vector<Task> Run::tasks_for(const std::vector<geom::Pose>& poses) const {

@@ -202,7 +202,7 @@ TEST(Formation, AVertexCoupleTakesOneRobotASide) {
     const Vec2 first = formation_point(st, t, team_slot(1, {1, 2, 3}), 10.0);
     EXPECT_LT((first - st.point(t)).norm(), 1e-9) << to_string(t);
     EXPECT_FALSE(formation_standby(st, t, team_slot(1, {1, 2, 3}), 10.0));
-    for (const std::uint16_t id : {2, 3}) {
+    for (const std::uint16_t id : {std::uint16_t{2}, std::uint16_t{3}}) {
       EXPECT_TRUE(formation_standby(st, t, team_slot(id, {1, 2, 3}), 10.0)) << to_string(t) << " " << id;
       const PointType rest = t == PointType::LeftRotCcw ? PointType::LeftRest : PointType::RightRest;
       const Vec2 at = formation_point(st, t, team_slot(id, {1, 2, 3}), 10.0);

@@ -382,6 +382,30 @@ TEST(Run, ATeamTooWeakForMsFloorFrictionEndsTheRunAtTheStart) {
             "the team has 3 (30.0 N at most)");
 }
 
+TEST(Run, ATeamSmallerThanARotationsCoupleEndsTheRunAtTheStart) {
+  // Heavy enough that one robot's push still slides M with the others
+  // adjusting, but turning it in place takes more than one robot a side:
+  // three robots are refused before the first step, not after two stalls.
+  auto s = small_scenario();
+  s.object.mass = 6.5;  // 19.1 N: two pushers slide it
+  PlanResult turn = straight_plan();
+  turn.poses = {{300, 300, 0}, {300, 300, geom::kPi / 2}, {300, 500, geom::kPi / 2}};
+  turn.rotations = 1;
+  RunCore run(s, RunParams{}, t0);
+  run.on_plan(turn);
+  for (std::uint16_t id = 1; id <= 3; ++id) run.on_request(registration(id));
+  run.tick(t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::Failed);
+  EXPECT_NE(run.failure().find("M's rotation needs"), std::string::npos) << run.failure();
+  EXPECT_NE(run.failure().find("the team has 3"), std::string::npos) << run.failure();
+  // The same team and M on a plan without a rotation runs.
+  RunCore straight(s, RunParams{}, t0);
+  straight.on_plan(straight_plan());
+  for (std::uint16_t id = 1; id <= 3; ++id) straight.on_request(registration(id));
+  straight.tick(t0 + seconds(1));
+  EXPECT_EQ(straight.phase(), RunPhase::Running) << straight.failure();
+}
+
 TEST(Run, ARobotRegisteringAfterTheEndIsToldTheRunIsOver) {
   RunCore run = running();
   run.interrupt();

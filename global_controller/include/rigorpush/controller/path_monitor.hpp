@@ -115,6 +115,9 @@ class PathMonitor {
   /// The couple the current rotation needs (couple_size: one robot a side
   /// in one row for a light M; so for every reorientation).
   CoupleSize couple_needs() const;
+  /// The most robots a side any rotation of the plan needs in its couple
+  /// (couple_size at each rotation's pose and frame); 1 without rotations.
+  int largest_couple() const;
   /// Robots side `s` (an adjuster specialty) lacks for the couple's torque
   /// now; 0 for the pushers.
   int couple_shortfall(Specialty s) const;
