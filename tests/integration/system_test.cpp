@@ -362,6 +362,23 @@ TEST(System, AHeavyMIsRefusedByThreeRobotsAndPushedByTwelve) {
   EXPECT_EQ(pushers, 8) << "sized for 53 N of friction and the acceleration to the top cruise";
 }
 
+TEST(System, FortyEightRobotsPushASixtyKgMAndTwentyFourAreRefused) {
+  // 176.6 N of floor friction, 18 robots' MAX_FORCE: pushers stack in
+  // columns behind a 72-px edge, robots pushing robots, and the rotation
+  // takes a couple of 13 a side, more than 24 robots have.
+  expect_fails_at_once("sixty24", "--scenario scenarios/exp7_sixty.yaml --robots 24 --domain 84",
+                       "a couple of 13 robot(s) a side of 10.0 N, 26 robots; the team has 24");
+  const RunResult r = run_experiment("sixty48", "--scenario scenarios/exp7_sixty.yaml --robots 48 --domain 84");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json& s = r.summary;
+  EXPECT_TRUE(s["completed"].get<bool>()) << s.dump(2);
+  const double diameter = s["object_diameter"].get<double>();
+  EXPECT_LE(s["deviation"]["push"]["max"].get<double>(), 0.02 * diameter);
+  EXPECT_LE(s["deviation"]["rotate"]["max"].get<double>(), 0.05 * diameter);
+  EXPECT_LE(s["final_error"]["position"].get<double>(), 0.01 * diameter);
+  EXPECT_LE(s["final_error"]["angle_deg"].get<double>(), 1.0);
+}
+
 TEST(System, ATeamOfTwoCompletesExperimentOne) {
   const RunResult r = run_experiment("two", "--scenario scenarios/exp1_rectangle.yaml --robots 2 --domain 86");
   ASSERT_EQ(r.exit_code, 0) << r.output;
