@@ -4,6 +4,10 @@ target_link_libraries(rp_scenario_check PRIVATE rp_common CLI11::CLI11 rp_option
 add_executable(rp_traffic traffic.cpp)
 target_link_libraries(rp_traffic PRIVATE rp_dds rp_options)
 
+# A physics probe (no DDS): does a heavy push's force add up from its rest layout?
+add_executable(rp_column_probe column_probe.cpp)
+target_link_libraries(rp_column_probe PRIVATE rp_controller_core rp_robot_core rp_physics_core CLI11::CLI11 rp_options)
+
 add_executable(rp_plan_request plan_request.cpp)
 target_link_libraries(rp_plan_request PRIVATE rp_dds rp_options)
 
