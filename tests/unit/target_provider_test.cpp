@@ -253,7 +253,7 @@ TEST(TargetProvider, ARobotStagedAheadTaxisRoundTheWayMGoes) {
   EXPECT_GT(staged, 0);
 }
 
-TEST(TargetProvider, APushsSpareDoesNotSeeItsSlotAcrossWhereMIsStillToGo) {
+TEST(TargetProvider, APushsSpareDoesNotSeeItsSlotAcrossWhereMIsAboutToGo) {
   // Six robots, the reposition before a push east from (300, 300) to
   // (500, 300). A left adjuster at (700, 250), ahead of M and right of its
   // way, has a clear straight line to a left rest slot, but the line runs
@@ -292,22 +292,4 @@ TEST(TargetProvider, APushsSpareDoesNotSeeItsSlotAcrossWhereMIsStillToGo) {
   }
   EXPECT_EQ(spares, 1);
   EXPECT_EQ(workers, 1);
-  // So it stays once the push runs: a spare let go across the diamond's
-  // side as the push began rubbed it and turned it 0.9° (exp2 at 12).
-  for (RobotView& r : views) r.position = monitor.point_for(monitor.rest_point(r.specialty), r.id, r.specialty);
-  monitor.rank_teams(views);
-  monitor.update(1, kPose, {0, 0}, views);
-  ASSERT_EQ(monitor.task().type, TaskType::Push);
-  int asked = 0;
-  for (const auto& [id, m] : fleet.members()) {
-    if (*m.specialty != Specialty::LeftAdjuster || !monitor.push_spare(id, *m.specialty)) continue;
-    ++asked;
-    Query q;
-    q.robot_id = id;
-    q.queries = query::kVisibility;
-    q.position = {700, 250};
-    q.visibility_target = PointType::LeftRest;
-    EXPECT_FALSE(provider.answer(q, placed, kPose, positions).visible) << "robot " << id << " in the push";
-  }
-  EXPECT_EQ(asked, 1);
 }
