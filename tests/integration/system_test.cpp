@@ -303,7 +303,9 @@ TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {
 }
 
 TEST(System, CtrlCStopsEveryProcessAndStillWritesTheSummary) {
-  BackgroundRun run("interrupted", "--robots 3 --domain 83");
+  // A run long enough to be interrupted: exp1 at 3 robots now ends in
+  // about 2 s (3245 steps), and once it finished before the interrupt came.
+  BackgroundRun run("interrupted", "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 83");
   ASSERT_TRUE(run.wait_for_start(60s));
   run.interrupt();
   const auto r = run.wait(60s);
