@@ -73,7 +73,7 @@ double probe(int workers, double margin, bool columns, int steps) {
       // A balance point's approach (at_point.cpp): up to MAX_SPEED while
       // far, the cruise once touching.
       const double dist = (target - r.position).norm();
-      const double speed = std::max(share, std::clamp((dist - 0.8 * d) / 0.1, 0.0, params.max_speed));
+      const double speed = std::max(share, rp::robot::approach_speed(params, dist));
       auto& drive = drives[static_cast<std::size_t>(k)];
       drive.retarget({rp::robot::DriveTarget::StabilizerPoint, 0});
       world.set_command(id, drive.force(rp::robot::seek(r.position, r.velocity, target, speed)), 0);

@@ -354,7 +354,11 @@ CoupleSize PathMonitor::couple_needs() const {
   // A reorientation turns M while it slides, when a small torque turns it:
   // only a rotation in place must beat the floor's whole friction torque.
   if (frame_task().type != TaskType::Rotate) return {};
-  return couple_size(stabilizer_, couple_point(Specialty::LeftAdjuster), couple_point(Specialty::RightAdjuster),
+  return couple_in(stabilizer_, frame_task().rotation_dir > 0);
+}
+
+CoupleSize PathMonitor::couple_in(const Stabilizer& st, bool ccw) const {
+  return couple_size(st, couple_point_of(Specialty::LeftAdjuster, ccw), couple_point_of(Specialty::RightAdjuster, ccw),
                      params_.force.turn, params_.force.per_pusher, 1.0 / params_.force.px_per_metre,
                      params_.robot_diameter);
 }
@@ -366,11 +370,7 @@ int PathMonitor::largest_couple() const {
     Stabilizer st = stabilizer_;
     st.reset_memory();
     st.update({t.from.x(), t.from.y(), t.theta}, geom::rotate(t.axis, -t.theta), true);
-    const bool ccw = t.rotation_dir > 0;
-    const CoupleSize c = couple_size(st, couple_point_of(Specialty::LeftAdjuster, ccw),
-                                     couple_point_of(Specialty::RightAdjuster, ccw), params_.force.turn,
-                                     params_.force.per_pusher, 1.0 / params_.force.px_per_metre, params_.robot_diameter);
-    most = std::max(most, c.members);
+    most = std::max(most, couple_in(st, t.rotation_dir > 0).members);
   }
   return most;
 }
@@ -400,10 +400,10 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
   for (auto [s, team] : teams_) {
     std::sort(team.begin(), team.end());
     const int n = static_cast<int>(team.size());
+    const int workers = resting_workers(s, n);
     std::vector<bool> placed(team.size(), false);
     for (int k = 0; k < n; ++k) {
-      const Vec2 p =
-          formation_point(stabilizer_, rest_point_of(s), {k, n, 1, resting_workers(s, n)}, params_.robot_diameter, free_);
+      const Vec2 p = formation_point(stabilizer_, rest_point_of(s), {k, n, 1, workers}, params_.robot_diameter, free_);
       std::size_t best = team.size();
       for (std::size_t i = 0; i < team.size(); ++i) {
         if (placed[i]) continue;

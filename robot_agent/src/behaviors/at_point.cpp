@@ -22,16 +22,14 @@ constexpr double kTouchRadius = 0.8;
 /// point's own share and not faster.
 constexpr double kApproachTime = 0.1;
 
-/// px/s: how fast a robot `dist` px from its point on M may close. Zero
-/// once it touches: a robot that kept closing at its gap's pace would
-/// follow M wherever M went and keep it going (an adjuster chased a
-/// realignment's coast 0.65 px past the line).
+}  // namespace
+
+// Zero once it touches: a robot that kept closing at its gap's pace would
+// follow M wherever M went and keep it going (an adjuster chased a
+// realignment's coast 0.65 px past the line).
 double approach_speed(const RobotParams& p, double dist) {
   return std::clamp((dist - kTouchRadius * p.diameter) / kApproachTime, 0.0, p.max_speed);
 }
-
-
-}  // namespace
 
 Outcome work_at_point(const Situation& s, const Want& want, Behavior b) {
   if (want.behavior != b || parked(s, want)) return {};

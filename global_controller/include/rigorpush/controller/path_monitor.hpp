@@ -256,6 +256,8 @@ class PathMonitor {
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// True while a realignment's push has a component back along the push.
   bool correction_pushes_back() const;
+  /// The couple a rotation of sense `ccw` needs at stabilizer frame `st`.
+  CoupleSize couple_in(const Stabilizer& st, bool ccw) const;
   /// The adjusters a realignment's correction calls on, if one is under way.
   std::optional<Specialty> correcting_side() const;
   /// Active members of specialty `s` now.

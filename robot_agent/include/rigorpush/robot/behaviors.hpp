@@ -197,6 +197,10 @@ Want couple_want(Specialty s, bool ccw, Behavior b);
 /// The motion to the visible stabilizer point of `want` (with the couple's
 /// boost when pressed against M).
 Motion point_motion(const Situation& s, const Want& want);
+/// px/s: how fast a robot `dist` px from its point on M may close (up to
+/// MAX_SPEED while far; 0 once it touches). A balance point's motion goes
+/// at the larger of this and its work's share.
+double approach_speed(const RobotParams& p, double dist);
 /// True when the robot stands parked at the rest point of `want` (within
 /// half a diameter plus one of it).
 bool parked(const Situation& s, const Want& want);
