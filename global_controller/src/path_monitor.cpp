@@ -577,9 +577,10 @@ std::optional<Vec2> PathMonitor::staged(std::uint16_t id) const {
 }
 
 geom::Polygon PathMonitor::staging_keep_out() const {
-  // What M still sweeps in this push (M now and M at the push's end), out
-  // to the innermost repositioning lane.
-  const Task& t = tasks_[std::min(index_, tasks_.size() - 1)];
+  // What M still sweeps in this push, or in the push a reposition is for
+  // (M now and M at the push's end), out to the innermost repositioning
+  // lane.
+  const Task& t = index_ < tasks_.size() ? frame_task() : tasks_.back();
   const geom::Polygon now = geom::transform(stabilizer_.shape(), object_);
   return geom::offset_convex(geom::convex_hull(now, geom::translate(now, t.to - object_.position())),
                              kRepositionClearance * params_.robot_diameter);
