@@ -239,15 +239,32 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
 }
 
 namespace {
-// True if a way round M passes ahead of its front along `moving`: any of
-// its lane points before the exit (both ways share the exit and target).
-bool ahead_of_front(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving) {
-  double front = -std::numeric_limits<double>::infinity();
-  for (const Vec2& v : object) front = std::max(front, v.dot(moving));
-  for (std::size_t i = 0; i + 2 < way.size(); ++i) {
-    if (way[i].dot(moving) > front) return true;
+// How far (px) a way round M runs in the band M sweeps ahead of its front
+// along `moving`: between M's flanks widened by a robot's radius, from the
+// front on. Only the lane part counts (both ways share the last leg from
+// the exit to the target).
+double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius) {
+  const Vec2 side{-moving.y(), moving.x()};
+  double front = -std::numeric_limits<double>::infinity(), lo = front, hi = front;
+  double far = front;
+  for (const Vec2& v : object) {
+    front = std::max(front, v.dot(moving));
+    lo = std::max(lo, -v.dot(side));
+    hi = std::max(hi, v.dot(side));
   }
-  return false;
+  for (const Vec2& w : way) far = std::max(far, w.dot(moving));
+  lo = -lo - radius;
+  hi += radius;
+  far = std::max(far, front) + 1.0;
+  const Polygon band{moving * front + side * lo, moving * far + side * lo, moving * far + side * hi,
+                     moving * front + side * hi};  // counter-clockwise
+  double length = 0.0;
+  for (std::size_t i = 0; i + 2 < way.size(); ++i) {
+    if (const auto in = geom::clip_segment(way[i], way[i + 1], band)) {
+      length += (in->second - in->first) * (way[i + 1] - way[i]).norm();
+    }
+  }
+  return length;
 }
 }  // namespace
 
@@ -256,8 +273,15 @@ std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const V
   auto [a, b] = lane_ways(robot, target, object, clearance);
   const bool a_free = !blocked(a), b_free = !blocked(b);
   // A spare crossing in front of a push at the top cruise was caught by
-  // M's front and dragged along it, turning a diamond 58° (exp2 at 12).
-  if (moving && a_free && b_free && ahead_of_front(a, object, *moving) && !ahead_of_front(b, object, *moving)) {
+  // M's front and dragged along it, turning a diamond 58° (exp2 at 12). Of
+  // the two ways, the one that runs less in front of M: a robot already
+  // at the front's corner leaves the band by the side it is on, where a
+  // test of "any lane point ahead of the front" found both ways ahead and
+  // sent it the shorter way, across the whole front (the maze at 48 robots:
+  // struck, M turned 27°).
+  if (moving && a_free && b_free &&
+      ahead_exposure(b, object, *moving, params_.robot_radius) + 1e-6 <
+          ahead_exposure(a, object, *moving, params_.robot_radius)) {
     return b;
   }
   if (a_free) return a;

@@ -177,3 +177,22 @@ TEST(Navigation, WhileMIsPushedARobotGoesRoundItsBackNotAcrossItsFront) {
   EXPECT_LT(northmost(nav.reposition_path(from, to, kPlacedRect, Vec2{0, 1})), front) << "round the back";
   EXPECT_GT(northmost(nav.reposition_path(from, to, kPlacedRect, Vec2{0, -1})), front);
 }
+
+TEST(Navigation, ARobotAheadOfMsFrontCornerLeavesByItsSideNotAcrossTheFront) {
+  // Just north of M's north-west corner, already ahead of the front, its
+  // slot on the east side: across the front is the shorter way and the one
+  // M runs into; down the west side it is out of M's way at once.
+  Navigator nav({}, workspace());
+  const auto path = nav.reposition_path({246, 345}, {375, 300}, kPlacedRect, Vec2{0, 1});
+  ASSERT_GE(path.size(), 3u);
+  double southmost = 1e9, eastmost_ahead = -1e9;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    southmost = std::min(southmost, path[i].y());
+    if (path[i].y() > 333.0) eastmost_ahead = std::max(eastmost_ahead, path[i].x());
+  }
+  EXPECT_LT(southmost, 267.0) << "round M's back";
+  EXPECT_LT(eastmost_ahead, 250.0) << "never ahead of the front between M's flanks";
+  // Not pushed, the shorter way across the front.
+  const auto idle = nav.reposition_path({246, 345}, {375, 300}, kPlacedRect);
+  EXPECT_GT(std::max_element(idle.begin(), idle.end(), [](auto& a, auto& b) { return a.x() < b.x(); })->x(), 340.0);
+}
