@@ -293,3 +293,51 @@ TEST(TargetProvider, APushsSpareDoesNotSeeItsSlotAcrossWhereMIsAboutToGo) {
   EXPECT_EQ(spares, 1);
   EXPECT_EQ(workers, 1);
 }
+
+TEST(TargetProvider, APushsSpareFarAheadGoesRoundWhereMIsAboutToGo) {
+  // The reposition before a push east from (300, 300) to (500, 300); a
+  // left adjuster's spare 350 px ahead of M and right of its way, beyond
+  // the lanes. A taxi would see only the disk M sweeps turning where it
+  // stands and run straight across the band M is about to sweep; its way
+  // goes round that band instead.
+  scenario::Scenario sc = fleet_scenario();
+  Fleet fleet{sc};
+  for (std::uint16_t id = 1; id <= 6; ++id) fleet.register_robot(id);
+  fleet.start(1);
+  PathMonitor monitor{build_tasks({{300, 300, 0}, {500, 300, 0}}), kRect, params(), monitor_params()};
+  Navigator nav{{}, workspace()};
+  TargetProvider provider{fleet, monitor, nav, 10.0, 15};
+  const Vec2 at{650, 250};
+  std::vector<RobotView> views;
+  RobotPositions positions;
+  for (const auto& [id, m] : fleet.members()) {
+    views.push_back({id, *m.specialty, at, false});
+    positions[id] = at;
+  }
+  monitor.update(0, kPose, {0, 0}, views);
+  const Polygon placed = geom::transform(kRect, kPose);
+  const Polygon keep_out = monitor.staging_keep_out();
+  int checked = 0;
+  for (const auto& [id, m] : fleet.members()) {
+    if (*m.specialty != Specialty::LeftAdjuster || !monitor.push_spare(id, *m.specialty)) continue;
+    const Vec2 slot = monitor.point_for(PointType::LeftRest, id, *m.specialty);
+    ASSERT_TRUE(geom::segment_intersects_convex(at, slot, keep_out)) << "the straight way crosses M's way";
+    Query q;
+    q.robot_id = id;
+    q.queries = query::kRepositionPath;
+    q.step = kNoStep;  // its turn come
+    q.position = at;
+    q.visibility_target = PointType::LeftRest;
+    const auto path = provider.answer(q, placed, kPose, positions).path;
+    ASSERT_FALSE(path.empty());
+    EXPECT_LT((path.back() - slot).norm(), 1e-6);
+    Vec2 from = at;
+    for (const Vec2& w : path) {
+      EXPECT_FALSE(geom::segment_crosses_interior(from, w, keep_out, 1e-3))
+          << "robot " << id << ": (" << from.transpose() << ") -> (" << w.transpose() << ")";
+      from = w;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1);
+}
