@@ -75,13 +75,6 @@ bool TargetProvider::visible(const Query& q, Specialty s, const geom::Polygon& o
     return !geom::segment_intersects_convex(q.position, target, monitor_.staging_keep_out()) &&
            nav_.line_free(q.position, target);
   }
-  // Nor does a spare of a push (or of the push a reposition is for) whose
-  // straight way crosses where M is still to go: it goes round M's back
-  // instead (reposition_path), and the push does not wait for it.
-  if (monitor_.frame_task().type == TaskType::Push && monitor_.push_spare(q.robot_id, s) &&
-      geom::segment_intersects_convex(q.position, target, monitor_.staging_keep_out())) {
-    return false;
-  }
   return nav_.visible(q.position, target, outward_normal(q.visibility_target), object);
 }
 
@@ -132,15 +125,9 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
     if (path.empty() || (path.back() - q.position).norm() < robot_diameter_) path.clear();
   }
   if (path.empty()) {
-    // A push's spare goes round the way M is about to go too, not only the
-    // way it goes: two of exp1's spares at 48 robots, crossing ahead of the
-    // last push's front to its far side as it started, were struck at M's
-    // corner and turned it. Nobody waits for a spare.
     const Task& t = monitor_.task();
-    const Task& f = monitor_.frame_task();
-    const bool ahead = t.type == TaskType::Push ||
-                       (f.type == TaskType::Push && monitor_.push_spare(q.robot_id, s));
-    path = nav_.reposition_path(q.position, target, object, ahead ? std::optional<Vec2>(f.axis) : std::nullopt);
+    path = nav_.reposition_path(q.position, target, object,
+                                t.type == TaskType::Push ? std::optional<Vec2>(t.axis) : std::nullopt);
   }
   // Its turn come, it still waits while someone stands in its way: going
   // through would squeeze one of the two into M. Not for ever (two may

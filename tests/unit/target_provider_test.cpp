@@ -253,47 +253,6 @@ TEST(TargetProvider, ARobotStagedAheadTaxisRoundTheWayMGoes) {
   EXPECT_GT(staged, 0);
 }
 
-TEST(TargetProvider, APushsSpareDoesNotSeeItsSlotAcrossWhereMIsAboutToGo) {
-  // Six robots, the reposition before a push east from (300, 300) to
-  // (500, 300). A left adjuster at (700, 250), ahead of M and right of its
-  // way, has a clear straight line to a left rest slot, but the line runs
-  // through the band M is about to sweep: a spare (nobody waits for it) is
-  // told its slot is hidden and goes round M's back; the side's worker,
-  // whom the push waits for, goes straight.
-  scenario::Scenario sc = fleet_scenario();
-  Fleet fleet{sc};
-  for (std::uint16_t id = 1; id <= 6; ++id) fleet.register_robot(id);
-  fleet.start(1);
-  PathMonitor monitor{build_tasks({{300, 300, 0}, {500, 300, 0}}), kRect, params(), monitor_params()};
-  Navigator nav{{}, workspace()};
-  TargetProvider provider{fleet, monitor, nav, 10.0, 15};
-  std::vector<RobotView> views;
-  RobotPositions positions;
-  for (const auto& [id, m] : fleet.members()) {
-    views.push_back({id, *m.specialty, {700, 250}, false});
-    positions[id] = {700, 250};
-  }
-  monitor.update(0, kPose, {0, 0}, views);
-  ASSERT_EQ(monitor.task().type, TaskType::Reposition);
-  const Polygon placed = geom::transform(kRect, kPose);
-  int spares = 0, workers = 0;
-  for (const auto& [id, m] : fleet.members()) {
-    if (*m.specialty != Specialty::LeftAdjuster) continue;
-    Query q;
-    q.robot_id = id;
-    q.queries = query::kVisibility;
-    q.position = {700, 250};
-    q.visibility_target = PointType::LeftRest;
-    const Vec2 slot = monitor.point_for(PointType::LeftRest, id, *m.specialty);
-    ASSERT_FALSE(geom::segment_intersects_convex(q.position, slot, placed)) << "the straight way misses M itself";
-    const bool spare = monitor.push_spare(id, *m.specialty);
-    EXPECT_EQ(provider.answer(q, placed, kPose, positions).visible, !spare) << "robot " << id;
-    ++(spare ? spares : workers);
-  }
-  EXPECT_EQ(spares, 1);
-  EXPECT_EQ(workers, 1);
-}
-
 TEST(TargetProvider, APushsSpareFarAheadGoesRoundWhereMIsAboutToGo) {
   // The reposition before a push east from (300, 300) to (500, 300); a
   // left adjuster's spare 350 px ahead of M and right of its way, beyond
