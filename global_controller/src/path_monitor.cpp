@@ -750,7 +750,7 @@ void PathMonitor::update(std::uint32_t step, const geom::Pose& object, const Vec
       settle(step, c, velocity);
       return;
     }
-    measure(c, object.theta);
+    measure(c, object.theta, velocity);
     if (task_complete(step, robots)) {
       advance(step, robots, c);
       continue;
@@ -787,11 +787,13 @@ void PathMonitor::settle(std::uint32_t step, const Vec2& c, const Vec2& velocity
   }
 }
 
-void PathMonitor::measure(const Vec2& c, double theta) {
+void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
   const Task& ft = frame_task();
   Measure& m = measure_;
   if (ft.type == TaskType::Push) {
     m.lateral = geom::cross(ft.axis, c - ft.from);
+    m.lateral_rate = geom::cross(ft.axis, velocity);
+    m.max_speed = params_.force.max_speed * params_.force.px_per_metre;
     m.remaining = (ft.to - c).dot(ft.axis);
     m.heading_error = geom::wrap_angle(theta - ft.theta);
     m.deviation = std::abs(m.lateral);
@@ -800,6 +802,7 @@ void PathMonitor::measure(const Vec2& c, double theta) {
   } else {
     // rotation_remaining keeps its value through a push frame.
     m.lateral = 0.0;
+    m.lateral_rate = 0.0;
     m.remaining = 0.0;
     m.heading_error = geom::wrap_angle(theta - ft.target_theta);
     m.rotation_remaining = ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);

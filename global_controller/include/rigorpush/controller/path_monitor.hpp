@@ -230,7 +230,7 @@ class PathMonitor {
  private:
   // One update, in named steps.
   /// Where C and M's heading stand against the task's frame.
-  void measure(const geom::Vec2& c, double theta);
+  void measure(const geom::Vec2& c, double theta, const geom::Vec2& velocity);
   /// True when the current task is done (a reposition may time out).
   bool task_complete(std::uint32_t step, const std::vector<RobotView>& robots);
   /// To the next task (a final re-centre first, if C was left off the goal).

@@ -15,6 +15,8 @@ namespace rp::controller {
 /// What the path monitor measured of M against its task this step.
 struct Measure {
   double lateral = 0.0;             ///< signed px, + left of the segment
+  double lateral_rate = 0.0;        ///< px/s M moves sideways, + to the left
+  double max_speed = 50.0;          ///< px/s, the robots' MAX_SPEED
   double heading_error = 0.0;       ///< rad, + counter-clockwise
   double rotation_remaining = 0.0;  ///< rad still to turn in the rotation's direction
   double remaining = 0.0;           ///< px to the segment end
@@ -49,7 +51,9 @@ class SpeedPolicy {
   /// p_i, slowing as the rest of their leg (m.remaining, px) shrinks; the
   /// adjusters stand by.
   double temporary_push(Specialty s, const Measure& m) const;
-  /// A push, with its realignment sub-task.
+  /// A push, with its realignment sub-task. Realigning, the pushers ease
+  /// off as the drift grows and come back to the cruise as M returns to the
+  /// line (m.lateral_rate).
   double push(Specialty s, SubTask sub, const Measure& m) const;
 
  private:
