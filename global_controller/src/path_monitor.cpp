@@ -794,6 +794,9 @@ void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
     m.lateral = geom::cross(ft.axis, c - ft.from);
     m.lateral_rate = geom::cross(ft.axis, velocity);
     m.max_speed = params_.force.max_speed * params_.force.px_per_metre;
+    // Square within the heading tolerance, as correction_pushes_back has it.
+    m.oblique_push = std::abs(geom::cross(stabilizer_.world_normal(balance_point_of(Specialty::Pusher)), ft.axis)) >
+                     std::sin(params_.orient_epsilon);
     m.remaining = (ft.to - c).dot(ft.axis);
     m.heading_error = geom::wrap_angle(theta - ft.theta);
     m.deviation = std::abs(m.lateral);

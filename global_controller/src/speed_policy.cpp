@@ -67,17 +67,19 @@ double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   const double ease = std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / span, 0.0, 1.0);
   const double cruise = std::min(std::max(m.cruise, p_.min_speed_scale), ramp(m.remaining, p_.slow_distance));
   const double easing = ease * std::min(p_.correcting_speed_scale, cruise);
-  // Once the correction wins (M comes back towards the line), the pushers
-  // return to the cruise in proportion to its pace: fully when M comes back
-  // at kWinningReturn of the pace the adjuster pushes at. Easing for the
-  // whole realignment held a diamond, whose every push drifts it, at a
-  // third of the cruise for 60% of its pushes (exp2 at 3 robots: 5408
-  // time-steps; returning 4736), and it pays on a square back edge too
-  // (exp1 3245 -> 3167); keeping the cruise through the realignment threw
-  // a rectangle's C across the line and back (exp1 3395).
+  // On an edge not square to the push (a diamond's), once the correction
+  // wins (M comes back towards the line), the pushers return to the cruise
+  // in proportion to its pace: fully when M comes back at kWinningReturn
+  // of the pace the adjuster pushes at. Their own push drifts M again at
+  // once, so easing for the whole realignment held the diamond at a third
+  // of the cruise for 60% of its pushes (exp2 at 3 robots: 5408 time-steps;
+  // returning, 4736). On a square edge the drift is not theirs and the
+  // win lasts: returning there, a rectangle's C swung across the line and
+  // back at 12 robots, each side's adjuster catching it in turn (exp5_fine
+  // 2836 -> 3650 steps).
   const double back = m.max_speed > 0.0 ? -std::copysign(1.0, m.lateral) * m.lateral_rate / m.max_speed : 0.0;
   const double pushed = ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);
-  const double win = std::clamp(back / (kWinningReturn * pushed), 0.0, 1.0);
+  const double win = m.oblique_push ? std::clamp(back / (kWinningReturn * pushed), 0.0, 1.0) : 0.0;
   const double share = std::max(easing, win * cruise);
   return m.correction_slides ? share : std::max(p_.min_speed_scale, share);
 }

@@ -50,12 +50,13 @@ TEST(SpeedPolicy, ARealignmentSlowsThePushersAndEasesThemOffAsTheDriftGrows) {
   EXPECT_DOUBLE_EQ(p.push(Specialty::RightAdjuster, SubTask::DriftedRight, push_at(200, -9)), 1.0);
 }
 
-TEST(SpeedPolicy, ARealignmentsPushersReturnToTheCruiseAsMComesBackToTheLine) {
+TEST(SpeedPolicy, OnAnObliqueEdgeARealignmentsPushersReturnToTheCruiseAsMComesBack) {
   const SpeedPolicy p = policy();
   // 1 px left of the line: the adjuster pushes at 1 / 4ε = half MAX_SPEED
   // (50 px/s), so M coming back at 12.5 px/s is half of its pace.
   Measure m = push_at(200, 1.0);
   m.max_speed = 50.0;
+  m.oblique_push = true;  // a diamond's back edge: the pushers drift M themselves
   m.lateral_rate = 0.0;
   EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, m), 0.15, 1e-12) << "not coming back: easing";
   m.lateral_rate = 2.0;
@@ -70,8 +71,12 @@ TEST(SpeedPolicy, ARealignmentsPushersReturnToTheCruiseAsMComesBackToTheLine) {
   EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, m), 0.5, 1e-12) << "and still slowing into the end";
   // Right of the line, coming back is moving left.
   m = push_at(200, -1.0);
+  m.oblique_push = true;
   m.lateral_rate = 12.5;
   EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedRight, m), 0.954, 1e-3);
+  // On a square edge the drift is not the pushers': they ease as before.
+  m.oblique_push = false;
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedRight, m), 0.15, 1e-12);
 }
 
 TEST(SpeedPolicy, TheTemporaryPushSlowsAsCNearsItsLegsEndHoweverFarOffPiItIs) {

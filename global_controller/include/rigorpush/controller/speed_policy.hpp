@@ -17,6 +17,9 @@ struct Measure {
   double lateral = 0.0;             ///< signed px, + left of the segment
   double lateral_rate = 0.0;        ///< px/s M moves sideways, + to the left
   double max_speed = 50.0;          ///< px/s, the robots' MAX_SPEED
+  /// The pushers' edge is not square to the push (a diamond's): their own
+  /// push drifts M sideways, so a realignment's win does not last.
+  bool oblique_push = false;
   double heading_error = 0.0;       ///< rad, + counter-clockwise
   double rotation_remaining = 0.0;  ///< rad still to turn in the rotation's direction
   double remaining = 0.0;           ///< px to the segment end
@@ -52,8 +55,9 @@ class SpeedPolicy {
   /// adjusters stand by.
   double temporary_push(Specialty s, const Measure& m) const;
   /// A push, with its realignment sub-task. Realigning, the pushers ease
-  /// off as the drift grows and come back to the cruise as M returns to the
-  /// line (m.lateral_rate).
+  /// off as the drift grows; on an edge not square to the push
+  /// (m.oblique_push) they come back to the cruise as M returns to the line
+  /// (m.lateral_rate).
   double push(Specialty s, SubTask sub, const Measure& m) const;
 
  private:
