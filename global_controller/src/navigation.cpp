@@ -245,17 +245,18 @@ namespace {
 // the exit to the target).
 double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius) {
   const Vec2 side{-moving.y(), moving.x()};
-  double front = -std::numeric_limits<double>::infinity(), lo = front, hi = front;
-  double far = front;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double front = -kInf, lo = kInf, hi = -kInf;
   for (const Vec2& v : object) {
     front = std::max(front, v.dot(moving));
-    lo = std::max(lo, -v.dot(side));
+    lo = std::min(lo, v.dot(side));
     hi = std::max(hi, v.dot(side));
   }
-  for (const Vec2& w : way) far = std::max(far, w.dot(moving));
-  lo = -lo - radius;
+  lo -= radius;
   hi += radius;
-  far = std::max(far, front) + 1.0;
+  double far = front;
+  for (const Vec2& w : way) far = std::max(far, w.dot(moving));
+  far += 1.0;
   const Polygon band{moving * front + side * lo, moving * far + side * lo, moving * far + side * hi,
                      moving * front + side * hi};  // counter-clockwise
   double length = 0.0;

@@ -184,6 +184,12 @@ bool PathMonitor::correction_pushes_back() const {
                      std::sin(params_.orient_epsilon);
 }
 
+bool PathMonitor::pushers_edge_oblique() const {
+  // Square within the heading tolerance, as correction_pushes_back has it.
+  const Vec2 n = stabilizer_.world_normal(balance_point_of(Specialty::Pusher));
+  return std::abs(geom::cross(n, frame_task().axis)) > std::sin(params_.orient_epsilon);
+}
+
 double PathMonitor::couple_speed(Specialty s, const std::optional<RobotView>& robot) const {
   // A rotation, and a reorientation during a push, are turned by a couple:
   // the two adjusters push at opposite ends of M (the pushers stand back).
@@ -794,9 +800,7 @@ void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
     m.lateral = geom::cross(ft.axis, c - ft.from);
     m.lateral_rate = geom::cross(ft.axis, velocity);
     m.max_speed = params_.force.max_speed * params_.force.px_per_metre;
-    // Square within the heading tolerance, as correction_pushes_back has it.
-    m.oblique_push = std::abs(geom::cross(stabilizer_.world_normal(balance_point_of(Specialty::Pusher)), ft.axis)) >
-                     std::sin(params_.orient_epsilon);
+    m.oblique_push = pushers_edge_oblique();
     m.remaining = (ft.to - c).dot(ft.axis);
     m.heading_error = geom::wrap_angle(theta - ft.theta);
     m.deviation = std::abs(m.lateral);

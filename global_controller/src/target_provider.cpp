@@ -113,9 +113,9 @@ std::vector<Vec2> TargetProvider::reposition_path(const Query& q, Specialty s, c
     // M sweeps turning where it stands, and a spare dealt to the far side
     // from 70 px ahead of a diamond drove straight across its way and was
     // struck at its front corner (exp2 at 48 robots: M turned 10°, push 2.02%).
-    const geom::Polygon keep_out = monitor_.staging_keep_out();
-    if (monitor_.frame_task().type == TaskType::Push && geom::segment_intersects_convex(q.position, target, keep_out)) {
-      path = nav_.path_around(q.position, target, keep_out);
+    if (monitor_.frame_task().type == TaskType::Push) {
+      const geom::Polygon keep_out = monitor_.staging_keep_out();
+      if (geom::segment_intersects_convex(q.position, target, keep_out)) path = nav_.path_around(q.position, target, keep_out);
     }
     if (path.empty()) path = nav_.taxi_path(q.position, target, object, centre);
     // A taxi ends where its way enters the disk M sweeps; a robot already

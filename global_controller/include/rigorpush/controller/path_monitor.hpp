@@ -256,6 +256,9 @@ class PathMonitor {
   void settle(std::uint32_t step, const geom::Vec2& c, const geom::Vec2& velocity);
   /// True while a realignment's push has a component back along the push.
   bool correction_pushes_back() const;
+  /// True while the push's pushers push on an edge not square to it: their
+  /// own push then drifts M sideways (Measure::oblique_push).
+  bool pushers_edge_oblique() const;
   /// The couple a rotation of sense `ccw` needs at stabilizer frame `st`.
   CoupleSize couple_in(const Stabilizer& st, bool ccw) const;
   /// The adjusters a realignment's correction calls on, if one is under way.
