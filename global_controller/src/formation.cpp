@@ -267,7 +267,14 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     return slot.rank == 0 ? p : formation_point(st, rest_of_side(t), slot, d, free);
   }
   const auto c = edge_columns(st, t, slot.size, d);
-  if (!c) return p;
+  if (!c) {
+    // An edge too short for a row (a 12-gon's): a column at the point.
+    // Beyond the rows the couple needs the rest stand by, as below; all at
+    // the point, a 16-robot side queued at one spot and none of them could
+    // go ahead to the next push's slots (plan_staging).
+    const bool spare = kind == Kind::Rotation && slot.rank >= std::max(1, slot.couple_rows);
+    return spare ? formation_point(st, rest_of_side(t), slot, d, free) : p;
+  }
   const int row = slot.rank / c->columns;
   if (kind == Kind::Rotation && row >= slot.couple_rows) {
     // A light M's couple needs no more force than one row gives, and a
@@ -306,7 +313,7 @@ bool formation_standby(const Stabilizer& st, PointType t, const TeamSlot& slot, 
   if (slot.size <= 1 || kind_of(t) != Kind::Rotation) return false;
   if (st.vertex_couple()) return slot.rank >= 1;
   const auto c = edge_columns(st, t, slot.size, d);
-  return c && slot.rank >= c->columns * std::max(1, slot.couple_rows);
+  return slot.rank >= (c ? c->columns : 1) * std::max(1, slot.couple_rows);
 }
 
 namespace {

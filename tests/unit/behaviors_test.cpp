@@ -55,6 +55,32 @@ TEST(Taxiing, HoldsItsSpawnUntilReleasedThenFollowsThePathToItsEnd) {
   EXPECT_EQ(t.phase(), Taxiing::Phase::Done);
 }
 
+TEST(Taxiing, AsksAgainWhenARepositionMovesItsRestSlotAndKeepsItsPathUntilGivenOne) {
+  // Sent in a rotation to the turn's rest slot; the turn ends while it is
+  // on the way and the reposition's slots are elsewhere.
+  Fixture f;
+  f.info.task = TaskType::Rotate;
+  f.info.taxi_path = std::vector<Vec2>{{100, 0}, {200, 0}};
+  Taxiing t;
+  EXPECT_EQ(proposal(t.propose(f.situation())).motion.target, Vec2(100, 0));
+  f.info.taxi_path.reset();
+  f.info.task = TaskType::Push;  // a push keeps its reposition's slots
+  EXPECT_TRUE(std::holds_alternative<Proposal>(t.propose(f.situation())));
+  f.info.task = TaskType::Reposition;
+  const Outcome asked = t.propose(f.situation());
+  ASSERT_TRUE(std::holds_alternative<Needs>(asked)) << "the rest slot moved: it asks for a path";
+  EXPECT_EQ(std::get<Needs>(asked).queries, query::kTaxiPath);
+  f.info.taxi_path = std::vector<Vec2>{};
+  EXPECT_EQ(proposal(t.propose(f.situation())).motion.target, Vec2(100, 0))
+      << "no path given this step: it goes on along the old one";
+  f.info.taxi_path.reset();
+  EXPECT_TRUE(std::holds_alternative<Needs>(t.propose(f.situation()))) << "and asks again";
+  f.info.taxi_path = std::vector<Vec2>{{0, 100}, {0, 200}};
+  EXPECT_EQ(proposal(t.propose(f.situation())).motion.target, Vec2(0, 100)) << "the new path";
+  f.info.taxi_path.reset();
+  EXPECT_TRUE(std::holds_alternative<Proposal>(t.propose(f.situation()))) << "asked once a reposition";
+}
+
 TEST(Avoiding, SpinsACrowdedRobotMovingFreelyOnly) {
   Fixture f;
   Motion free_motion;

@@ -211,6 +211,32 @@ TEST(Formation, AVertexCoupleTakesOneRobotASide) {
   }
 }
 
+TEST(Formation, AnEdgeTooShortForARowTakesOneRobotAtTheCouplesPointTheRestStandBy) {
+  // Experiment 4's 12-gon: 22 px edges leave no room for a row beside the
+  // foot. Sent all to the point, a 16-robot side queued at one spot.
+  const Polygon gon{{41.854, 7.38},   {32.557, 27.318},  {14.536, 39.937},  {-7.38, 41.854},
+                    {-27.318, 32.557}, {-39.937, 14.536}, {-41.854, -7.38},  {-32.557, -27.318},
+                    {-14.536, -39.937}, {7.38, -41.854},  {27.318, -32.557}, {39.937, -14.536}};
+  Stabilizer st(gon, params());
+  st.update({0, 0, 0}, {1, 0}, true);
+  ASSERT_FALSE(st.vertex_couple());
+  const std::vector<std::uint16_t> ids{1, 2, 3, 4};
+  for (const PointType t : {PointType::LeftRotCcw, PointType::RightRotCw}) {
+    const PointType rest = t == PointType::LeftRotCcw ? PointType::LeftRest : PointType::RightRest;
+    EXPECT_LT((formation_point(st, t, team_slot(1, ids), 10.0) - st.point(t)).norm(), 1e-9) << to_string(t);
+    EXPECT_FALSE(formation_standby(st, t, team_slot(1, ids), 10.0));
+    for (const std::uint16_t id : {std::uint16_t{2}, std::uint16_t{3}, std::uint16_t{4}}) {
+      const TeamSlot sl = team_slot(id, ids);
+      EXPECT_TRUE(formation_standby(st, t, sl, 10.0)) << to_string(t) << " " << id;
+      EXPECT_LT((formation_point(st, t, sl, 10.0) - formation_point(st, rest, sl, 10.0)).norm(), 1e-9);
+    }
+    TeamSlot two_rows = team_slot(2, ids);
+    two_rows.couple_rows = 2;  // a heavy M's couple: a column of two at the point
+    EXPECT_FALSE(formation_standby(st, t, two_rows, 10.0));
+    EXPECT_LT((formation_point(st, t, two_rows, 10.0) - st.point(t)).norm(), 1e-9);
+  }
+}
+
 namespace {
 // The torque (N·m) the first `n` members a side of a couple give at 10 N,
 // 0.01 m per px, each at its column of a full first row (members beyond the

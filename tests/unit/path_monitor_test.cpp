@@ -966,6 +966,36 @@ TEST(PathMonitor, APushSendsItsSparesAheadToTheNextPushsRestSlotsOutOfMsWay) {
   for (const RobotView& r : placed) EXPECT_FALSE(m.staged(r.id)) << "robot " << r.id;
 }
 
+TEST(PathMonitor, A12GonsSideTeamGoesAheadToo) {
+  // The same two pushes with experiment 4's 12-gon, whose edges are too
+  // short for a couple's row: the side team's spares are not a
+  // reorientation's couple, so they go ahead (all of them queued at the
+  // couple's point before, and none could: exp4 at 48 robots held each
+  // push 84-138 steps while a side team of 16 went round M's front).
+  const geom::Polygon gon{{41.854, 7.38},   {32.557, 27.318},  {14.536, 39.937},  {-7.38, 41.854},
+                          {-27.318, 32.557}, {-39.937, 14.536}, {-41.854, -7.38},  {-32.557, -27.318},
+                          {-14.536, -39.937}, {7.38, -41.854},  {27.318, -32.557}, {39.937, -14.536}};
+  PathMonitor m(build_tasks({{0, 0, 0}, {0, 300, 0}, {300, 300, 0}}), gon, params(), monitor_params());
+  std::vector<RobotView> far;
+  std::uint16_t id = 1;
+  for (Specialty s : kSpecialties) {
+    for (int k = 0; k < 12; ++k) far.push_back({id++, s, {-500.0, 10.0 * id}, false});
+  }
+  m.update(0, {0, 0, 0}, {0, 0}, far);
+  std::vector<RobotView> placed = far;
+  for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
+  m.rank_teams(placed);
+  m.update(1, {0, 0, 0}, {0, 0}, placed);
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  int right_staged = 0;
+  for (const RobotView& r : placed) {
+    if (r.specialty != Specialty::RightAdjuster || !m.staged(r.id)) continue;
+    ++right_staged;
+    EXPECT_GT(m.staged(r.id)->y(), 300.0 + 41.0) << "north of M at the push's end";
+  }
+  EXPECT_EQ(right_staged, 11) << "every spare of the side team but its worker";
+}
+
 TEST(PathMonitor, TheFirstRotationDoesNotWaitForARobotStillTaxiingOutsideItsSweep) {
   // The plan begins with a turn in place. Its couple stands at its slots;
   // a pusher coming in from the entrance is just outside the sweep. On its

@@ -117,7 +117,9 @@ struct Situation {
 /// Taxiing (Behaviour 4.11): from the entrance along the controller's path
 /// to the robot's rest slot. Applies until the path's end; until the
 /// controller releases the robot (an empty path) it holds its spawn and
-/// waits.
+/// waits. When the task changes on the way, the rest slot it was sent to
+/// may have moved: it asks for a path again and keeps the old one if the
+/// controller gives none.
 class Taxiing {
  public:
   enum class Phase { NeedPath, Taxiing, Done };
@@ -129,6 +131,8 @@ class Taxiing {
  private:
   Phase phase_ = Phase::NeedPath;
   std::deque<geom::Vec2> path_;
+  TaskType path_task_ = TaskType::None;  ///< the task of the last step seen
+  bool replan_ = false;                  ///< the rest slot moved: a new path is due
   std::optional<geom::Vec2> home_;  ///< where it first found itself (its spawn), px
 };
 
