@@ -219,6 +219,10 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
 
 }  // namespace
 
+namespace {
+double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius);
+}  // namespace
+
 std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object,
                                              const std::optional<Vec2>& moving) const {
   // Lanes one pitch apart (a diameter and a fifth), so two robots going
@@ -231,9 +235,19 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // next lane in.
   const double here = geom::distance_point_convex(robot, object);
   const double pitch = kLanePitchRadii * params_.robot_radius;
+  std::optional<std::vector<Vec2>> first;
   for (int k = lane_index(here, params_.reposition_clearance, 2.0 * params_.robot_radius); k >= 0; --k) {
-    if (auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch, moving)) return *way;
+    auto way = lane_path(robot, target, object, params_.reposition_clearance + k * pitch, moving);
+    if (!way) continue;
+    // In a push, a way across M's front is a race the robot loses at the
+    // top cruise (the lanes move with M): where its lane's way round the
+    // back is blocked, an inner lane's may not be (exp1 at 48 robots: a
+    // spare crossing the front of the last push 62 px ahead was caught and
+    // slid along it for 85 steps, turning M).
+    if (!moving || ahead_exposure(*way, object, *moving, params_.robot_radius) <= 0.0) return *way;
+    if (!first) first = std::move(way);
   }
+  if (first) return *first;
   // Blocked both ways in the innermost lane too: the shorter way.
   return lane_ways(robot, target, object, params_.reposition_clearance).first;
 }

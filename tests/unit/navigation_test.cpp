@@ -178,6 +178,31 @@ TEST(Navigation, WhileMIsPushedARobotGoesRoundItsBackNotAcrossItsFront) {
   EXPECT_GT(northmost(nav.reposition_path(from, to, kPlacedRect, Vec2{0, -1})), front);
 }
 
+TEST(Navigation, AheadOfAPushAnInnerLanesWayRoundTheBackBeatsAnOuterLanesAcrossTheFront) {
+  // exp1's last push, east past the block beyond the gap: a spare 78 px
+  // ahead of M's front and south of its flank, its slot on the north side.
+  // In its own (outermost) lane the way round M's back runs into the block;
+  // across the front, the lane moves with M and M catches it. An inner
+  // lane's way round the back is free.
+  const Polygon block{{700, 520}, {780, 520}, {780, 600}, {700, 600}};
+  Navigator nav({block}, workspace());
+  const Polygon m = geom::translate(Polygon{{-48, -36}, {48, -36}, {48, 36}, {-48, 36}}, {660, 680});
+  const auto path = nav.reposition_path({786, 591}, {650, 735}, m, Vec2{1, 0});
+  ASSERT_GE(path.size(), 3u);
+  double westmost = 1e9;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    westmost = std::min(westmost, path[i].x());
+    const bool ahead = path[i].x() > 708.0 && path[i].y() > 639.0 && path[i].y() < 721.0;
+    EXPECT_FALSE(ahead) << "waypoint " << i << " (" << path[i].x() << ", " << path[i].y() << ") in front of M";
+  }
+  EXPECT_LT(westmost, 612.0) << "round M's back";
+  // (The step into the lane brushes the block's corner, as any entry
+  // from beside it would: the lane itself clears it.)
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    EXPECT_GE(geom::distance_segment_convex(path[i - 1], path[i], block), 5.0 - 1e-6) << "leg " << i;
+  }
+}
+
 TEST(Navigation, ARobotAheadOfMsFrontCornerLeavesByItsSideNotAcrossTheFront) {
   // Just north of M's north-west corner, already ahead of the front, its
   // slot on the east side: across the front is the shorter way and the one
