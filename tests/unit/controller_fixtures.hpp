@@ -16,6 +16,10 @@ using geom::Polygon;
 using geom::Vec2;
 
 inline const Polygon kRect{{-50, -33}, {50, -33}, {50, 33}, {-50, 33}};
+/// Experiment 4's 12-gon ("circle"): 22 px edges, too short for a couple's row.
+inline const Polygon kGon12{{41.854, 7.38},    {32.557, 27.318},  {14.536, 39.937},   {-7.38, 41.854},
+                            {-27.318, 32.557}, {-39.937, 14.536}, {-41.854, -7.38},   {-32.557, -27.318},
+                            {-14.536, -39.937}, {7.38, -41.854},  {27.318, -32.557},  {39.937, -14.536}};
 
 inline void expect_point(const Vec2& got, double x, double y, const char* what) {
   EXPECT_NEAR(got.x(), x, 1e-6) << what;
@@ -36,6 +40,24 @@ inline MonitorParams monitor_params() {
   p.orient_epsilon = geom::deg_to_rad(0.5);
   p.robot_diameter = 10;
   return p;
+}
+
+/// Twelve robots a team, dealt far off at step 0 and standing at their
+/// rest slots, ranked, at step 1 (M at the origin, heading 0): the first
+/// push has begun. Returns them as placed.
+inline std::vector<RobotView> teams_of_twelve_at_rest(PathMonitor& m) {
+  std::vector<RobotView> placed;
+  std::uint16_t id = 1;
+  for (Specialty s : kSpecialties) {
+    for (int k = 0; k < 12; ++k) placed.push_back({id++, s, {-500.0, 10.0 * id}, false});
+  }
+  m.update(0, {0, 0, 0}, {0, 0}, placed);
+  EXPECT_EQ(m.task().type, TaskType::Reposition);
+  for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
+  m.rank_teams(placed);
+  m.update(1, {0, 0, 0}, {0, 0}, placed);
+  EXPECT_EQ(m.task().type, TaskType::Push);
+  return placed;
 }
 
 inline std::vector<RobotView> robots_at(const Stabilizer& st) {

@@ -214,10 +214,7 @@ TEST(Formation, AVertexCoupleTakesOneRobotASide) {
 TEST(Formation, AnEdgeTooShortForARowTakesOneRobotAtTheCouplesPointTheRestStandBy) {
   // Experiment 4's 12-gon: 22 px edges leave no room for a row beside the
   // foot. Sent all to the point, a 16-robot side queued at one spot.
-  const Polygon gon{{41.854, 7.38},   {32.557, 27.318},  {14.536, 39.937},  {-7.38, 41.854},
-                    {-27.318, 32.557}, {-39.937, 14.536}, {-41.854, -7.38},  {-32.557, -27.318},
-                    {-14.536, -39.937}, {7.38, -41.854},  {27.318, -32.557}, {39.937, -14.536}};
-  Stabilizer st(gon, params());
+  Stabilizer st(kGon12, params());
   st.update({0, 0, 0}, {1, 0}, true);
   ASSERT_FALSE(st.vertex_couple());
   const std::vector<std::uint16_t> ids{1, 2, 3, 4};

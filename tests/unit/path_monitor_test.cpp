@@ -931,17 +931,7 @@ TEST(PathMonitor, APushSendsItsSparesAheadToTheNextPushsRestSlotsOutOfMsWay) {
   // into the way M still goes: the right team's spares stage north of the
   // end, the pushers' stay behind M (their slots are in M's way).
   PathMonitor m(build_tasks({{0, 0, 0}, {0, 300, 0}, {300, 300, 0}}), kRect, params(), monitor_params());
-  std::vector<RobotView> far;
-  std::uint16_t id = 1;
-  for (Specialty s : kSpecialties) {
-    for (int k = 0; k < 12; ++k) far.push_back({id++, s, {-500.0, 10.0 * id}, false});
-  }
-  m.update(0, {0, 0, 0}, {0, 0}, far);
-  ASSERT_EQ(m.task().type, TaskType::Reposition);
-  std::vector<RobotView> placed = far;
-  for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
-  m.rank_teams(placed);
-  m.update(1, {0, 0, 0}, {0, 0}, placed);
+  const std::vector<RobotView> placed = teams_of_twelve_at_rest(m);
   ASSERT_EQ(m.task().type, TaskType::Push);
   const geom::Polygon keep_out = m.staging_keep_out();
   int right_staged = 0;
@@ -972,20 +962,8 @@ TEST(PathMonitor, A12GonsSideTeamGoesAheadToo) {
   // reorientation's couple, so they go ahead (all of them queued at the
   // couple's point before, and none could: exp4 at 48 robots held each
   // push 84-138 steps while a side team of 16 went round M's front).
-  const geom::Polygon gon{{41.854, 7.38},   {32.557, 27.318},  {14.536, 39.937},  {-7.38, 41.854},
-                          {-27.318, 32.557}, {-39.937, 14.536}, {-41.854, -7.38},  {-32.557, -27.318},
-                          {-14.536, -39.937}, {7.38, -41.854},  {27.318, -32.557}, {39.937, -14.536}};
-  PathMonitor m(build_tasks({{0, 0, 0}, {0, 300, 0}, {300, 300, 0}}), gon, params(), monitor_params());
-  std::vector<RobotView> far;
-  std::uint16_t id = 1;
-  for (Specialty s : kSpecialties) {
-    for (int k = 0; k < 12; ++k) far.push_back({id++, s, {-500.0, 10.0 * id}, false});
-  }
-  m.update(0, {0, 0, 0}, {0, 0}, far);
-  std::vector<RobotView> placed = far;
-  for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
-  m.rank_teams(placed);
-  m.update(1, {0, 0, 0}, {0, 0}, placed);
+  PathMonitor m(build_tasks({{0, 0, 0}, {0, 300, 0}, {300, 300, 0}}), kGon12, params(), monitor_params());
+  const std::vector<RobotView> placed = teams_of_twelve_at_rest(m);
   ASSERT_EQ(m.task().type, TaskType::Push);
   int right_staged = 0;
   for (const RobotView& r : placed) {
