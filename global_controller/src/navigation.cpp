@@ -217,10 +217,34 @@ Vec2 point_at(const Polygon& loop, const std::vector<double>& cum, double param)
   return loop[0];
 }
 
-}  // namespace
-
-namespace {
-double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius);
+// How far (px) a way round M runs in the band M sweeps ahead of its front
+// along `moving`: between M's flanks widened by a robot's radius, from the
+// front on. Only the lane part counts (both ways share the last leg from
+// the exit to the target).
+double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius) {
+  const Vec2 side{-moving.y(), moving.x()};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double front = -kInf, lo = kInf, hi = -kInf;
+  for (const Vec2& v : object) {
+    front = std::max(front, v.dot(moving));
+    lo = std::min(lo, v.dot(side));
+    hi = std::max(hi, v.dot(side));
+  }
+  lo -= radius;
+  hi += radius;
+  double far = front;
+  for (const Vec2& w : way) far = std::max(far, w.dot(moving));
+  far += 1.0;
+  const Polygon band{moving * front + side * lo, moving * far + side * lo, moving * far + side * hi,
+                     moving * front + side * hi};  // counter-clockwise
+  double length = 0.0;
+  for (std::size_t i = 0; i + 2 < way.size(); ++i) {
+    if (const auto in = geom::clip_segment(way[i], way[i + 1], band)) {
+      length += (in->second - in->first) * (way[i + 1] - way[i]).norm();
+    }
+  }
+  return length;
+}
 }  // namespace
 
 std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& target, const Polygon& object,
@@ -251,37 +275,6 @@ std::vector<Vec2> Navigator::reposition_path(const Vec2& robot, const Vec2& targ
   // Blocked both ways in the innermost lane too: the shorter way.
   return lane_ways(robot, target, object, params_.reposition_clearance).first;
 }
-
-namespace {
-// How far (px) a way round M runs in the band M sweeps ahead of its front
-// along `moving`: between M's flanks widened by a robot's radius, from the
-// front on. Only the lane part counts (both ways share the last leg from
-// the exit to the target).
-double ahead_exposure(const std::vector<Vec2>& way, const Polygon& object, const Vec2& moving, double radius) {
-  const Vec2 side{-moving.y(), moving.x()};
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  double front = -kInf, lo = kInf, hi = -kInf;
-  for (const Vec2& v : object) {
-    front = std::max(front, v.dot(moving));
-    lo = std::min(lo, v.dot(side));
-    hi = std::max(hi, v.dot(side));
-  }
-  lo -= radius;
-  hi += radius;
-  double far = front;
-  for (const Vec2& w : way) far = std::max(far, w.dot(moving));
-  far += 1.0;
-  const Polygon band{moving * front + side * lo, moving * far + side * lo, moving * far + side * hi,
-                     moving * front + side * hi};  // counter-clockwise
-  double length = 0.0;
-  for (std::size_t i = 0; i + 2 < way.size(); ++i) {
-    if (const auto in = geom::clip_segment(way[i], way[i + 1], band)) {
-      length += (in->second - in->first) * (way[i + 1] - way[i]).norm();
-    }
-  }
-  return length;
-}
-}  // namespace
 
 std::optional<std::vector<Vec2>> Navigator::lane_path(const Vec2& robot, const Vec2& target, const Polygon& object,
                                                       double clearance, const std::optional<Vec2>& moving) const {

@@ -17,27 +17,8 @@ Outcome Taxiing::propose(const Situation& s) {
     path_task_ = s.info.task;
     phase_ = Phase::Taxiing;
   }
-  // A reposition is where the rest slots move to the next task's frame
-  // (within a task, and from a reposition to its task, they stay). Sent to
-  // a rotation's rest slot, a robot still taxiing when the rotation ended
-  // drove on to it and back round M to the push's (exp2 at 48 robots: 336
-  // steps of reposition, 73 at 3 robots). It asks each step until the
-  // controller gives a path (it checks a robot's way only every few
-  // steps), on the old one meanwhile.
-  if (phase_ == Phase::Taxiing && s.info.task != path_task_ && s.info.task == TaskType::Reposition) replan_ = true;
-  path_task_ = s.info.task;
-  if (phase_ == Phase::Taxiing && replan_) {
-    if (!s.info.taxi_path) {
-      Needs n;
-      n.queries = query::kTaxiPath;
-      return n;
-    }
-    if (!s.info.taxi_path->empty()) {
-      path_.assign(s.info.taxi_path->begin(), s.info.taxi_path->end());
-      replan_ = false;
-    }
-  }
   if (phase_ == Phase::Taxiing) {
+    if (auto asked = refresh_path(s)) return *asked;
     while (!path_.empty() && (path_.front() - s.self.position).norm() < p.diameter) path_.pop_front();
     if (!path_.empty()) {
       const int left = static_cast<int>(path_.size());
@@ -47,6 +28,29 @@ Outcome Taxiing::propose(const Situation& s) {
     phase_ = Phase::Done;
   }
   return {};
+}
+
+std::optional<Needs> Taxiing::refresh_path(const Situation& s) {
+  // A reposition is where the rest slots move to the next task's frame
+  // (within a task, and from a reposition to its task, they stay). Sent to
+  // a rotation's rest slot, a robot still taxiing when the rotation ended
+  // drove on to it and back round M to the push's (exp2 at 48 robots: 336
+  // steps of reposition, 73 at 3 robots). It asks each step until the
+  // controller gives a path (it checks a robot's way only every few
+  // steps), on the old one meanwhile.
+  if (s.info.task != path_task_ && s.info.task == TaskType::Reposition) replan_ = true;
+  path_task_ = s.info.task;
+  if (!replan_) return std::nullopt;
+  if (!s.info.taxi_path) {
+    Needs n;
+    n.queries = query::kTaxiPath;
+    return n;
+  }
+  if (!s.info.taxi_path->empty()) {
+    path_.assign(s.info.taxi_path->begin(), s.info.taxi_path->end());
+    replan_ = false;
+  }
+  return std::nullopt;
 }
 
 }  // namespace rp::robot

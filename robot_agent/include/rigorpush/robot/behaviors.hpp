@@ -129,6 +129,9 @@ class Taxiing {
   Outcome propose(const Situation& s);
 
  private:
+  /// While taxiing: the request for a new path when a reposition has moved
+  /// the rest slot and none has come yet; takes it when it comes.
+  std::optional<Needs> refresh_path(const Situation& s);
   Phase phase_ = Phase::NeedPath;
   std::deque<geom::Vec2> path_;
   TaskType path_task_ = TaskType::None;  ///< the task of the last step seen
