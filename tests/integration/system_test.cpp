@@ -449,15 +449,18 @@ TEST(System, RobotSpawnedAfterTheRunEndedLeavesWithinTheBound) {
 }
 
 TEST(System, SpawnedRobotJoinsARunningExperiment) {
-  // The maze, twice exp1's length: at 6 robots exp1 ran on for 4560 steps
-  // while the spawned robot was discovered, and it only taxied before the end.
-  BackgroundRun run("spawned", "--scenario scenarios/exp6_maze.yaml --robots 6 --domain 76");
+  // The maze at 12 robots, about 10 s: a late joiner's discovery takes
+  // seconds, not steps. At 6 robots exp1 ran on for 4560 steps while the
+  // spawned robot was discovered and it only taxied before the end, and
+  // the maze at 6 robots (7923 steps, 3 s on a fresh-clone CI machine)
+  // ended before the robot spawned at its first new deal had registered.
+  BackgroundRun run("spawned", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 76");
   // Spawned as the run starts, a robot discovered before the first step is
   // applied joins at step 0 (a fresh-clone CI run saw it): spawn it once
   // the run is under way, at the first reposition's new deal.
   ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
   const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 76 2>&1");
-  EXPECT_NE(said.find("robot 7 started"), std::string::npos) << said;
+  EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
   const auto r = run.wait(300s);
   ASSERT_TRUE(r.has_value());
   ASSERT_EQ(r->exit_code, 0) << r->output;
@@ -465,11 +468,11 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
   EXPECT_EQ(s["robots_joined"].get<int>(), 1);
   bool found = false;
   for (const json& m : s["fleet"]) {
-    if (m["id"] != 7) continue;
+    if (m["id"] != 13) continue;
     found = true;
     EXPECT_TRUE(m["specialty"].is_string());
     EXPECT_GT(m["joined_step"].get<int>(), 0);
-    ASSERT_TRUE(m["steps"].is_number()) << "robot 7 sent no report";
+    ASSERT_TRUE(m["steps"].is_number()) << "robot 13 sent no report";
     EXPECT_GT(m["steps"].get<int>(), 0);
     // It took part: it worked at M, not only taxied and waited.
     std::int64_t working = 0;
@@ -482,7 +485,9 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
 }
 
 TEST(System, BadSamplesAreDroppedCountedAndTheRunGoesOn) {
-  BackgroundRun run("bad_samples", "--robots 12 --domain 77");  // a run long enough to join
+  // A run long enough for the injector, a late joiner, to match it: the
+  // maze at 12 robots, about 10 s (exp1 at 12 robots lasts 3.4 s).
+  BackgroundRun run("bad_samples", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 77");
   ASSERT_TRUE(run.wait_for_start(60s));
   const std::string said = shell(std::string(RP_INJECT) + " --domain 77 2>&1");
   EXPECT_NE(said.find("5 bad samples written"), std::string::npos) << said;
@@ -552,7 +557,10 @@ TEST(System, ShmTransportKeepsUserDataOffTheWire) {
 }
 
 TEST(System, TrafficToolShowsTheRunsTopics) {
-  BackgroundRun run("traffic_tool", "--robots 12 --domain 84");
+  // The maze at 12 robots, about 10 s: the tool, a late joiner, matched
+  // the world and state writers only 2 s in, and exp1 at 12 robots (3.4 s
+  // on a fresh-clone CI machine) was nearly over by then.
+  BackgroundRun run("traffic_tool", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 84");
   ASSERT_TRUE(run.wait_for_start(60s));
   const std::string out = shell(std::string(RP_BIN_DIR) + "/rp_traffic --domain 84 --seconds 4 2>&1");
   for (const char* topic :
