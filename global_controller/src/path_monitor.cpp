@@ -144,8 +144,23 @@ double PathMonitor::speed_scale(Specialty s, const std::optional<RobotView>& rob
   // Standing pushers leave a side too weak to slide M on its own stalled.
   Measure m = measure_;
   m.correction_slides = correction_slides();
-  if (s == Specialty::Pusher && correction_pushes_back() && m.correction_slides) return 0.0;
+  if (s == Specialty::Pusher && correction_pushes_back() && m.correction_slides && correction_at_m()) return 0.0;
   return speed_.push(s, subtask_, m);
+}
+
+bool PathMonitor::correction_at_m() const {
+  const auto side = correcting_side();
+  if (!side) return false;
+  const auto team = teams_.find(*side);
+  if (team == teams_.end()) return false;
+  const PointType b = balance_point_of(*side);
+  for (std::uint16_t id : team->second) {
+    const TeamSlot sl = slot(id, *side);
+    const auto at = positions_.find(id);
+    if (sl.rank >= push_workers(*side, sl.size) || at == positions_.end()) continue;
+    if ((at->second - point_for(b, id, *side)).norm() < kMannedRadius * params_.robot_diameter) return true;
+  }
+  return false;
 }
 
 bool PathMonitor::on_goal(double off) const {

@@ -383,15 +383,24 @@ TEST(PathMonitor, AReorientationWithinItsThresholdGivesWayToADrift) {
 
 TEST(PathMonitor, PushersStandWhileARealignmentPushesMBackIntoThem) {
   // The triangle's side edges' inward normals lean back (-x): a realignment
-  // there presses M into the pushers, who stand. A rectangle's side push is
-  // square to the path: its pushers ease on as the drift says.
+  // there presses M into the pushers, who stand once the correcting
+  // adjuster is at its point; while it is still on its way they go on
+  // (standing then, exp3's third push stood still for every one of its
+  // adjuster's trips from the rest slot: 1662 steps for 189 px at 3
+  // robots). A rectangle's side push is square to the path: its pushers
+  // ease on as the drift says.
   const Polygon tri{{-40, -45}, {80, 0}, {-40, 45}};
   for (const bool triangle : {true, false}) {
     SCOPED_TRACE(triangle ? "triangle" : "rectangle");
     PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), triangle ? tri : kRect, params(), monitor_params());
     m.update(0, {0, 0, 0}, {0, 0}, {});
     m.update(1, {0, 0, 0}, {0, 0}, robots_at(m.stabilizer()));
-    m.update(2, {50, 0.7, 0}, {0, 0}, {});
+    m.update(2, {50, 0.7, 0}, {0, 0}, robots_at(m.stabilizer()));
+    ASSERT_EQ(m.subtask(), SubTask::DriftedLeft);
+    EXPECT_GT(m.speed_scale(Specialty::Pusher), 0.0) << "the adjuster is still at its rest slot";
+    std::vector<RobotView> at_m = robots_at(m.stabilizer());
+    at_m[1].position = m.point_for(PointType::LeftBalance, 2, Specialty::LeftAdjuster);
+    m.update(3, {50, 0.7, 0}, {0, 0}, at_m);
     ASSERT_EQ(m.subtask(), SubTask::DriftedLeft);
     if (triangle) {
       EXPECT_DOUBLE_EQ(m.speed_scale(Specialty::Pusher), 0.0);

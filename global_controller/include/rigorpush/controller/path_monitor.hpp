@@ -263,6 +263,9 @@ class PathMonitor {
   CoupleSize couple_in(const Stabilizer& st, bool ccw) const;
   /// The adjusters a realignment's correction calls on, if one is under way.
   std::optional<Specialty> correcting_side() const;
+  /// True when a worker of the correcting side stands at its balance point
+  /// (within kMannedRadius diameters of it).
+  bool correction_at_m() const;
   /// Active members of specialty `s` now.
   int team_size(Specialty s) const;
   /// The push workers specialty `s`'s team has now (push_workers).
