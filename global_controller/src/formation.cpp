@@ -272,8 +272,7 @@ Vec2 formation_point(const Stabilizer& st, PointType t, const TeamSlot& slot, do
     // Beyond the rows the couple needs the rest stand by, as below; all at
     // the point, a 16-robot side queued at one spot and none of them could
     // go ahead to the next push's slots (plan_staging).
-    const bool spare = kind == Kind::Rotation && slot.rank >= std::max(1, slot.couple_rows);
-    return spare ? formation_point(st, rest_of_side(t), slot, d, free) : p;
+    return formation_standby(st, t, slot, d) ? formation_point(st, rest_of_side(t), slot, d, free) : p;
   }
   const int row = slot.rank / c->columns;
   if (kind == Kind::Rotation && row >= slot.couple_rows) {

@@ -155,10 +155,9 @@ bool PathMonitor::correction_at_m() const {
   if (team == teams_.end()) return false;
   const PointType b = balance_point_of(*side);
   for (std::uint16_t id : team->second) {
-    const TeamSlot sl = slot(id, *side);
     const auto at = positions_.find(id);
-    if (sl.rank >= push_workers(*side, sl.size) || at == positions_.end()) continue;
-    if ((at->second - point_for(b, id, *side)).norm() < kMannedRadius * params_.robot_diameter) return true;
+    if (push_spare(id, *side) || at == positions_.end()) continue;
+    if (off_slot(b, RobotView{id, *side, at->second, false}) < kMannedRadius * params_.robot_diameter) return true;
   }
   return false;
 }

@@ -117,9 +117,9 @@ struct Situation {
 /// Taxiing (Behaviour 4.11): from the entrance along the controller's path
 /// to the robot's rest slot. Applies until the path's end; until the
 /// controller releases the robot (an empty path) it holds its spawn and
-/// waits. When the task changes on the way, the rest slot it was sent to
-/// may have moved: it asks for a path again and keeps the old one if the
-/// controller gives none.
+/// waits. When a reposition begins on the way, the rest slot it was sent
+/// to may have moved: it asks for a path again and keeps the old one until
+/// the controller gives one.
 class Taxiing {
  public:
   enum class Phase { NeedPath, Taxiing, Done };
