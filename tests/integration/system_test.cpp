@@ -131,10 +131,12 @@ std::string shell(const std::string& cmd) {
   return out;
 }
 
-// SIGKILLs the first process matching a pgrep -f pattern, half a second into
-// a started run: a crash, not a shutdown.
+// SIGKILLs the first process matching a pgrep -f pattern, a fifth of a second
+// into a started run: a crash, not a shutdown. The runs it kills into are the
+// maze's (about 8000 steps, 2 s): half a second into exp1 at 3 robots (3245
+// steps, 0.6 s) was once after its end on a CI machine.
 ::testing::AssertionResult kill_process(const std::string& pattern) {
-  std::this_thread::sleep_for(500ms);
+  std::this_thread::sleep_for(200ms);
   const std::string pid = shell("pgrep -f '" + pattern + "' | head -1");
   if (pid.empty()) return ::testing::AssertionFailure() << "no process matches " << pattern;
   if (kill(std::stoi(pid), SIGKILL) != 0) return ::testing::AssertionFailure() << "cannot kill " << pid;
@@ -262,7 +264,7 @@ TEST(System, LostLockstepSamplesAreRepairedWithoutChangingTheRun) {
 }
 
 TEST(System, KilledRobotDoesNotHangTheRun) {
-  BackgroundRun run("killed_robot", "--robots 3 --domain 73 --robot-timeout 2");
+  BackgroundRun run("killed_robot", "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 73 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));
   ASSERT_TRUE(kill_process("[r]p_robot --domain 73 .*--id 2$"));
   const auto r = run.wait(60s);
@@ -278,7 +280,7 @@ TEST(System, KilledRobotDoesNotHangTheRun) {
 }
 
 TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
-  BackgroundRun run("killed_physics", "--robots 3 --domain 87");
+  BackgroundRun run("killed_physics", "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 87");
   ASSERT_TRUE(run.wait_for_start(60s));
   ASSERT_TRUE(kill_process("[r]p_physics --domain 87 "));
   const auto r = run.wait(60s);
@@ -292,7 +294,7 @@ TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
 }
 
 TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {
-  BackgroundRun run("killed_robot_6", "--robots 6 --domain 82 --robot-timeout 2");
+  BackgroundRun run("killed_robot_6", "--scenario scenarios/exp6_maze.yaml --robots 6 --domain 82 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));
   ASSERT_TRUE(kill_process("[r]p_robot --domain 82 .*--id 4$"));  // one of two pushers
   const auto r = run.wait(300s);
