@@ -711,6 +711,34 @@ bool PathMonitor::in_push_way(const Vec2& p) const {
   return geom::distance_point_convex(p, geom::convex_hull(m, geom::translate(m, next.axis * ahead))) < kInWayRadius * d;
 }
 
+double PathMonitor::clear_ahead(const Vec2& axis) const {
+  // How far M goes along `axis` before it touches each spare: the ray
+  // from the robot back along the push against M grown by a radius. A
+  // robot beside a diamond's front edge is ahead of the apex but not in
+  // its way. The push's workers go to M to work there (an adjuster's point
+  // on exp3's forward-leaning side is ahead of its front), and a spare at
+  // its rest slot rides with M (the slot is carried: a diamond's right
+  // side team stood 21 px ahead of its front edge).
+  const geom::Polygon grown =
+      geom::offset_convex_round(geom::transform(stabilizer_.shape(), object_), 0.5 * params_.robot_diameter);
+  const double reach = kClearAheadReach * params_.robot_diameter;
+  double clear = std::numeric_limits<double>::infinity();
+  for (const auto& [specialty, ids] : teams_) {
+    for (std::uint16_t id : ids) {
+      const auto at = positions_.find(id);
+      if (at == positions_.end()) continue;
+      const RobotView r{id, specialty, at->second, false};
+      if (!push_spare(id, specialty) || off_slot(rest_point(specialty), r) <= kReadyRadius * params_.robot_diameter) {
+        continue;
+      }
+      if (const auto hit = geom::clip_segment(r.position, r.position - axis * reach, grown)) {
+        clear = std::min(clear, hit->first * reach);
+      }
+    }
+  }
+  return clear;
+}
+
 bool PathMonitor::robots_ready(const std::vector<RobotView>& robots) const {
   const bool rotation = frame_task().type == TaskType::Rotate;
   const bool push = frame_task().type == TaskType::Push;
@@ -820,6 +848,7 @@ void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
     m.deviation = std::abs(m.lateral);
     m.deviation_rotate = false;
     m.cruise = cruise_share(params_.force, team_workers(Specialty::Pusher));
+    m.clear_ahead = clear_ahead(ft.axis);
   } else {
     // rotation_remaining keeps its value through a push frame.
     m.lateral = 0.0;

@@ -9,6 +9,9 @@ namespace {
 // Share of the adjuster's correcting pace at which M coming back to the
 // line counts as the correction won (SpeedPolicy::push).
 constexpr double kWinningReturn = 0.5;
+// px between M's front and a spare in its way at which the pushers stand:
+// within a pixel the slowest push still meets it in a few steps.
+constexpr double kClearAheadStop = 1.0;
 }  // namespace
 
 double SpeedPolicy::ramp(double err, double full) const { return std::clamp(err / full, p_.min_speed_scale, 1.0); }
@@ -54,7 +57,12 @@ double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   if (realigning && s != Specialty::Pusher) return ramp(std::abs(m.lateral), 4.0 * p_.align_epsilon);
   if (s != Specialty::Pusher) return 1.0;
   if (m.remaining <= p_.push_end_tolerance) return 0.0;  // at the end: hold while the adjusters finish
-  if (!realigning) return std::min(std::max(m.cruise, p_.min_speed_scale), ramp(m.remaining, p_.slow_distance));
+  // A spare in M's way is an end too, one that moves off: M driven into
+  // one crossing its front in a crowd (the maze at 48 robots) turned 3.6°,
+  // and the reorientation cost 250 steps. Touching, they wait.
+  if (m.clear_ahead <= kClearAheadStop) return 0.0;
+  const double stop = std::min(m.remaining, m.clear_ahead);
+  if (!realigning) return std::min(std::max(m.cruise, p_.min_speed_scale), ramp(stop, p_.slow_distance));
   // A back edge that is not square to the push (a diamond, a polygon's
   // oblique side) pushes M sideways as well as forward: the pushers ease off
   // as the drift grows and stand still beyond push_stop_lateral, so the adjuster's
@@ -65,7 +73,7 @@ double SpeedPolicy::push(Specialty s, SubTask sub, const Measure& m) const {
   // slowest.
   const double span = std::max(1e-6, p_.push_stop_lateral - p_.align_epsilon);
   const double ease = std::clamp(1.0 - (std::abs(m.lateral) - p_.align_epsilon) / span, 0.0, 1.0);
-  const double cruise = std::min(std::max(m.cruise, p_.min_speed_scale), ramp(m.remaining, p_.slow_distance));
+  const double cruise = std::min(std::max(m.cruise, p_.min_speed_scale), ramp(stop, p_.slow_distance));
   const double easing = ease * std::min(p_.correcting_speed_scale, cruise);
   // On an edge not square to the push (a diamond's), once the correction
   // wins (M comes back towards the line), the pushers return to the cruise

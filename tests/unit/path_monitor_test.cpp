@@ -886,6 +886,41 @@ TEST(PathMonitor, APushWaitsForASpareInItsWayNotForOneBesideM) {
   EXPECT_EQ(m.task().type, TaskType::Push) << "a spare beside M does not";
 }
 
+TEST(PathMonitor, PushersSlowForASpareInMsWayAndStandWhenItTouches) {
+  // Four robots at their rest slots begin the push along +x; then the
+  // spare left adjuster (robot 4, rank 1: a light M's side needs one)
+  // crosses in front of M, as a crowded spare did in the maze at 48 robots.
+  // The pushers slow into it as into the segment's end and stand once M
+  // would touch it; beside M it is not in the way. The side's worker
+  // there is on its way to work at M and does not slow them.
+  PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
+  const Stabilizer st(kRect, params());
+  std::vector<RobotView> team = robots_at(st);
+  team.push_back({4, Specialty::LeftAdjuster, {-500, 0}, false});
+  m.update(0, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Reposition);
+  for (RobotView& r : team) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
+  m.rank_teams(team);
+  m.update(1, {0, 0, 0}, {0, 0}, team);
+  ASSERT_EQ(m.task().type, TaskType::Push);
+  ASSERT_TRUE(m.push_spare(4, Specialty::LeftAdjuster));
+  ASSERT_FALSE(m.push_spare(2, Specialty::LeftAdjuster));
+  const RobotView& pusher = team[0];
+  EXPECT_NEAR(m.speed_scale(Specialty::Pusher, pusher), top_cruise_share(), 1e-9) << "nobody in the way";
+  const auto with_at = [&](std::size_t k, Vec2 p) {
+    std::vector<RobotView> now = team;
+    now[k].position = p;
+    m.update(2, {0, 0, 0}, {0, 0}, now);
+    return m.speed_scale(Specialty::Pusher, pusher);
+  };
+  EXPECT_NEAR(with_at(3, {70, 10}), 0.5, 1e-6) << "15 px ahead of the front face: half the 30-px slow zone";
+  EXPECT_NEAR(with_at(3, {60, -30}), 5.0 / 30.0, 1e-6) << "5 px ahead of the front face, by its corner";
+  EXPECT_DOUBLE_EQ(with_at(3, {55.5, 0}), 0.0) << "touching M's front: they stand";
+  EXPECT_NEAR(with_at(3, {20, 50}), top_cruise_share(), 1e-9) << "beside M, in the lane along its top edge";
+  EXPECT_NEAR(with_at(3, {120, 0}), top_cruise_share(), 1e-9) << "65 px ahead: farther than the slow zone";
+  EXPECT_NEAR(with_at(1, {70, 10}), top_cruise_share(), 1e-9) << "the side's worker";
+}
+
 TEST(PathMonitor, ARotationWaitsForItsCoupleAndForWhoeverIsNearItsSweep) {
   // Before a rotation the couple's first rows must be at their slots, and
   // every other robot near M too (on its way round M it would be struck),

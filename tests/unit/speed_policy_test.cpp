@@ -27,6 +27,23 @@ TEST(SpeedPolicy, PushersCruiseThenSlowIntoTheSegmentEndAndHoldThere) {
   EXPECT_DOUBLE_EQ(p.push(Specialty::LeftAdjuster, SubTask::None, push_at(200)), 1.0);
 }
 
+TEST(SpeedPolicy, ARobotInMsWayIsAnEndThePushersSlowIntoAndStandAt) {
+  const SpeedPolicy p = policy();
+  Measure m = push_at(200);
+  m.clear_ahead = 15.0;
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, m), 0.5, 1e-12) << "as 15 px before the end";
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, push_at(200, 0.5)), 0.3, 1e-12);
+  Measure drifting = push_at(200, 0.5);
+  drifting.clear_ahead = 3.0;
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::DriftedLeft, drifting), 0.1, 1e-12) << "realigning too";
+  m.clear_ahead = 0.8;
+  EXPECT_DOUBLE_EQ(p.push(Specialty::Pusher, SubTask::None, m), 0.0) << "touching: they stand";
+  EXPECT_DOUBLE_EQ(p.push(Specialty::LeftAdjuster, SubTask::None, m), 1.0) << "only the pushers drive M into it";
+  m.clear_ahead = 60.0;
+  m.remaining = 15.0;
+  EXPECT_NEAR(p.push(Specialty::Pusher, SubTask::None, m), 0.5, 1e-12) << "the nearer end rules";
+}
+
 TEST(SpeedPolicy, PushersCruiseAtWhatTheirForceAllows) {
   const SpeedPolicy p = policy();
   Measure m = push_at(200);

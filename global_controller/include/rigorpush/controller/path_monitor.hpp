@@ -103,6 +103,10 @@ class PathMonitor {
   /// diameters along the push. The push waits for it to leave, and it
   /// leaves at once, through its own team's row leaving too.
   bool in_push_way(const geom::Vec2& p) const;
+  /// px M would go along `axis` before it touches the nearest of the
+  /// push's spares not at its rest slot (0: touching); infinity if none
+  /// within kClearAheadReach diameters.
+  double clear_ahead(const geom::Vec2& axis) const;
   /// True if robot `id` is a spare of this push: beyond the whole rows of
   /// its balance point's columns that the push's force needs (one row for
   /// a light M). A part row behind the first pushes off C: 16 pushers in
@@ -314,6 +318,9 @@ class PathMonitor {
   /// Robot diameters from M's way a robot still counts as in it: its
   /// radius and a tenth of a diameter.
   static constexpr double kInWayRadius = 0.6;
+  /// Robot diameters ahead of M that clear_ahead looks: the pushers' slow
+  /// distance (3 diameters) and one more.
+  static constexpr double kClearAheadReach = 4.0;
   /// `p` moved out along the ray from C to beyond the disk M sweeps turning
   /// (plus kSweepClearance diameters), if it is inside and the place is free.
   geom::Vec2 outside_sweep(const geom::Vec2& p) const;

@@ -6,6 +6,8 @@
 // side easing off as C drifts along its push. Units: px, rad, shares of
 // MAX_SPEED.
 
+#include <limits>
+
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/controller/monitor_params.hpp"
 #include "rigorpush/controller/team_sizing.hpp"
@@ -23,6 +25,9 @@ struct Measure {
   double heading_error = 0.0;       ///< rad, + counter-clockwise
   double rotation_remaining = 0.0;  ///< rad still to turn in the rotation's direction
   double remaining = 0.0;           ///< px to the segment end
+  /// px M goes along the push before it touches a spare in its way
+  /// (PathMonitor::clear_ahead): the pushers stop for it as for the end.
+  double clear_ahead = std::numeric_limits<double>::infinity();
   double deviation = 0.0;           ///< px: from the segment's line in a push, from p_i in a rotation
   bool deviation_rotate = false;    ///< the deviation is the rotate measure
   /// rad M would still turn towards its target heading if let go now (its
