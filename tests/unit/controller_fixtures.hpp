@@ -42,15 +42,10 @@ inline MonitorParams monitor_params() {
   return p;
 }
 
-/// Twelve robots a team, dealt far off at step 0 and standing at their
-/// rest slots, ranked, at step 1 (M at the origin, heading 0): the first
-/// push has begun. Returns them as placed.
-inline std::vector<RobotView> teams_of_twelve_at_rest(PathMonitor& m) {
-  std::vector<RobotView> placed;
-  std::uint16_t id = 1;
-  for (Specialty s : kSpecialties) {
-    for (int k = 0; k < 12; ++k) placed.push_back({id++, s, {-500.0, 10.0 * id}, false});
-  }
+/// The robots as dealt at step 0, then standing at their rest slots,
+/// ranked, at step 1 (M at the origin, heading 0): the first push has
+/// begun. Returns them as placed.
+inline std::vector<RobotView> start_push_at_rest(PathMonitor& m, std::vector<RobotView> placed) {
   m.update(0, {0, 0, 0}, {0, 0}, placed);
   EXPECT_EQ(m.task().type, TaskType::Reposition);
   for (RobotView& r : placed) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
@@ -58,6 +53,17 @@ inline std::vector<RobotView> teams_of_twelve_at_rest(PathMonitor& m) {
   m.update(1, {0, 0, 0}, {0, 0}, placed);
   EXPECT_EQ(m.task().type, TaskType::Push);
   return placed;
+}
+
+/// Twelve robots a team, dealt far off, at their rest slots as the first
+/// push begins (start_push_at_rest).
+inline std::vector<RobotView> teams_of_twelve_at_rest(PathMonitor& m) {
+  std::vector<RobotView> dealt;
+  std::uint16_t id = 1;
+  for (Specialty s : kSpecialties) {
+    for (int k = 0; k < 12; ++k) dealt.push_back({id++, s, {-500.0, 10.0 * id}, false});
+  }
+  return start_push_at_rest(m, dealt);
 }
 
 inline std::vector<RobotView> robots_at(const Stabilizer& st) {

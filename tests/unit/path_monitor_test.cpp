@@ -895,13 +895,9 @@ TEST(PathMonitor, PushersSlowForASpareInMsWayAndStandWhenItTouches) {
   // there is on its way to work at M and does not slow them.
   PathMonitor m(build_tasks({{0, 0, 0}, {300, 0, 0}}), kRect, params(), monitor_params());
   const Stabilizer st(kRect, params());
-  std::vector<RobotView> team = robots_at(st);
-  team.push_back({4, Specialty::LeftAdjuster, {-500, 0}, false});
-  m.update(0, {0, 0, 0}, {0, 0}, team);
-  ASSERT_EQ(m.task().type, TaskType::Reposition);
-  for (RobotView& r : team) r.position = m.point_for(m.rest_point(r.specialty), r.id, r.specialty);
-  m.rank_teams(team);
-  m.update(1, {0, 0, 0}, {0, 0}, team);
+  std::vector<RobotView> dealt = robots_at(st);
+  dealt.push_back({4, Specialty::LeftAdjuster, {-500, 0}, false});
+  const std::vector<RobotView> team = start_push_at_rest(m, dealt);
   ASSERT_EQ(m.task().type, TaskType::Push);
   ASSERT_TRUE(m.push_spare(4, Specialty::LeftAdjuster));
   ASSERT_FALSE(m.push_spare(2, Specialty::LeftAdjuster));
