@@ -15,6 +15,8 @@ out=""
 seed=1
 domain=0
 transport=shm
+discovery=simple
+discovery_server=""
 timeout=900
 robot_timeout=5
 log_level=info
@@ -26,7 +28,8 @@ inject_loss=0
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
-                        [--transport shm|udp] [--timeout SECONDS] [--robot-timeout SECONDS]
+                        [--transport shm|udp] [--discovery simple|server] [--discovery-server IP:PORT]
+                        [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
@@ -35,6 +38,12 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --seed S              seed of the run (default: 1)
   --domain D            DDS domain id (default: 0); parallel runs need different ones
   --transport shm|udp   shm: shared memory (robots: + data-sharing); udp: all user data on UDPv4
+  --discovery simple|server
+                        simple (default): every participant meets every other; server: the script
+                        starts a Fast DDS Discovery Server (fast-discovery-server) and every process
+                        is its client
+  --discovery-server IP:PORT
+                        where that server listens (default 127.0.0.1:7000+domain)
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
@@ -56,6 +65,8 @@ while [ $# -gt 0 ]; do
     --seed) seed="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --transport) transport="$2"; shift 2 ;;
+    --discovery) discovery="$2"; shift 2 ;;
+    --discovery-server) discovery_server="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --robot-timeout) robot_timeout="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
@@ -75,6 +86,11 @@ for exe in rp_scenario_check rp_planner rp_physics rp_controller rp_robot; do
   fi
 done
 case "$transport" in shm|udp) ;; *) echo "run_experiment: --transport: must be shm or udp" >&2; exit 2 ;; esac
+case "$discovery" in simple|server) ;; *) echo "run_experiment: --discovery: must be simple or server" >&2; exit 2 ;; esac
+if [ "$discovery" = server ] && ! command -v fast-discovery-server >/dev/null; then
+  echo "run_experiment: --discovery server needs fast-discovery-server (Debian's fastdds-tools; launch_scripts/install_deps.sh installs it)" >&2
+  exit 2
+fi
 if [ $capture -eq 1 ]; then
   if [ "$transport" != udp ]; then
     echo "run_experiment: --capture needs --transport udp (shared-memory traffic never reaches lo)" >&2
@@ -101,7 +117,13 @@ mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
 rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log
 
-common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss")
+[ -n "$discovery_server" ] || discovery_server="127.0.0.1:$((7000 + domain))"
+case "$discovery_server" in
+  *.*.*.*:[0-9]*) ;;
+  *) echo "run_experiment: --discovery-server: '$discovery_server': expected IPv4:PORT" >&2; exit 2 ;;
+esac
+common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss"
+  --discovery "$discovery" --discovery-server "$discovery_server")
 pids=()
 names=()
 start() {  # start NAME CMD...: one background process, its log under DIR/logs
@@ -133,7 +155,8 @@ mkdir -p "$run_dir"
 run_file="$run_dir/domain_${domain}.env"
 scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 out_abs="$(cd "$out" && pwd)"
-printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\n' "$scenario_abs" "$transport" "$out_abs" "$log_level" >"$run_file"
+printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\n' \
+  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" >"$run_file"
 
 capture_pid=""
 if [ $capture -eq 1 ]; then
@@ -146,17 +169,34 @@ if [ $capture -eq 1 ]; then
   for _ in $(seq 50); do grep -q "Capturing on" "$out/logs/tshark.log" 2>/dev/null && break; sleep 0.1; done
 fi
 
+if [ "$discovery" = server ]; then
+  # The server first: a client that finds no server retries, but every
+  # second of that is discovery time.
+  start discovery fast-discovery-server -i 0 -l "${discovery_server%:*}" -p "${discovery_server##*:}"
+  listening=0
+  for _ in $(seq 50); do
+    ss -Hlun "sport = :${discovery_server##*:}" 2>/dev/null | grep -q . && { listening=1; break; }
+    kill -0 "${pids[0]}" 2>/dev/null || break
+    sleep 0.1
+  done
+  if [ $listening -eq 0 ]; then
+    echo "run_experiment: the Discovery Server did not listen on $discovery_server within 5 s; see $out/logs/discovery.log" >&2
+    stop_all
+    rm -f "$run_file"
+    exit 2
+  fi
+fi
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
 [ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
 [ -n "$robot_trace" ] && controller_args+=(--robot-trace)
 start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
-controller_pid="${pids[2]}"
+controller_pid="${pids[$(( ${#pids[@]} - 1 ))]}"
 for i in $(seq 1 "$count"); do
   start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i"
 done
-echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport): ${#pids[@]} processes started"
+echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery): ${#pids[@]} processes started"
 
 deadline=$(( $(date +%s) + timeout ))
 rc=""

@@ -1,6 +1,8 @@
 #include "rigorpush/common/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 
@@ -26,6 +28,46 @@ Transport parse_transport(const std::string& s) {
 }
 
 std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp"; }
+
+Discovery parse_discovery(const std::string& s) {
+  if (s == "simple") return Discovery::Simple;
+  if (s == "server") return Discovery::Server;
+  throw std::invalid_argument("--discovery: must be simple or server, got '" + s + "'");
+}
+
+std::string to_string(Discovery d) { return d == Discovery::Simple ? "simple" : "server"; }
+
+ServerAddress parse_server_address(const std::string& s) {
+  const auto bad = [&](const std::string& why) {
+    return std::invalid_argument("--discovery-server: '" + s + "': " + why);
+  };
+  const auto colon = s.rfind(':');
+  if (colon == std::string::npos) throw bad("expected IPv4:PORT");
+  ServerAddress a;
+  a.ip = s.substr(0, colon);
+  int octets = 0;
+  std::size_t at = 0;
+  while (at <= a.ip.size()) {
+    const auto dot = std::min(a.ip.find('.', at), a.ip.size());
+    const std::string part = a.ip.substr(at, dot - at);
+    if (part.empty() || part.size() > 3 || part.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(part) > 255) {
+      throw bad("the address is not a dotted IPv4 quad");
+    }
+    ++octets;
+    at = dot + 1;
+  }
+  if (octets != 4) throw bad("the address is not a dotted IPv4 quad");
+  const std::string port = s.substr(colon + 1);
+  if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
+    throw bad("the port is not a number");
+  }
+  a.port = std::stoi(port);
+  if (a.port < 1 || a.port > 65535) throw bad("the port is outside 1..65535");
+  return a;
+}
+
+int default_server_port(int domain) { return 7000 + domain; }
 
 void report_transport_failure(const char* action, const std::string& topic, const char* what) {
   static std::mutex mutex;
@@ -59,6 +101,25 @@ void load_profiles_once(const std::string& file) {
   if (loaded != file) throw std::runtime_error(file + ": a different QoS file (" + loaded + ") is already loaded");
 }
 
+// A client of the one Discovery Server of id 0 (fast-discovery-server -i 0):
+// it meets the server only, by unicast, and the server tells it of the
+// endpoints it must match.
+void make_client(fdds::DomainParticipantQos& qos, const ServerAddress& server) {
+  namespace rtps = eprosima::fastrtps::rtps;
+  rtps::RemoteServerAttributes remote;
+  if (!rtps::get_server_client_default_guidPrefix(0, remote.guidPrefix)) {
+    throw std::runtime_error("Fast DDS has no default GUID prefix for Discovery Server 0");
+  }
+  rtps::Locator_t locator;
+  rtps::IPLocator::setIPv4(locator, server.ip);
+  locator.port = static_cast<uint32_t>(server.port);
+  remote.metatrafficUnicastLocatorList.push_back(locator);
+  auto& config = qos.wire_protocol().builtin.discovery_config;
+  config.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  config.m_DiscoveryServers.clear();
+  config.m_DiscoveryServers.push_back(remote);
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& opts)
@@ -72,6 +133,7 @@ Participant::Participant(const ParticipantOptions& opts)
     throw std::runtime_error("QoS profile '" + profile + "' missing from the QoS file");
   }
   qos.name(opts.name);
+  if (opts.discovery == Discovery::Server) make_client(qos, opts.server);
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos);
   if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

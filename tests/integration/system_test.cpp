@@ -486,6 +486,38 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
   EXPECT_TRUE(found) << s["fleet"].dump();
 }
 
+TEST(System, DiscoveryServerRunGivesTheSameTraceAndStopsItsServer) {
+  // Discovery decides who meets whom, never what a step computes: the same
+  // run through a Discovery Server and by simple discovery is the same.
+  const std::string exp1 = "--scenario scenarios/exp1_rectangle.yaml --robots 3 --seed 5 --domain 70";
+  const RunResult simple = run_experiment("discovery_simple", exp1);
+  const RunResult server = run_experiment("discovery_server", exp1 + " --discovery server");
+  ASSERT_EQ(simple.exit_code, 0) << simple.output;
+  ASSERT_EQ(server.exit_code, 0) << server.output;
+  EXPECT_NE(server.output.find("server discovery"), std::string::npos) << server.output;
+  const std::string ta = read_file(fs::path(kRuns) / "discovery_simple" / "trace.csv");
+  ASSERT_GT(ta.size(), 1000u);
+  EXPECT_TRUE(ta == read_file(fs::path(kRuns) / "discovery_server" / "trace.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(kRuns) / "discovery_server" / "logs" / "discovery.log"));
+  EXPECT_EQ(shell("pgrep -f 'fast-discovery-serve[r] -i 0 -l 127.0.0.1 -p 7070'"), "") << "the server outlived its run";
+}
+
+TEST(System, SpawnedRobotJoinsThroughTheDiscoveryServer) {
+  // The maze at 12 robots, as SpawnedRobotJoinsARunningExperiment, with
+  // every process a client of the run's Discovery Server: spawn_robot.sh
+  // learns the server from the run and the robot joins through it (a
+  // robot of simple discovery announces itself by multicast, which no
+  // client listens to, and would never be registered).
+  BackgroundRun run("spawned_server", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 70 --discovery server");
+  ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
+  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 70 2>&1");
+  EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
+  const auto r = run.wait(300s);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  EXPECT_EQ(r->summary["robots_joined"].get<int>(), 1) << r->summary["fleet"].dump();
+}
+
 TEST(System, BadSamplesAreDroppedCountedAndTheRunGoesOn) {
   // A run long enough for the injector, a late joiner, to match it: the
   // maze at 12 robots, about 10 s (exp1 at 12 robots lasts 3.4 s).

@@ -80,3 +80,49 @@ TEST_F(QosProfiles, ARobotKeepsDataSharingButTheControllerDoesNot) {
 }
 
 }  // namespace
+
+namespace {
+
+using rp::dds::Discovery;
+
+TEST(DiscoveryOptions, ParsesTheTwoModesAndRefusesOthers) {
+  EXPECT_EQ(rp::dds::parse_discovery("simple"), Discovery::Simple);
+  EXPECT_EQ(rp::dds::parse_discovery("server"), Discovery::Server);
+  EXPECT_EQ(rp::dds::to_string(Discovery::Server), "server");
+  EXPECT_THROW(rp::dds::parse_discovery("Server"), std::invalid_argument);
+  EXPECT_THROW(rp::dds::parse_discovery(""), std::invalid_argument);
+}
+
+TEST(DiscoveryOptions, ParsesAServerAddressAndNamesWhatIsWrong) {
+  const rp::dds::ServerAddress a = rp::dds::parse_server_address("10.0.3.1:7093");
+  EXPECT_EQ(a.ip, "10.0.3.1");
+  EXPECT_EQ(a.port, 7093);
+  const auto why = [](const std::string& s) {
+    try {
+      rp::dds::parse_server_address(s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(why("127.0.0.1").find("expected IPv4:PORT"), std::string::npos);
+  EXPECT_NE(why("localhost:7000").find("not a dotted IPv4 quad"), std::string::npos);
+  EXPECT_NE(why("1.2.3:7000").find("not a dotted IPv4 quad"), std::string::npos);
+  EXPECT_NE(why("1.2.3.256:7000").find("not a dotted IPv4 quad"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4.5:7000").find("not a dotted IPv4 quad"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4:").find("port is not a number"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4:7a").find("port is not a number"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4:0").find("outside 1..65535"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4:65536").find("outside 1..65535"), std::string::npos);
+  EXPECT_NE(why("1.2.3.4:7000").find("accepted"), std::string::npos);
+}
+
+TEST(DiscoveryOptions, EachDomainHasItsOwnServerPortBelowTheWellKnownPorts) {
+  // Fast DDS's well-known ports start at 7400 + 250 * domain; domains run
+  // 0..232 (CommonFlags).
+  EXPECT_EQ(rp::dds::default_server_port(0), 7000);
+  EXPECT_LT(rp::dds::default_server_port(232), 7400);
+  EXPECT_NE(rp::dds::default_server_port(70), rp::dds::default_server_port(71));
+}
+
+}  // namespace

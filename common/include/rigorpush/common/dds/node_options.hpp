@@ -15,6 +15,8 @@ namespace rp::dds {
 struct CommonFlags {
   int domain = 0;
   std::string transport = "shm";
+  std::string discovery = "simple";
+  std::string discovery_server;  ///< IPv4:PORT; empty: 127.0.0.1 and default_server_port(domain)
   std::string qos_file;
   std::string log_level = "info";
   double inject_loss = 0.0;
@@ -27,6 +29,21 @@ struct CommonFlags {
     app.add_option("--transport", transport, "shm: shared memory (+ data-sharing); udp: all user data on UDPv4")
         ->check(CLI::IsMember({"shm", "udp"}))
         ->capture_default_str();
+    app.add_option("--discovery", discovery,
+                   "simple: every participant meets every other; server: each is a client of a Fast DDS "
+                   "Discovery Server (see --discovery-server)")
+        ->check(CLI::IsMember({"simple", "server"}))
+        ->capture_default_str();
+    app.add_option("--discovery-server", discovery_server,
+                   "IPv4:PORT of the Discovery Server (default 127.0.0.1 and port 7000 + domain)")
+        ->check([](const std::string& v) {
+          try {
+            parse_server_address(v);
+            return std::string();
+          } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+          }
+        });
     app.add_option("--qos", qos_file,
                    "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
@@ -42,6 +59,12 @@ struct CommonFlags {
     ParticipantOptions o;
     o.domain = domain;
     o.transport = parse_transport(transport);
+    o.discovery = parse_discovery(discovery);
+    if (discovery_server.empty()) {
+      o.server.port = default_server_port(domain);
+    } else {
+      o.server = parse_server_address(discovery_server);
+    }
     o.name = name;
     o.qos_file = qos_file;
     o.inject_loss = inject_loss;

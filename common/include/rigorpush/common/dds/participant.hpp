@@ -51,9 +51,38 @@ enum class Qos {
 /// of a node that outlives its writers; see ParticipantOptions).
 std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers);
 
+/// How participants find each other: Simple (every participant meets every
+/// other, by multicast) or Server (each is a client of one Fast DDS
+/// Discovery Server and meets only the server; endpoints still match and
+/// then talk directly).
+enum class Discovery { Simple, Server };
+
+/// Parses "simple" or "server"; throws std::invalid_argument otherwise.
+Discovery parse_discovery(const std::string& s);
+std::string to_string(Discovery d);
+
+/// A Discovery Server's UDPv4 address.
+struct ServerAddress {
+  std::string ip = "127.0.0.1";
+  int port = 11811;  ///< UDP port
+};
+
+/// Parses "IPv4:PORT" (a dotted quad and a port 1..65535); throws
+/// std::invalid_argument naming what is wrong.
+ServerAddress parse_server_address(const std::string& s);
+
+/// The Discovery Server port a run on `domain` uses unless told otherwise,
+/// 7000 + domain: below every port of Fast DDS's well-known scheme (7400 +
+/// 250 * domain onwards, which a crowd of participants on one domain runs
+/// past into the next domain's range) and one per domain, so parallel runs
+/// never share a server.
+int default_server_port(int domain);
+
 struct ParticipantOptions {
   int domain = 0;
   Transport transport = Transport::Shm;
+  Discovery discovery = Discovery::Simple;
+  ServerAddress server;  ///< the Discovery Server, with Discovery::Server
   std::string name = "rigorpush";
   std::string qos_file;  ///< empty: $RP_QOS_FILE, else the repository's config/rigorpush_qos.xml
   /// Test aid: share of lockstep samples silently not sent, as a lossy
