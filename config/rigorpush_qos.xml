@@ -4,7 +4,7 @@
        lockstep        the per-step barrier traffic (world, each robot's state
                        and gc_reply): best-effort, volatile, keep-last 8
        lockstep_keyed  the same for the many-to-one keyed topics (commands,
-                       gc_request), readers sized for 512 robots
+                       gc_request), readers sized for 1024 robots
        step            other per-step traffic (contacts): reliable, volatile
        latched         state late joiners need (fleet, run status, plans,
                        reports): reliable, transient-local, keep-last 1
@@ -48,6 +48,12 @@
 
   <participant profile_name="rp_participant_shm">
     <rtps>
+      <!-- Each process numbers its participants from 0 and, where that
+           participant id's ports are taken, tries the next: 100 tries by
+           default, so on one host and domain the 101st process found no
+           free port and was never discovered (98 of 192 robots registered).
+           1200 tries: more than the 1000 robots a run takes and its nodes. -->
+      <builtin><mutation_tries>1200</mutation_tries></builtin>
       <useBuiltinTransports>false</useBuiltinTransports>
       <userTransports>
         <transport_id>rp_shm</transport_id>
@@ -58,6 +64,12 @@
 
   <participant profile_name="rp_participant_udp">
     <rtps>
+      <!-- Each process numbers its participants from 0 and, where that
+           participant id's ports are taken, tries the next: 100 tries by
+           default, so on one host and domain the 101st process found no
+           free port and was never discovered (98 of 192 robots registered).
+           1200 tries: more than the 1000 robots a run takes and its nodes. -->
+      <builtin><mutation_tries>1200</mutation_tries></builtin>
       <useBuiltinTransports>false</useBuiltinTransports>
       <userTransports>
         <transport_id>rp_udp4</transport_id>
@@ -107,8 +119,8 @@
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
       <resourceLimitsQos>
-        <max_samples>4096</max_samples>
-        <max_instances>512</max_instances>
+        <max_samples>8192</max_samples>
+        <max_instances>1024</max_instances>
         <max_samples_per_instance>8</max_samples_per_instance>
       </resourceLimitsQos>
     </topic>
@@ -180,9 +192,9 @@
     <topic>
       <historyQos><kind>KEEP_ALL</kind></historyQos>
       <resourceLimitsQos>
-        <max_samples>1024</max_samples>
+        <max_samples>2048</max_samples>
         <max_instances>1</max_instances>
-        <max_samples_per_instance>1024</max_samples_per_instance>
+        <max_samples_per_instance>2048</max_samples_per_instance>
       </resourceLimitsQos>
     </topic>
     <qos>
@@ -236,8 +248,8 @@
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
       <resourceLimitsQos>
-        <max_samples>4096</max_samples>
-        <max_instances>512</max_instances>
+        <max_samples>8192</max_samples>
+        <max_instances>1024</max_instances>
         <max_samples_per_instance>8</max_samples_per_instance>
       </resourceLimitsQos>
     </topic>
@@ -309,9 +321,9 @@
     <topic>
       <historyQos><kind>KEEP_ALL</kind></historyQos>
       <resourceLimitsQos>
-        <max_samples>1024</max_samples>
+        <max_samples>2048</max_samples>
         <max_instances>1</max_instances>
-        <max_samples_per_instance>1024</max_samples_per_instance>
+        <max_samples_per_instance>2048</max_samples_per_instance>
       </resourceLimitsQos>
     </topic>
     <qos>

@@ -296,7 +296,9 @@ void parse_robots(const YAML::Node& root, const Reader& r, Scenario& s) {
                {"count", "diameter", "entrance", "mass", "max_speed", "max_force", "boost_factor", "spin_rate",
                 "linear_damping"});
   s.robots.count = r.integer(r.require(rob, "robots", "count"), "robots.count", 2);
-  if (s.robots.count > 250) r.fail("robots.count", "at most 250 robots are supported");
+  if (s.robots.count > kMaxRobots) {
+    r.fail("robots.count", "at most " + std::to_string(kMaxRobots) + " robots are supported");
+  }
   s.robots.diameter = r.positive(r.require(rob, "robots", "diameter"), "robots.diameter");
   s.robots.entrance = r.xy(r.require(rob, "robots", "entrance"), "robots.entrance");
   r.optional(rob, "robots", "mass", s.robots.mass, pos);
@@ -432,7 +434,9 @@ void override_robot_count(Scenario& s, int count) {
   // needs it (role_switch.hpp); a couple needs two robots.
   if (count < 2)
     throw ScenarioError(s.file, "--robots", "must be at least 2 (a pusher and an adjuster), got " + std::to_string(count));
-  if (count > 250) throw ScenarioError(s.file, "--robots", "at most 250 robots are supported");
+  if (count > kMaxRobots) {
+    throw ScenarioError(s.file, "--robots", "at most " + std::to_string(kMaxRobots) + " robots are supported");
+  }
   s.robots.count = count;
 }
 

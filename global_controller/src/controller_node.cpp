@@ -132,7 +132,6 @@ msg::Fleet to_msg(const FleetView& f) {
   out.revision(f.revision);
   out.started(f.started);
   for (const Member& m : f.members) {
-    if (out.members().size() >= 256) break;
     msg::FleetMember fm;
     fm.id(m.id);
     fm.specialty(static_cast<std::uint8_t>(*m.specialty));

@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
   opts.common.add_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
   app.add_option("--out", opts.out_dir, "directory for summary.json and trace.csv")->required();
-  app.add_option("--robots", opts.robots, "robot count (overrides the scenario)")->check(CLI::Range(2, 250));
+  app.add_option("--robots", opts.robots, "robot count (overrides the scenario)")->check(CLI::Range(2, rp::scenario::kMaxRobots));
   app.add_option("--seed", opts.seed, "seed of the run's random choices")->capture_default_str();
   app.add_option("--planner", opts.planner, "planner name (overrides the scenario)");
   app.add_option("--max-steps", opts.max_steps, "end the run after this many time-steps (overrides the scenario)")

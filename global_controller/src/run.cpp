@@ -105,6 +105,19 @@ void Run::register_robot(const Request& r) {
     return;
   }
   if (!known && fleet_.started() && phase_ != RunPhase::Running) return;  // too late to join
+  if (!known && fleet_.size() >= static_cast<std::size_t>(scenario::kMaxRobots)) {
+    // Every per-robot sequence on the wire holds kMaxRobots: one more
+    // would break the fleet and world samples for everyone.
+    drop("registration beyond the most robots a run takes", "robot " + std::to_string(id));
+    Reply full;
+    full.robot_id = id;
+    full.step = r.query.step;
+    full.seq = r.seq;
+    full.registration = true;
+    full.answer.status = ReplyStatus::FleetFull;
+    outbox_.emplace_back(std::move(full));
+    return;
+  }
   std::vector<Vec2> occupied;
   for (const auto& [other, p] : positions_) occupied.push_back(p);
   const Member& m = fleet_.register_robot(id, occupied);

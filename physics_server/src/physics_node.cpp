@@ -18,6 +18,10 @@ namespace rp::physics {
 
 using Clock = std::chrono::steady_clock;
 
+// The IDL's bound on a step's contact events (a crowd of 1000 robots begins
+// far fewer contacts than that in one step).
+constexpr std::size_t kMaxContactsPerStep = 4096;
+
 struct PhysicsNode::Impl {
   PhysicsNodeOptions opts;
   scenario::Scenario scenario;
@@ -107,7 +111,7 @@ struct PhysicsNode::Impl {
       msg::Contacts c;
       c.step(k);
       for (const Contact& e : world.contacts()) {
-        if (c.events().size() >= 512) break;
+        if (c.events().size() >= kMaxContactsPerStep) break;
         msg::ContactEvent ev;
         ev.kind(static_cast<std::uint8_t>(e.kind));
         ev.a(e.a);

@@ -141,6 +141,11 @@ struct RobotNode::Impl {
         leave_reason = "the run on domain " + std::to_string(opts.common.domain) + " is over; nothing to join";
         return false;
       }
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::FleetFull)) {
+        leave_reason = "the run on domain " + std::to_string(opts.common.domain) + " already has " +
+                       std::to_string(scenario::kMaxRobots) + " robots, the most a run takes; not joined";
+        return false;
+      }
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Ok) && r->specialty() < 3) {
         brain.emplace(static_cast<Specialty>(r->specialty()), RobotParams::from_scenario(scenario));
         spdlog::info("registered as {} (spawn {:.1f}, {:.1f})", to_string(brain->specialty()), r->spawn().x(),

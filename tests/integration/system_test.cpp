@@ -508,9 +508,9 @@ TEST(System, SpawnedRobotJoinsThroughTheDiscoveryServer) {
   // learns the server from the run and the robot joins through it (a
   // robot of simple discovery announces itself by multicast, which no
   // client listens to, and would never be registered).
-  BackgroundRun run("spawned_server", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 70 --discovery server");
+  BackgroundRun run("spawned_server", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 69 --discovery server");
   ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
-  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 70 2>&1");
+  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 69 2>&1");
   EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
   const auto r = run.wait(300s);
   ASSERT_TRUE(r.has_value());

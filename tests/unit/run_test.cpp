@@ -417,6 +417,24 @@ TEST(Run, ARobotRegisteringAfterTheEndIsToldTheRunIsOver) {
   EXPECT_EQ(replies[0].answer.status, ReplyStatus::RunOver);
 }
 
+TEST(Run, ARobotBeyondTheMostARunTakesIsToldTheFleetIsFull) {
+  // Three dealt at the start, then joiners up to kMaxRobots: every one is
+  // registered; the next is refused, told why and counted, and the fleet
+  // stays what the per-robot sequences on the wire hold.
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.take_outbox();
+  for (int id = 4; id <= scenario::kMaxRobots; ++id) run.on_request(registration(static_cast<std::uint16_t>(id)));
+  ASSERT_EQ(run.fleet().size(), static_cast<std::size_t>(scenario::kMaxRobots));
+  run.take_outbox();
+  run.on_request(registration(scenario::kMaxRobots + 1));
+  const auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 1u);
+  EXPECT_EQ(replies[0].answer.status, ReplyStatus::FleetFull);
+  EXPECT_EQ(run.fleet().size(), static_cast<std::size_t>(scenario::kMaxRobots));
+  EXPECT_EQ(run.summary({})["dropped_samples"]["controller"]["registration beyond the most robots a run takes"], 1);
+}
+
 TEST(Run, TheDefaultStepLimitIsTwentyTimesThePlansLowerBound) {
   auto s = small_scenario();
   s.controller.max_steps = 0;

@@ -126,6 +126,7 @@ TEST(Scenario, RejectsBadNumbers) {
   expect_rejected(replace(kValid, "count: 12", "count: twelve"), "robots.count", "number");
   expect_rejected(replace(kValid, "count: 12", "count: 2.5"), "robots.count", "integer");
   expect_rejected(replace(kValid, "count: 12", "count: 1"), "robots.count", "at least 2");
+  expect_rejected(replace(kValid, "count: 12", "count: 1001"), "robots.count", "at most 1000 robots");
   expect_rejected(replace(kValid, "angle_step: 10", "angle_step: 7"), "planner.angle_step", "divide 360");
 }
 
@@ -171,7 +172,9 @@ TEST(Scenario, RobotCountOverrideIsValidated) {
   rp::scenario::override_robot_count(s, 2);  // a pusher and an adjuster that switch
   EXPECT_EQ(s.robots.count, 2);
   EXPECT_THROW(rp::scenario::override_robot_count(s, 1), ScenarioError);
-  EXPECT_THROW(rp::scenario::override_robot_count(s, 1000), ScenarioError);
+  rp::scenario::override_robot_count(s, 1000);  // the most a run takes
+  EXPECT_EQ(s.robots.count, 1000);
+  EXPECT_THROW(rp::scenario::override_robot_count(s, 1001), ScenarioError);
 }
 
 TEST(Scenario, ShippedScenariosLoad) {

@@ -142,7 +142,9 @@ inline constexpr std::uint8_t kCollision = 64;
 /// Step stamp of a request that belongs to no time-step (registration).
 inline constexpr std::uint32_t kNoStep = 0xFFFFFFFFu;
 
-enum class ReplyStatus : std::uint8_t { Ok = 0, UnknownRobot = 1, RunOver = 2, NotRegistered = 3 };
+/// FleetFull: the run already has scenario::kMaxRobots robots; this one
+/// is not registered and leaves.
+enum class ReplyStatus : std::uint8_t { Ok = 0, UnknownRobot = 1, RunOver = 2, NotRegistered = 3, FleetFull = 4 };
 
 /// Robot behaviours (thesis §4.3.1) as reported in commands and world samples.
 enum class Behavior : std::uint8_t {

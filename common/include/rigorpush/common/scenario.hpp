@@ -17,6 +17,10 @@ namespace rp::scenario {
 
 using rp::PushRule;
 
+/// The most robots a run takes (robots.count, --robots, and robots that
+/// join later). The IDL's per-robot sequences hold 1024.
+inline constexpr int kMaxRobots = 1000;
+
 /// A rejected scenario. what() is one line: "FILE: FIELD: PROBLEM".
 class ScenarioError : public std::runtime_error {
  public:
