@@ -69,6 +69,12 @@ ServerAddress parse_server_address(const std::string& s) {
 
 int default_server_port(int domain) { return 7000 + domain; }
 
+int participant_id_for(int domain, int robot_id) {
+  constexpr int kNodeIds = 32;  // planner, physics, controller, tools, late joiners of their own
+  const int id = kNodeIds + robot_id;
+  return 7400 + 250 * domain + 11 + 2 * id <= 65535 ? id : -1;
+}
+
 void report_transport_failure(const char* action, const std::string& topic, const char* what) {
   static std::mutex mutex;
   static std::set<std::string> reported;
@@ -134,6 +140,7 @@ Participant::Participant(const ParticipantOptions& opts)
   }
   qos.name(opts.name);
   if (opts.discovery == Discovery::Server) make_client(qos, opts.server);
+  qos.wire_protocol().participant_id = opts.participant_id;
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos);
   if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

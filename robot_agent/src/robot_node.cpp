@@ -58,6 +58,12 @@ msg::GcRequest to_request(std::uint16_t id, std::uint32_t step, std::uint32_t se
   q.visibility_target(static_cast<std::uint8_t>(n.visibility_target));
   return q;
 }
+dds::ParticipantOptions robot_participant(const RobotNodeOptions& o) {
+  dds::ParticipantOptions p = o.common.participant("rp_robot_" + std::to_string(o.id), false);
+  p.participant_id = dds::participant_id_for(o.common.domain, o.id);
+  return p;
+}
+
 }  // namespace
 
 struct RobotNode::Impl {
@@ -85,7 +91,7 @@ struct RobotNode::Impl {
       : opts(o),
         id(static_cast<std::uint16_t>(o.id)),
         scenario(scenario::load_scenario(o.scenario_file)),
-        participant(o.common.participant("rp_robot_" + std::to_string(o.id), false)),
+        participant(robot_participant(o)),
         state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
         reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),

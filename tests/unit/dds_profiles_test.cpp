@@ -126,3 +126,18 @@ TEST(DiscoveryOptions, EachDomainHasItsOwnServerPortBelowTheWellKnownPorts) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ParticipantIds, ARobotsIdIsPastTheNodesAndItsPortsFit) {
+  // Ports of id p on domain d: 7400 + 250 d + 10 + 2p (metatraffic) and
+  // one more (user data), all below 65536.
+  EXPECT_EQ(rp::dds::participant_id_for(0, 1), 33);
+  EXPECT_NE(rp::dds::participant_id_for(93, 7), rp::dds::participant_id_for(93, 8));
+  EXPECT_EQ(rp::dds::participant_id_for(93, 1000), 1032);
+  EXPECT_LE(7400 + 250 * 93 + 11 + 2 * rp::dds::participant_id_for(93, 1000), 65535);
+  EXPECT_EQ(rp::dds::participant_id_for(232, 1000), -1) << "7400 + 58000 + 11 + 2064 passes 65535: Fast DDS chooses";
+  EXPECT_EQ(rp::dds::participant_id_for(232, 1), 33) << "a small id fits on the last domain";
+}
+
+}  // namespace

@@ -78,11 +78,23 @@ ServerAddress parse_server_address(const std::string& s);
 /// never share a server.
 int default_server_port(int domain);
 
+/// The participant id of robot `robot_id` on `domain`: past the ids the
+/// other nodes and tools take (Fast DDS numbers those from 0), so a robot's
+/// ports are its own from the first try; -1 (Fast DDS's choice) where the
+/// ports (7400 + 250 * domain + 11 + 2 * id) would pass 65535. Each process
+/// left to choose tries the ids from 0 up until it finds free ports, and
+/// the n-th of n robots started together tried n: their start-up cost
+/// grew with the team (67 / 80 / 105 ms of CPU each at 48 / 96 / 192).
+int participant_id_for(int domain, int robot_id);
+
 struct ParticipantOptions {
   int domain = 0;
   Transport transport = Transport::Shm;
   Discovery discovery = Discovery::Simple;
   ServerAddress server;  ///< the Discovery Server, with Discovery::Server
+  /// Fast DDS participant id, which numbers the participant's ports; -1:
+  /// Fast DDS's own, the first whose ports are free (see participant_id_for).
+  int participant_id = -1;
   std::string name = "rigorpush";
   std::string qos_file;  ///< empty: $RP_QOS_FILE, else the repository's config/rigorpush_qos.xml
   /// Test aid: share of lockstep samples silently not sent, as a lossy
