@@ -90,18 +90,22 @@ void Run::on_plan(const PlanResult& r) {
   publish_status();
 }
 
+void Run::refuse_registration(const Request& r, ReplyStatus why) {
+  Reply no;
+  no.robot_id = r.query.robot_id;
+  no.step = r.query.step;
+  no.seq = r.seq;
+  no.registration = true;
+  no.answer.status = why;
+  outbox_.emplace_back(std::move(no));
+}
+
 void Run::register_robot(const Request& r) {
   const std::uint16_t id = r.query.robot_id;
   const bool known = fleet_.find(id) != nullptr;
   if (!known && over()) {
     // Too late to join: say so, so the robot leaves now instead of waiting.
-    Reply late;
-    late.robot_id = id;
-    late.step = r.query.step;
-    late.seq = r.seq;
-    late.registration = true;
-    late.answer.status = ReplyStatus::RunOver;
-    outbox_.emplace_back(std::move(late));
+    refuse_registration(r, ReplyStatus::RunOver);
     return;
   }
   if (!known && fleet_.started() && phase_ != RunPhase::Running) return;  // too late to join
@@ -109,13 +113,7 @@ void Run::register_robot(const Request& r) {
     // Every per-robot sequence on the wire holds kMaxRobots: one more
     // would break the fleet and world samples for everyone.
     drop("registration beyond the most robots a run takes", "robot " + std::to_string(id));
-    Reply full;
-    full.robot_id = id;
-    full.step = r.query.step;
-    full.seq = r.seq;
-    full.registration = true;
-    full.answer.status = ReplyStatus::FleetFull;
-    outbox_.emplace_back(std::move(full));
+    refuse_registration(r, ReplyStatus::FleetFull);
     return;
   }
   std::vector<Vec2> occupied;

@@ -450,20 +450,30 @@ TEST(System, RobotSpawnedAfterTheRunEndedLeavesWithinTheBound) {
   EXPECT_NE(said.find("robot 4 leaves:"), std::string::npos) << said;
 }
 
+namespace {
+// The maze at 12 robots on `domain` (with `extra` launcher flags), and one
+// robot spawned into it with spawn_robot.sh. Spawned as the run starts, a
+// robot discovered before the first step is applied joins at step 0 (a
+// fresh-clone CI run saw it): it is spawned once the run is under way, at
+// the first reposition's new deal. The launcher's result, or none if the
+// run did not start or end in time.
+std::optional<RunResult> maze_with_a_spawned_robot(const std::string& name, int domain, const std::string& extra) {
+  const std::string d = std::to_string(domain);
+  BackgroundRun run(name, "--scenario scenarios/exp6_maze.yaml --robots 12 --domain " + d + extra);
+  if (!run.wait_for_log("new deal for the reposition", 120s)) return std::nullopt;
+  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain " + d + " 2>&1");
+  EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
+  return run.wait(300s);
+}
+}  // namespace
+
 TEST(System, SpawnedRobotJoinsARunningExperiment) {
   // The maze at 12 robots, about 10 s: a late joiner's discovery takes
   // seconds, not steps. At 6 robots exp1 ran on for 4560 steps while the
   // spawned robot was discovered and it only taxied before the end, and
   // the maze at 6 robots (7923 steps, 3 s on a fresh-clone CI machine)
   // ended before the robot spawned at its first new deal had registered.
-  BackgroundRun run("spawned", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 76");
-  // Spawned as the run starts, a robot discovered before the first step is
-  // applied joins at step 0 (a fresh-clone CI run saw it): spawn it once
-  // the run is under way, at the first reposition's new deal.
-  ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
-  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 76 2>&1");
-  EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
-  const auto r = run.wait(300s);
+  const std::optional<RunResult> r = maze_with_a_spawned_robot("spawned", 76, "");
   ASSERT_TRUE(r.has_value());
   ASSERT_EQ(r->exit_code, 0) << r->output;
   const json& s = r->summary;
@@ -508,11 +518,7 @@ TEST(System, SpawnedRobotJoinsThroughTheDiscoveryServer) {
   // learns the server from the run and the robot joins through it (a
   // robot of simple discovery announces itself by multicast, which no
   // client listens to, and would never be registered).
-  BackgroundRun run("spawned_server", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 69 --discovery server");
-  ASSERT_TRUE(run.wait_for_log("new deal for the reposition", 120s));
-  const std::string said = shell("cd '" + kSource + "' && launch_scripts/spawn_robot.sh --domain 69 2>&1");
-  EXPECT_NE(said.find("robot 13 started"), std::string::npos) << said;
-  const auto r = run.wait(300s);
+  const std::optional<RunResult> r = maze_with_a_spawned_robot("spawned_server", 69, " --discovery server");
   ASSERT_TRUE(r.has_value());
   ASSERT_EQ(r->exit_code, 0) << r->output;
   EXPECT_EQ(r->summary["robots_joined"].get<int>(), 1) << r->summary["fleet"].dump();
