@@ -64,11 +64,7 @@
 
   <participant profile_name="rp_participant_udp">
     <rtps>
-      <!-- Each process numbers its participants from 0 and, where that
-           participant id's ports are taken, tries the next: 100 tries by
-           default, so on one host and domain the 101st process found no
-           free port and was never discovered (98 of 192 robots registered).
-           1200 tries: more than the 1000 robots a run takes and its nodes. -->
+      <!-- 1200 port tries: see rp_participant_shm -->
       <builtin><mutation_tries>1200</mutation_tries></builtin>
       <useBuiltinTransports>false</useBuiltinTransports>
       <userTransports>

@@ -719,8 +719,9 @@ double PathMonitor::clear_ahead(const Vec2& axis) const {
   // on exp3's forward-leaning side is ahead of its front), and a spare at
   // its rest slot rides with M (the slot is carried: a diamond's right
   // side team stood 21 px ahead of its front edge).
-  const geom::Polygon grown =
-      geom::offset_convex_round(geom::transform(stabilizer_.shape(), object_), 0.5 * params_.robot_diameter);
+  // M grown by a radius is made only once a spare is off its slot: on
+  // most steps of a push none is, and this runs every step.
+  std::optional<geom::Polygon> grown;
   const double reach = kClearAheadReach * params_.robot_diameter;
   double clear = std::numeric_limits<double>::infinity();
   for (const auto& [specialty, ids] : teams_) {
@@ -731,7 +732,10 @@ double PathMonitor::clear_ahead(const Vec2& axis) const {
       if (!push_spare(id, specialty) || off_slot(rest_point(specialty), r) <= kReadyRadius * params_.robot_diameter) {
         continue;
       }
-      if (const auto hit = geom::clip_segment(r.position, r.position - axis * reach, grown)) {
+      if (!grown) {
+        grown = geom::offset_convex_round(geom::transform(stabilizer_.shape(), object_), 0.5 * params_.robot_diameter);
+      }
+      if (const auto hit = geom::clip_segment(r.position, r.position - axis * reach, *grown)) {
         clear = std::min(clear, hit->first * reach);
       }
     }
