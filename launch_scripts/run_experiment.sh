@@ -14,9 +14,12 @@ robots=""
 out=""
 seed=1
 domain=0
-transport=shm
-discovery=simple
+transport=""
+discovery=""
 discovery_server=""
+hosts=0
+remote_robots=0
+register_timeout=""
 timeout=900
 robot_timeout=5
 log_level=info
@@ -29,6 +32,7 @@ usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
                         [--transport shm|udp] [--discovery simple|server] [--discovery-server IP:PORT]
+                        [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
 
@@ -44,6 +48,14 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         is its client
   --discovery-server IP:PORT
                         where that server listens (default 127.0.0.1:7000+domain)
+  --hosts K             emulate K + 1 hosts on this machine (needs root): network namespaces joined by
+                        veth pairs to a bridge; the Discovery Server, planner, physics server and
+                        controller on the core host 10.201.D.1, the robots spread over robot hosts
+                        10.201.D.2 ... in blocks of consecutive ids; udp and server discovery.
+                        Every namespace and link is removed when the run ends, however it ends
+  --remote-robots       start no robot here: the run waits for its robots to be started on other
+                        machines with spawn_robot.sh --join IP:PORT (docs/scale.md, "Several hosts")
+  --register-timeout S  the controller waits this long for every robot to register (default 120)
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
@@ -67,6 +79,9 @@ while [ $# -gt 0 ]; do
     --transport) transport="$2"; shift 2 ;;
     --discovery) discovery="$2"; shift 2 ;;
     --discovery-server) discovery_server="$2"; shift 2 ;;
+    --hosts) hosts="$2"; shift 2 ;;
+    --remote-robots) remote_robots=1; shift ;;
+    --register-timeout) register_timeout="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --robot-timeout) robot_timeout="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
@@ -85,6 +100,20 @@ for exe in rp_scenario_check rp_planner rp_physics rp_controller rp_robot; do
     exit 2
   fi
 done
+# shellcheck source=launch_scripts/netns_hosts.sh
+. "$here/netns_hosts.sh"
+if [ "$hosts" != 0 ]; then
+  if ! why="$(hosts_check "$domain" "$hosts")"; then echo "run_experiment: $why" >&2; exit 2; fi
+  # Hosts meet over the network: user data on UDPv4, discovery through the
+  # server's locator (no multicast between machines is assumed).
+  [ "${transport:-udp}" = udp ] || { echo "run_experiment: --hosts: robots on other hosts need --transport udp" >&2; exit 2; }
+  [ "${discovery:-server}" = server ] || { echo "run_experiment: --hosts: discovery goes through the server (--discovery server)" >&2; exit 2; }
+  [ $remote_robots -eq 0 ] || { echo "run_experiment: --hosts and --remote-robots: choose one" >&2; exit 2; }
+  transport=udp
+  discovery=server
+fi
+transport="${transport:-shm}"
+discovery="${discovery:-simple}"
 case "$transport" in shm|udp) ;; *) echo "run_experiment: --transport: must be shm or udp" >&2; exit 2 ;; esac
 case "$discovery" in simple|server) ;; *) echo "run_experiment: --discovery: must be simple or server" >&2; exit 2 ;; esac
 if [ "$discovery" = server ] && ! command -v fast-discovery-server >/dev/null; then
@@ -101,9 +130,13 @@ if [ $capture -eq 1 ]; then
     exit 2
   fi
 fi
-for n in "$seed" "$domain" "$timeout"; do
-  case "$n" in ''|*[!0-9]*) echo "run_experiment: --seed, --domain and --timeout take whole numbers" >&2; exit 2 ;; esac
+for n in "$seed" "$domain" "$timeout" ${register_timeout:+"$register_timeout"}; do
+  case "$n" in ''|*[!0-9]*) echo "run_experiment: --seed, --domain, --timeout and --register-timeout take whole numbers" >&2; exit 2 ;; esac
 done
+if [ $capture -eq 1 ] && [ "$hosts" != 0 ]; then
+  echo "run_experiment: --capture sees lo only; with --hosts the traffic crosses the namespaces' bridge" >&2
+  exit 2
+fi
 
 # Refuse a bad scenario before starting anything.
 count_args=()
@@ -117,7 +150,9 @@ mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
 rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log
 
-[ -n "$discovery_server" ] || discovery_server="127.0.0.1:$((7000 + domain))"
+core_ip=127.0.0.1
+[ "$hosts" != 0 ] && core_ip="$(hosts_ip "$domain" 0)"
+[ -n "$discovery_server" ] || discovery_server="$core_ip:$((7000 + domain))"
 case "$discovery_server" in
   *.*.*.*:[0-9]*) ;;
   *) echo "run_experiment: --discovery-server: '$discovery_server': expected IPv4:PORT" >&2; exit 2 ;;
@@ -128,7 +163,7 @@ pids=()
 names=()
 start() {  # start NAME CMD...: one background process, its log under DIR/logs
   local pname="$1"; shift
-  "$@" >"$out/logs/$pname.log" 2>&1 &
+  $netns_exec "$@" >"$out/logs/$pname.log" 2>&1 &
   pids+=("$!")
   names+=("$pname")
 }
@@ -148,6 +183,14 @@ stop_all() {
 }
 interrupted=0
 trap 'interrupted=1' INT TERM
+netns_exec=""
+if [ "$hosts" != 0 ]; then
+  # Removed on every way out, Ctrl-C and failures included; a run killed
+  # hard leaves them to the next run on its domain, which removes them first.
+  trap 'hosts_remove "$domain"' EXIT
+  if ! why="$(hosts_create "$domain" "$hosts")"; then echo "run_experiment: --hosts: $why" >&2; exit 2; fi
+  netns_exec="ip netns exec $(hosts_ns "$domain" 0)"
+fi
 
 # spawn_robot.sh finds the running experiment of a domain through this file.
 run_dir="${RP_RUN_DIR:-/tmp/rigorpush}"
@@ -155,8 +198,8 @@ mkdir -p "$run_dir"
 run_file="$run_dir/domain_${domain}.env"
 scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 out_abs="$(cd "$out" && pwd)"
-printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\n' \
-  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" >"$run_file"
+printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\nRP_HOSTS=%q\n' \
+  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" "$hosts" >"$run_file"
 
 capture_pid=""
 if [ $capture -eq 1 ]; then
@@ -175,7 +218,7 @@ if [ "$discovery" = server ]; then
   start discovery fast-discovery-server -i 0 -l "${discovery_server%:*}" -p "${discovery_server##*:}"
   listening=0
   for _ in $(seq 50); do
-    ss -Hlun "sport = :${discovery_server##*:}" 2>/dev/null | grep -q . && { listening=1; break; }
+    $netns_exec ss -Hlun "sport = :${discovery_server##*:}" 2>/dev/null | grep -q . && { listening=1; break; }
     kill -0 "${pids[0]}" 2>/dev/null || break
     sleep 0.1
   done
@@ -191,12 +234,23 @@ start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-ti
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
 [ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
 [ -n "$robot_trace" ] && controller_args+=(--robot-trace)
+[ -n "$register_timeout" ] && controller_args+=(--register-timeout "$register_timeout")
 start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
 controller_pid="${pids[$(( ${#pids[@]} - 1 ))]}"
-for i in $(seq 1 "$count"); do
+core_netns_exec="$netns_exec"
+[ $remote_robots -eq 1 ] && count_here=0 || count_here="$count"
+for i in $(seq 1 "$count_here"); do
+  # Consecutive ids per host: the deal goes pusher, left, right in id
+  # order, so a host holds some of every team and losing one host takes a
+  # share of each, not a whole specialty.
+  [ "$hosts" != 0 ] && netns_exec="ip netns exec $(hosts_ns "$domain" $(( (i - 1) * hosts / count + 1 )))"
   start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i"
 done
-echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery): ${#pids[@]} processes started"
+netns_exec="$core_netns_exec"
+where=""
+[ "$hosts" != 0 ] && where=", core host $core_ip and $hosts robot hosts"
+[ $remote_robots -eq 1 ] && where=", robots to join from elsewhere through $discovery_server"
+echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery$where): ${#pids[@]} processes started"
 
 deadline=$(( $(date +%s) + timeout ))
 rc=""

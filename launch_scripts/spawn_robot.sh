@@ -11,19 +11,36 @@ domain=0
 id=""
 discovery=""
 discovery_server=""
+host=""
+join=""
+scenario=""
+count=1
+log_dir=""
+log_level=info
 
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server] [--discovery-server IP:PORT]
+                        [--host I]
+       $(basename "$0") --join IP:PORT --scenario FILE --id N [--count M] [--domain D]
+                        [--log-dir DIR] [--log-level LEVEL]
 
   --domain D   domain of the running experiment (default: 0)
   --id N       robot id (default: one more than the highest id of the run)
   --discovery simple|server, --discovery-server IP:PORT
                how the robot finds the run (default: as the run does; with
                server it joins through the run's Discovery Server)
+  --host I     with a run of run_experiment.sh --hosts K: start the robot on
+               emulated robot host I (default: (id - 1) mod K + 1)
 
-The experiment must have been started by run_experiment.sh on this machine;
-the new robot's log goes to the run's DIR/logs/robot_<id>.log.
+The first form adds a robot to an experiment that run_experiment.sh started
+on this machine; its log goes to the run's DIR/logs/robot_<id>.log.
+
+The second form starts robots N ... N + M - 1 on this machine for a run on
+another one (run_experiment.sh --remote-robots --transport udp --discovery
+server --discovery-server IP:PORT there): on UDPv4, through that server,
+with the same scenario file; logs in --log-dir (default: the current
+directory) as robot_<id>.log.
 EOF
 }
 
@@ -33,10 +50,33 @@ while [ $# -gt 0 ]; do
     --id) id="$2"; shift 2 ;;
     --discovery) discovery="$2"; shift 2 ;;
     --discovery-server) discovery_server="$2"; shift 2 ;;
+    --host) host="$2"; shift 2 ;;
+    --join) join="$2"; shift 2 ;;
+    --scenario) scenario="$2"; shift 2 ;;
+    --count) count="$2"; shift 2 ;;
+    --log-dir) log_dir="$2"; shift 2 ;;
+    --log-level) log_level="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "spawn_robot: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+
+if [ -n "$join" ]; then
+  # Robots for a run whose core is on another machine: nothing of that run
+  # is on this one but the scenario file.
+  [ -n "$scenario" ] && [ -f "$scenario" ] || { echo "spawn_robot: --join needs --scenario FILE (the run's scenario)" >&2; exit 2; }
+  for n in "$id" "$count" "$domain"; do
+    case "$n" in ''|*[!0-9]*) echo "spawn_robot: --join needs --id N; --id, --count and --domain take whole numbers" >&2; exit 2 ;; esac
+  done
+  log_dir="${log_dir:-.}"
+  mkdir -p "$log_dir"
+  for i in $(seq "$id" $((id + count - 1))); do
+    nohup "$bin/rp_robot" --domain "$domain" --transport udp --log-level "$log_level" \
+      --discovery server --discovery-server "$join" --scenario "$scenario" --id "$i" >"$log_dir/robot_$i.log" 2>&1 &
+    echo "spawn_robot: robot $i started (pid $!), log $log_dir/robot_$i.log"
+  done
+  exit 0
+fi
 
 run_file="${RP_RUN_DIR:-/tmp/rigorpush}/domain_${domain}.env"
 if [ ! -f "$run_file" ]; then
@@ -44,7 +84,7 @@ if [ ! -f "$run_file" ]; then
   exit 2
 fi
 # shellcheck source=/dev/null
-. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER
+. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER, RP_HOSTS
 [ -n "$discovery" ] || discovery="${RP_DISCOVERY:-simple}"
 [ -n "$discovery_server" ] || discovery_server="${RP_DISCOVERY_SERVER:-127.0.0.1:$((7000 + domain))}"
 
@@ -64,7 +104,22 @@ if [ -e "$log" ]; then
   echo "spawn_robot: robot $id already has a log in this run; pick another --id" >&2
   exit 2
 fi
-nohup "$bin/rp_robot" --domain "$domain" --transport "$RP_TRANSPORT" --log-level "$RP_LOG_LEVEL" \
+netns_exec=""
+if [ "${RP_HOSTS:-0}" != 0 ]; then
+  # shellcheck source=launch_scripts/netns_hosts.sh
+  . "$here/netns_hosts.sh"
+  [ -n "$host" ] || host=$(( (id - 1) % RP_HOSTS + 1 ))
+  case "$host" in *[!0-9]*) echo "spawn_robot: --host takes a whole number, got '$host'" >&2; exit 2 ;; esac
+  if [ "$host" -lt 1 ] || [ "$host" -gt "$RP_HOSTS" ]; then
+    echo "spawn_robot: --host: the run has robot hosts 1..$RP_HOSTS, got $host" >&2
+    exit 2
+  fi
+  netns_exec="ip netns exec $(hosts_ns "$domain" "$host")"
+elif [ -n "$host" ]; then
+  echo "spawn_robot: --host: the run on domain $domain was not started with --hosts" >&2
+  exit 2
+fi
+nohup $netns_exec "$bin/rp_robot" --domain "$domain" --transport "$RP_TRANSPORT" --log-level "$RP_LOG_LEVEL" \
   --discovery "$discovery" --discovery-server "$discovery_server" \
   --scenario "$RP_SCENARIO" --id "$id" >"$log" 2>&1 &
 echo "spawn_robot: robot $id started (pid $!), log $log"

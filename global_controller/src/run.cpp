@@ -102,7 +102,12 @@ void Run::refuse_registration(const Request& r, ReplyStatus why) {
 
 void Run::register_robot(const Request& r) {
   const std::uint16_t id = r.query.robot_id;
-  const bool known = fleet_.find(id) != nullptr;
+  const Member* member = fleet_.find(id);
+  const bool known = member != nullptr;
+  if (known && member->lost) {
+    refuse_registration(r, ReplyStatus::Lost);  // it asks whether it is still in: no
+    return;
+  }
   if (!known && over()) {
     // Too late to join: say so, so the robot leaves now instead of waiting.
     refuse_registration(r, ReplyStatus::RunOver);
@@ -153,8 +158,17 @@ void Run::on_request(const Request& r) {
     register_robot(r);
     return;
   }
-  if (!fleet_.find(id)) {
+  const Member* m = fleet_.find(id);
+  if (!m) {
     drop("gc_request from an unregistered robot", "robot " + std::to_string(id));
+    return;
+  }
+  if (m->lost) {
+    // Back from a partition longer than the lost-robot timeout: the run
+    // has gone on without it (its body is out of the world), so it leaves.
+    Answer lost;
+    lost.status = ReplyStatus::Lost;
+    outbox_.emplace_back(Reply{id, r.query.step, r.seq, std::move(lost), false});
     return;
   }
   if (!applied_step_ || r.query.step > *applied_step_ || (r.query.step == *applied_step_ && holding())) {
@@ -419,9 +433,15 @@ void Run::lose(std::uint16_t id, std::uint32_t k) {
   lost_robots_.push_back(id);
   spdlog::warn("robot {} ({}) reported lost by physics at step {}", id, spec ? std::string(to_string(*spec)) : "?", k);
   publish_fleet();
+  if (const auto why = push_force_problem()) {
+    fail("robot " + std::to_string(id) + " lost at step " + std::to_string(k) + "; " + *why);
+    return;
+  }
+  // A specialty with no member left is manned by switching every step
+  // (role_switch.hpp), as a team of two mans three from the start.
   if (const auto missing = fleet_.missing_specialty()) {
-    fail("robot " + std::to_string(id) + " lost at step " + std::to_string(k) + "; no " +
-         std::string(to_string(*missing)) + " left");
+    spdlog::warn("no {} left after robot {}; idle robots switch to it where a step needs one",
+                 to_string(*missing), id);
   }
 }
 

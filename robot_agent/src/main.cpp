@@ -8,6 +8,9 @@ int main(int argc, char** argv) {
   opts.common.add_to(app);
   opts.common.add_peer_timeout_to(app);
   app.add_option("--id", opts.id, "robot id, unique in the run (1-65534)")->required()->check(CLI::Range(1, 65534));
+  app.add_option("--probe-after", opts.probe_after_s,
+                 "seconds without a new step before the robot asks the controller whether it is still in the run")
+      ->check(CLI::PositiveNumber);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")
       ->required();
   return rp::dds::run_node<rp::robot::RobotNode>(argc, argv, signals, app, opts,

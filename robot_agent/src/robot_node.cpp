@@ -85,6 +85,7 @@ struct RobotNode::Impl {
   PeerWatch watch;
   std::string leave_reason;  ///< why the robot gave up on its run, if it did
   std::optional<msg::RobotCommand> last_command;
+  Clock::time_point last_step_at = Clock::now();  // a new step, or the last probe
   std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
 
   explicit Impl(const RobotNodeOptions& o)
@@ -147,6 +148,10 @@ struct RobotNode::Impl {
         leave_reason = "the run on domain " + std::to_string(opts.common.domain) + " is over; nothing to join";
         return false;
       }
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Lost)) {
+        leave_as_lost();
+        return false;
+      }
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::FleetFull)) {
         leave_reason = "the run on domain " + std::to_string(opts.common.domain) + " already has " +
                        std::to_string(scenario::kMaxRobots) + " robots, the most a run takes; not joined";
@@ -165,6 +170,24 @@ struct RobotNode::Impl {
     return false;
   }
 
+  void leave_as_lost() {
+    leave_reason = "the run declared robot " + std::to_string(id) +
+                   " lost (no command from it within the physics server's lost-robot timeout) and went on without it";
+    run_over = true;
+  }
+
+  // Registering again is idempotent for a member: the answer is Ok while
+  // the robot is in the run, Lost once the run has gone on without it.
+  void probe_if_silent() {
+    const auto now = Clock::now();
+    if (now - last_step_at < std::chrono::duration<double>(opts.probe_after_s)) return;
+    last_step_at = now;
+    Needs n;
+    n.queries = query::kRegister;
+    const auto r = ask(kNoStep, n, geom::Vec2{0, 0});
+    if (r && r->status() == static_cast<std::uint8_t>(ReplyStatus::Lost)) leave_as_lost();
+  }
+
   void on_state(const msg::RobotState& s) {
     switch (lockstep.on_state(s.step())) {
       case LockstepFollower::State::Repeat:
@@ -175,6 +198,7 @@ struct RobotNode::Impl {
         drop("state for an old step", "step " + std::to_string(s.step()));
         return;
       case LockstepFollower::State::New:
+        last_step_at = Clock::now();
         break;
     }
     const SelfState self{s.step(), dds::from_msg(s.position()), dds::from_msg(s.velocity())};
@@ -186,6 +210,10 @@ struct RobotNode::Impl {
       if (!r) return;
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::RunOver)) {
         run_over = true;
+        return;
+      }
+      if (r->status() == static_cast<std::uint8_t>(ReplyStatus::Lost)) {
+        leave_as_lost();
         return;
       }
       merge_reply(*r, needs, info);
@@ -215,6 +243,7 @@ struct RobotNode::Impl {
         poll_status();
         msg::RobotState s;
         while (!run_over && state_reader.take(s)) on_state(s);
+        if (!run_over) probe_if_silent();
       }
     }
     reporter.publish(dds::make_node_report("robot", id, participant.traffic(), drops.total(), behavior_steps));

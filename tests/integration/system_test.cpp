@@ -263,18 +263,25 @@ TEST(System, LostLockstepSamplesAreRepairedWithoutChangingTheRun) {
   EXPECT_GT(std::stoi(log.substr(from, at - from)), 0) << "no sample was lost: the test tested nothing";
 }
 
-TEST(System, KilledRobotDoesNotHangTheRun) {
+TEST(System, KilledRobotsDoNotHangTheRunWhichFailsWhenTooFewAreLeft) {
+  // Two of three killed: one robot cannot both push and adjust (a team of
+  // two could: it switches specialties), so the run fails with the reason.
   BackgroundRun run("killed_robot", "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 73 --robot-timeout 2");
   ASSERT_TRUE(run.wait_for_start(60s));
   ASSERT_TRUE(kill_process("[r]p_robot --domain 73 .*--id 2$"));
+  ASSERT_TRUE(kill_process("[r]p_robot --domain 73 .*--id 3$"));
   const auto r = run.wait(60s);
-  ASSERT_TRUE(r.has_value()) << "the run hung after a robot was killed";
+  ASSERT_TRUE(r.has_value()) << "the run hung after its robots were killed";
   EXPECT_NE(r->exit_code, 0);
   const json& s = r->summary;
   ASSERT_TRUE(s.is_object()) << r->output;
   EXPECT_FALSE(s["completed"].get<bool>());
-  EXPECT_NE(s["failure"].get<std::string>().find("robot 2 lost"), std::string::npos) << s["failure"];
-  EXPECT_EQ(s["lost_robots"], json::array({2}));
+  const std::string failure = s["failure"].is_string() ? s["failure"].get<std::string>() : "";
+  EXPECT_NE(failure.find(" lost at step "), std::string::npos) << failure;
+  EXPECT_NE(failure.find("the team has 1"), std::string::npos) << failure;
+  std::vector<int> lost = s["lost_robots"].get<std::vector<int>>();
+  std::sort(lost.begin(), lost.end());
+  EXPECT_EQ(lost, (std::vector<int>{2, 3}));
   // Nothing of that run is left running.
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 73 ' || true").empty());
 }
@@ -710,4 +717,132 @@ TEST(System, EveryExecutableHasHelp) {
   }
   EXPECT_NE(shell("'" + kSource + "/launch_scripts/run_experiment.sh' --help").find("--scenario"), std::string::npos);
   EXPECT_NE(shell("'" + kSource + "/launch_scripts/spawn_robot.sh' --help").find("--domain"), std::string::npos);
+}
+
+namespace {
+// Emulated hosts need network namespaces, which need root (CI runs as root).
+bool can_make_hosts() { return getuid() == 0 && !shell("command -v ip").empty(); }
+
+std::string namespaces_of(int domain) {
+  return shell("ip netns list | awk '{print $1}' | grep -E '^rp" + std::to_string(domain) + "h[0-9]+$'");
+}
+
+// exp1 at 6 robots, about 3200 steps: a single-host reference and, on
+// `domain`, the same run spread over 3 robot hosts.
+const std::string kSixOnExp1 = "--scenario scenarios/exp1_rectangle.yaml --robots 6 --seed 3";
+
+std::string partition(int domain, int host, const std::string& how) {
+  return shell("cd '" + kSource + "' && launch_scripts/partition_host.sh --domain " + std::to_string(domain) +
+               " --host " + std::to_string(host) + " " + how + " 2>&1");
+}
+
+// The physics server's count of steps it re-sent for silent robots.
+int resent_steps(const std::string& out) {
+  const std::string log = read_file(fs::path(out) / "logs" / "physics.log");
+  const auto at = log.find(" stalled steps re-sent");
+  if (at == std::string::npos) return -1;
+  const auto from = log.rfind(' ', at - 1);
+  return std::stoi(log.substr(from + 1, at - from - 1));
+}
+}  // namespace
+
+TEST(System, ARunAcrossThreeHostsGivesTheSingleHostTrace) {
+  if (!can_make_hosts()) GTEST_SKIP() << "needs root and iproute2 for network namespaces";
+  const RunResult one = run_experiment("hosts_reference", kSixOnExp1 + " --domain 60");
+  const RunResult three = run_experiment("hosts_three", kSixOnExp1 + " --domain 60 --hosts 3");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  ASSERT_EQ(three.exit_code, 0) << three.output;
+  EXPECT_NE(three.output.find("core host 10.201.60.1 and 3 robot hosts"), std::string::npos) << three.output;
+  const std::string trace = read_file(fs::path(kRuns) / "hosts_reference" / "trace.csv");
+  ASSERT_GT(trace.size(), 1000u);
+  EXPECT_TRUE(trace == read_file(fs::path(kRuns) / "hosts_three" / "trace.csv"));
+  EXPECT_EQ(namespaces_of(60), "") << "the run left its namespaces behind";
+  EXPECT_EQ(shell("pgrep -f '[r]p_robot --domain 60 '"), "") << "a robot outlived its run";
+}
+
+TEST(System, AHostCutOffShorterThanTheLostRobotTimeoutChangesNothing) {
+  if (!can_make_hosts()) GTEST_SKIP() << "needs root and iproute2 for network namespaces";
+  const RunResult one = run_experiment("partition_short_reference", kSixOnExp1 + " --domain 61");
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  BackgroundRun run("partition_short", kSixOnExp1 + " --domain 61 --hosts 3 --robot-timeout 5");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  const std::string said = partition(61, 2, "--seconds 1.5");
+  EXPECT_NE(said.find("link up"), std::string::npos) << said;
+  const std::optional<RunResult> r = run.wait(120s);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  EXPECT_GT(resent_steps(run.out()), 0) << "the cut did not stall the run: it fell outside it";
+  EXPECT_TRUE(r->summary["lost_robots"].empty()) << r->summary["lost_robots"].dump();
+  EXPECT_TRUE(read_file(fs::path(kRuns) / "partition_short_reference" / "trace.csv") ==
+              read_file(fs::path(run.out()) / "trace.csv"));
+  EXPECT_EQ(namespaces_of(61), "");
+}
+
+TEST(System, AHostCutOffLongerThanTheLostRobotTimeoutLosesItsRobotsAndTheRunGoesOn) {
+  if (!can_make_hosts()) GTEST_SKIP() << "needs root and iproute2 for network namespaces";
+  // Down for more than two timeouts: the host's robots that had answered
+  // the step when the link went are lost one step after the others. The
+  // maze at 12 robots (about 8000 steps, 13 s) runs on long after the link
+  // is back, so the lost robots hear that they are lost (exp1 at 6 robots
+  // once ended while the link was still down).
+  BackgroundRun run("partition_long",
+                    "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 62 --hosts 3 --robot-timeout 2");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  const std::string said = partition(62, 2, "--seconds 5");
+  EXPECT_NE(said.find("link up"), std::string::npos) << said;
+  const std::optional<RunResult> r = run.wait(180s);
+  ASSERT_TRUE(r.has_value());
+  const json& s = r->summary;
+  ASSERT_TRUE(s.is_object()) << r->output;
+  // Robots 5 to 8 live on host 2 (blocks of consecutive ids): two left
+  // adjusters, a right adjuster and a pusher, so every team keeps members
+  // and the run goes on without them.
+  std::vector<int> lost = s["lost_robots"].get<std::vector<int>>();
+  std::sort(lost.begin(), lost.end());
+  EXPECT_EQ(lost, (std::vector<int>{5, 6, 7, 8})) << s["lost_robots"].dump();
+  EXPECT_EQ(r->exit_code, 0) << r->output;
+  EXPECT_TRUE(s["completed"].get<bool>()) << s["failure"];
+  for (int id = 5; id <= 8; ++id) {
+    const std::string log = read_file(fs::path(run.out()) / "logs" / ("robot_" + std::to_string(id) + ".log"));
+    EXPECT_NE(log.find("lost (no command from it within the physics server's lost-robot timeout)"),
+              std::string::npos)
+        << "robot " << id << " did not leave with the reason: " << log;
+  }
+  EXPECT_EQ(namespaces_of(62), "");
+  EXPECT_EQ(shell("pgrep -f '[r]p_robot --domain 62 '"), "") << "a robot outlived its run";
+}
+
+TEST(System, CtrlCOnAMultiHostRunRemovesEveryNamespace) {
+  if (!can_make_hosts()) GTEST_SKIP() << "needs root and iproute2 for network namespaces";
+  BackgroundRun run("hosts_interrupted", kSixOnExp1 + " --domain 63 --hosts 2");
+  ASSERT_TRUE(run.wait_for_start(60s));
+  EXPECT_NE(namespaces_of(63), "");
+  run.interrupt();
+  const std::optional<RunResult> r = run.wait(60s);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->exit_code, 130) << r->output;
+  EXPECT_EQ(namespaces_of(63), "") << "Ctrl-C left namespaces behind";
+  EXPECT_EQ(shell("pgrep -f '[r]p_.* --domain 63 '"), "") << "Ctrl-C left processes behind";
+}
+
+TEST(System, RobotsStartedElsewhereJoinARunThroughItsServer) {
+  // The real-machines form on one: the core with --remote-robots, the
+  // robots by spawn_robot.sh --join, as on another machine.
+  const std::string exp1 = "--scenario scenarios/exp1_rectangle.yaml --robots 3 --seed 4 --domain 64";
+  const RunResult local = run_experiment("remote_reference", exp1);
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  BackgroundRun run("remote_robots", exp1 + " --remote-robots --transport udp --discovery server");
+  const std::string robots_dir = out_dir("remote_robots_logs");
+  const std::string said = shell("cd '" + kSource +
+                                 "' && launch_scripts/spawn_robot.sh --join 127.0.0.1:7064 --domain 64 "
+                                 "--scenario scenarios/exp1_rectangle.yaml --id 1 --count 3 --log-dir '" +
+                                 robots_dir + "' 2>&1");
+  EXPECT_NE(said.find("robot 3 started"), std::string::npos) << said;
+  const std::optional<RunResult> r = run.wait(120s);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->exit_code, 0) << r->output;
+  EXPECT_NE(r->output.find("robots to join from elsewhere through 127.0.0.1:7064"), std::string::npos) << r->output;
+  EXPECT_TRUE(read_file(fs::path(kRuns) / "remote_reference" / "trace.csv") ==
+              read_file(fs::path(run.out()) / "trace.csv"));
+  EXPECT_TRUE(fs::exists(fs::path(robots_dir) / "robot_2.log"));
 }

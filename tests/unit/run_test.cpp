@@ -231,7 +231,7 @@ TEST(Run, RepeatedWorldsAreIgnoredAndOldOnesDropped) {
   EXPECT_EQ(run.summary({})["dropped_samples"]["controller"]["world sample for an old step"], 1);
 }
 
-TEST(Run, ALostRobotIsRemovedAndTheRunFailsOnlyWhenItsSpecialtyIsGone) {
+TEST(Run, ALostRobotIsRemovedAndTheRunFailsOnlyWhenTheRestCannotDoTheWork) {
   RunCore run = running(4);  // two pushers (ids 1, 4), one adjuster each side
   run.on_world(world(0, run), t0 + seconds(1));
   run.take_outbox();
@@ -241,9 +241,33 @@ TEST(Run, ALostRobotIsRemovedAndTheRunFailsOnlyWhenItsSpecialtyIsGone) {
   const auto expected = run.expected_reports();
   EXPECT_EQ(std::count(expected.begin(), expected.end(), "robot_4"), 0) << "a lost robot sends no report";
   run.on_world(world(2, run, {4, 2}), t0 + seconds(1));
+  EXPECT_EQ(run.phase(), RunPhase::Running) << "no left adjuster, but a team of two mans three specialties by switching";
+  run.on_world(world(3, run, {4, 2, 3}), t0 + seconds(1));
   EXPECT_EQ(run.phase(), RunPhase::Failed);
-  EXPECT_EQ(run.failure(), "robot 2 lost at step 2; no left_adjuster left");
-  EXPECT_EQ(run.summary({})["lost_robots"], (std::vector<int>{4, 2}));
+  EXPECT_EQ(run.failure().rfind("robot 3 lost at step 3; M needs ", 0), 0u) << run.failure();
+  EXPECT_NE(run.failure().find("the team has 1"), std::string::npos) << run.failure();
+  EXPECT_EQ(run.summary({})["lost_robots"], (std::vector<int>{4, 2, 3}));
+}
+
+TEST(Run, ALostRobotThatSpeaksAgainIsToldItIsLostAndNothingIsDropped) {
+  RunCore run = running(4);
+  run.on_world(world(0, run), t0 + seconds(1));
+  run.on_world(world(1, run, {4}), t0 + seconds(1));
+  run.take_outbox();
+  run.on_request(task_query(4, 0));  // its link back: the request it kept re-sending
+  run.on_request(registration(4));   // and its question whether it is still in
+  const auto replies = sent<Reply>(run);
+  ASSERT_EQ(replies.size(), 2u);
+  for (const Reply& r : replies) {
+    EXPECT_EQ(r.robot_id, 4);
+    EXPECT_EQ(r.answer.status, ReplyStatus::Lost);
+  }
+  EXPECT_EQ(run.phase(), RunPhase::Running);
+  EXPECT_TRUE(run.summary({})["dropped_samples"]["controller"].empty()) << run.summary({})["dropped_samples"].dump();
+  run.on_request(registration(1));
+  const auto member = sent<Reply>(run);
+  ASSERT_EQ(member.size(), 1u);
+  EXPECT_EQ(member[0].answer.status, ReplyStatus::Ok) << "a robot still in the run is answered as before";
 }
 
 TEST(Run, ASilentPhysicsServerFailsARunningRunOnly) {

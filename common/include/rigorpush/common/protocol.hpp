@@ -143,8 +143,17 @@ inline constexpr std::uint8_t kCollision = 64;
 inline constexpr std::uint32_t kNoStep = 0xFFFFFFFFu;
 
 /// FleetFull: the run already has scenario::kMaxRobots robots; this one
-/// is not registered and leaves.
-enum class ReplyStatus : std::uint8_t { Ok = 0, UnknownRobot = 1, RunOver = 2, NotRegistered = 3, FleetFull = 4 };
+/// is not registered and leaves. Lost: the physics server declared this
+/// robot lost (silent longer than the lost-robot timeout, e.g. its host
+/// cut off); the run went on without it, and it leaves when it hears so.
+enum class ReplyStatus : std::uint8_t {
+  Ok = 0,
+  UnknownRobot = 1,
+  RunOver = 2,
+  NotRegistered = 3,
+  FleetFull = 4,
+  Lost = 5
+};
 
 /// Robot behaviours (thesis §4.3.1) as reported in commands and world samples.
 enum class Behavior : std::uint8_t {

@@ -17,6 +17,11 @@ struct RobotNodeOptions {
   std::string scenario_file;  ///< read for the robot's own hardware (robots: section) only
   int id = 1;
   double reply_timeout_s = 0.2;  ///< re-send a request unanswered this long (lockstep samples are best-effort)
+  /// With no new step for this long (s), ask the controller whether this
+  /// robot is still in the run: after a partition longer than the physics
+  /// server's lost-robot timeout the run has gone on without it, sends it
+  /// no more steps, and only a question can tell it so.
+  double probe_after_s = 2.0;
 };
 
 class RobotNode {
