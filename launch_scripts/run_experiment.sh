@@ -31,7 +31,7 @@ inject_loss=0
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [--domain D]
-                        [--transport shm|udp] [--discovery simple|server] [--discovery-server IP:PORT]
+                        [--transport shm|udp] [--discovery simple|server|core] [--discovery-server IP:PORT]
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
@@ -42,16 +42,19 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --seed S              seed of the run (default: 1)
   --domain D            DDS domain id (default: 0); parallel runs need different ones
   --transport shm|udp   shm: shared memory (robots: + data-sharing); udp: all user data on UDPv4
-  --discovery simple|server
+  --discovery simple|server|core
                         simple (default): every participant meets every other; server: the script
                         starts a Fast DDS Discovery Server (fast-discovery-server) and every process
-                        is its client
+                        is its client; core: no multicast, every process announces itself to the
+                        planner, physics server and controller (well-known ports on the core host),
+                        so a robot meets those three and no other robot
   --discovery-server IP:PORT
                         where that server listens (default 127.0.0.1:7000+domain)
   --hosts K             emulate K + 1 hosts on this machine (needs root): network namespaces joined by
                         veth pairs to a bridge; the Discovery Server, planner, physics server and
                         controller on the core host 10.201.D.1, the robots spread over robot hosts
-                        10.201.D.2 ... in blocks of consecutive ids; udp and server discovery.
+                        10.201.D.2 ... in blocks of consecutive ids; udp, and server (default) or
+                        core discovery.
                         Every namespace and link is removed when the run ends, however it ends
   --remote-robots       start no robot here: the run waits for its robots to be started on other
                         machines with spawn_robot.sh --join IP:PORT (docs/scale.md, "Several hosts")
@@ -107,15 +110,15 @@ if [ "$hosts" != 0 ]; then
   # Hosts meet over the network: user data on UDPv4, discovery through the
   # server's locator (no multicast between machines is assumed).
   [ "${transport:-udp}" = udp ] || { echo "run_experiment: --hosts: robots on other hosts need --transport udp" >&2; exit 2; }
-  [ "${discovery:-server}" = server ] || { echo "run_experiment: --hosts: discovery goes through the server (--discovery server)" >&2; exit 2; }
+  [ "${discovery:-server}" != simple ] || { echo "run_experiment: --hosts: no multicast between hosts is assumed: --discovery server or core" >&2; exit 2; }
   [ $remote_robots -eq 0 ] || { echo "run_experiment: --hosts and --remote-robots: choose one" >&2; exit 2; }
   transport=udp
-  discovery=server
+  discovery="${discovery:-server}"
 fi
 transport="${transport:-shm}"
 discovery="${discovery:-simple}"
 case "$transport" in shm|udp) ;; *) echo "run_experiment: --transport: must be shm or udp" >&2; exit 2 ;; esac
-case "$discovery" in simple|server) ;; *) echo "run_experiment: --discovery: must be simple or server" >&2; exit 2 ;; esac
+case "$discovery" in simple|server|core) ;; *) echo "run_experiment: --discovery: must be simple, server or core" >&2; exit 2 ;; esac
 if [ "$discovery" = server ] && ! command -v fast-discovery-server >/dev/null; then
   echo "run_experiment: --discovery server needs fast-discovery-server (Debian's fastdds-tools; launch_scripts/install_deps.sh installs it)" >&2
   exit 2
@@ -158,7 +161,7 @@ case "$discovery_server" in
   *) echo "run_experiment: --discovery-server: '$discovery_server': expected IPv4:PORT" >&2; exit 2 ;;
 esac
 common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss"
-  --discovery "$discovery" --discovery-server "$discovery_server")
+  --discovery "$discovery" --discovery-server "$discovery_server" --core-host "$core_ip")
 pids=()
 names=()
 start() {  # start NAME CMD...: one background process, its log under DIR/logs
@@ -198,8 +201,8 @@ mkdir -p "$run_dir"
 run_file="$run_dir/domain_${domain}.env"
 scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 out_abs="$(cd "$out" && pwd)"
-printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\nRP_HOSTS=%q\n' \
-  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" "$hosts" >"$run_file"
+printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\nRP_HOSTS=%q\nRP_CORE_HOST=%q\n' \
+  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" "$hosts" "$core_ip" >"$run_file"
 
 capture_pid=""
 if [ $capture -eq 1 ]; then
@@ -230,7 +233,7 @@ if [ "$discovery" = server ]; then
   fi
 fi
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
-start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robot-timeout "$robot_timeout"
+start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robots "$count" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
 [ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
 [ -n "$robot_trace" ] && controller_args+=(--robot-trace)

@@ -13,6 +13,7 @@ discovery=""
 discovery_server=""
 host=""
 join=""
+join_core=""
 scenario=""
 count=1
 log_dir=""
@@ -20,14 +21,14 @@ log_level=info
 
 usage() {
   cat <<EOF
-usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server] [--discovery-server IP:PORT]
+usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server|core] [--discovery-server IP:PORT]
                         [--host I]
-       $(basename "$0") --join IP:PORT --scenario FILE --id N [--count M] [--domain D]
+       $(basename "$0") (--join IP:PORT | --join-core IP) --scenario FILE --id N [--count M] [--domain D]
                         [--log-dir DIR] [--log-level LEVEL]
 
   --domain D   domain of the running experiment (default: 0)
   --id N       robot id (default: one more than the highest id of the run)
-  --discovery simple|server, --discovery-server IP:PORT
+  --discovery simple|server|core, --discovery-server IP:PORT
                how the robot finds the run (default: as the run does; with
                server it joins through the run's Discovery Server)
   --host I     with a run of run_experiment.sh --hosts K: start the robot on
@@ -37,10 +38,11 @@ The first form adds a robot to an experiment that run_experiment.sh started
 on this machine; its log goes to the run's DIR/logs/robot_<id>.log.
 
 The second form starts robots N ... N + M - 1 on this machine for a run on
-another one (run_experiment.sh --remote-robots --transport udp --discovery
-server --discovery-server IP:PORT there): on UDPv4, through that server,
-with the same scenario file; logs in --log-dir (default: the current
-directory) as robot_<id>.log.
+another one (there: run_experiment.sh --remote-robots --transport udp and
+--discovery server --discovery-server IP:PORT, or --discovery core
+--core-host IP): on UDPv4, through that server (--join IP:PORT) or meeting
+that core host's nodes directly (--join-core IP), with the same scenario
+file; logs in --log-dir (default: the current directory) as robot_<id>.log.
 EOF
 }
 
@@ -52,6 +54,7 @@ while [ $# -gt 0 ]; do
     --discovery-server) discovery_server="$2"; shift 2 ;;
     --host) host="$2"; shift 2 ;;
     --join) join="$2"; shift 2 ;;
+    --join-core) join_core="$2"; shift 2 ;;
     --scenario) scenario="$2"; shift 2 ;;
     --count) count="$2"; shift 2 ;;
     --log-dir) log_dir="$2"; shift 2 ;;
@@ -61,7 +64,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-if [ -n "$join" ]; then
+if [ -n "$join" ] || [ -n "$join_core" ]; then
+  [ -z "$join" ] || [ -z "$join_core" ] || { echo "spawn_robot: --join and --join-core: choose one" >&2; exit 2; }
+  if [ -n "$join" ]; then how=(--discovery server --discovery-server "$join"); else how=(--discovery core --core-host "$join_core"); fi
   # Robots for a run whose core is on another machine: nothing of that run
   # is on this one but the scenario file.
   [ -n "$scenario" ] && [ -f "$scenario" ] || { echo "spawn_robot: --join needs --scenario FILE (the run's scenario)" >&2; exit 2; }
@@ -72,7 +77,7 @@ if [ -n "$join" ]; then
   mkdir -p "$log_dir"
   for i in $(seq "$id" $((id + count - 1))); do
     nohup "$bin/rp_robot" --domain "$domain" --transport udp --log-level "$log_level" \
-      --discovery server --discovery-server "$join" --scenario "$scenario" --id "$i" >"$log_dir/robot_$i.log" 2>&1 &
+      "${how[@]}" --scenario "$scenario" --id "$i" >"$log_dir/robot_$i.log" 2>&1 &
     echo "spawn_robot: robot $i started (pid $!), log $log_dir/robot_$i.log"
   done
   exit 0
@@ -84,7 +89,7 @@ if [ ! -f "$run_file" ]; then
   exit 2
 fi
 # shellcheck source=/dev/null
-. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER, RP_HOSTS
+. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER, RP_HOSTS, RP_CORE_HOST
 [ -n "$discovery" ] || discovery="${RP_DISCOVERY:-simple}"
 [ -n "$discovery_server" ] || discovery_server="${RP_DISCOVERY_SERVER:-127.0.0.1:$((7000 + domain))}"
 
@@ -120,6 +125,6 @@ elif [ -n "$host" ]; then
   exit 2
 fi
 nohup $netns_exec "$bin/rp_robot" --domain "$domain" --transport "$RP_TRANSPORT" --log-level "$RP_LOG_LEVEL" \
-  --discovery "$discovery" --discovery-server "$discovery_server" \
+  --discovery "$discovery" --discovery-server "$discovery_server" --core-host "${RP_CORE_HOST:-127.0.0.1}" \
   --scenario "$RP_SCENARIO" --id "$id" >"$log" 2>&1 &
 echo "spawn_robot: robot $id started (pid $!), log $log"

@@ -32,10 +32,21 @@ std::string to_string(Transport t) { return t == Transport::Shm ? "shm" : "udp";
 Discovery parse_discovery(const std::string& s) {
   if (s == "simple") return Discovery::Simple;
   if (s == "server") return Discovery::Server;
-  throw std::invalid_argument("--discovery: must be simple or server, got '" + s + "'");
+  if (s == "core") return Discovery::Core;
+  throw std::invalid_argument("--discovery: must be simple, server or core, got '" + s + "'");
 }
 
-std::string to_string(Discovery d) { return d == Discovery::Simple ? "simple" : "server"; }
+std::string to_string(Discovery d) {
+  switch (d) {
+    case Discovery::Simple:
+      return "simple";
+    case Discovery::Server:
+      return "server";
+    case Discovery::Core:
+      break;
+  }
+  return "core";
+}
 
 ServerAddress parse_server_address(const std::string& s) {
   const auto bad = [&](const std::string& why) {
@@ -126,6 +137,31 @@ void make_client(fdds::DomainParticipantQos& qos, const ServerAddress& server) {
   config.m_DiscoveryServers.push_back(remote);
 }
 
+// Unicast only: metatraffic on this participant's well-known unicast port
+// (any address, port 0: Fast DDS fills both in), no multicast, and the
+// announcements sent to the core nodes' well-known ports. Fast DDS also
+// announces to every participant it discovers, which is how a core node
+// reaches the robots that announced themselves to it.
+void make_core_peer(fdds::DomainParticipantQos& qos, int domain, const std::string& core_host) {
+  namespace rtps = eprosima::fastrtps::rtps;
+  auto& builtin = qos.wire_protocol().builtin;
+  rtps::Locator_t any;
+  any.kind = LOCATOR_KIND_UDPv4;
+  any.port = 0;
+  rtps::IPLocator::setIPv4(any, "0.0.0.0");
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(any);
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.initialPeersList.clear();
+  for (int id : {kPlannerParticipantId, kPhysicsParticipantId, kControllerParticipantId}) {
+    rtps::Locator_t peer;
+    peer.kind = LOCATOR_KIND_UDPv4;
+    rtps::IPLocator::setIPv4(peer, core_host);
+    peer.port = static_cast<uint32_t>(7400 + 250 * domain + 10 + 2 * id);
+    builtin.initialPeersList.push_back(peer);
+  }
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& opts)
@@ -140,6 +176,7 @@ Participant::Participant(const ParticipantOptions& opts)
   }
   qos.name(opts.name);
   if (opts.discovery == Discovery::Server) make_client(qos, opts.server);
+  if (opts.discovery == Discovery::Core) make_core_peer(qos, opts.domain, opts.core_host);
   qos.wire_protocol().participant_id = opts.participant_id;
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos);
   if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain));

@@ -179,7 +179,7 @@ struct ControllerNode::Impl {
       : opts(o),
         run(load(o), run_params(o), Clock::now()),
         results(o.out_dir, o.robot_trace),
-        participant(o.common.participant("rp_controller", true)),
+        participant(o.common.participant("rp_controller", true, dds::kControllerParticipantId)),
         plan_reader(participant, topics::kPlanReply, dds::Qos::Latched),
         world_reader(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_reader(participant, topics::kContact, dds::Qos::Step),
@@ -194,6 +194,12 @@ struct ControllerNode::Impl {
     waiter.attach(request_reader);
     waiter.attach(report_reader);
     run.record_robots(results.robot_trace());
+    // The reply writers of the robots the run expects, now: their discovery
+    // then overlaps the robots' start instead of following each one's first
+    // request (made then, a writer's first reply found no reader yet and a
+    // registration waited a further discovery round). A robot that joins
+    // later gets its writer at its first reply.
+    for (int id = 1; id <= run.scenario().robots.count; ++id) reply_writer(static_cast<std::uint16_t>(id));
   }
 
   dds::Writer<msg::GcReply>& reply_writer(std::uint16_t id) {

@@ -8,6 +8,9 @@ int main(int argc, char** argv) {
   opts.common.add_to(app);
   opts.common.add_peer_timeout_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
+  app.add_option("--robots", opts.robots,
+                 "robots the run expects (default: the scenario's robots.count); their state writers are made at once")
+      ->check(CLI::Range(1, rp::scenario::kMaxRobots));
   app.add_option("--robot-timeout", opts.robot_timeout_s, "seconds a robot may take for one step before it is lost")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -53,7 +53,7 @@ struct PhysicsNode::Impl {
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         world(scenario),
-        participant(o.common.participant("rp_physics", true)),
+        participant(o.common.participant("rp_physics", true, dds::kPhysicsParticipantId)),
         fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
         command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
@@ -67,9 +67,25 @@ struct PhysicsNode::Impl {
     waiter.attach(fleet_reader);
     waiter.attach(status_reader);
     waiter.attach(command_reader);
+    // The state writers of the robots the run expects, now, so that their
+    // discovery overlaps the robots' start rather than following the deal
+    // (where every one of them then waited a discovery round before step 0).
+    const int expected = o.robots > 0 ? o.robots : scenario.robots.count;
+    for (int id = 1; id <= expected; ++id) state_writer(static_cast<std::uint16_t>(id));
   }
 
   void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
+
+  dds::Writer<msg::RobotState>& state_writer(std::uint16_t id) {
+    auto it = state_writers.find(id);
+    if (it == state_writers.end()) {
+      it = state_writers
+               .emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Lockstep,
+                                                         topics::kRobotStateClass))
+               .first;
+    }
+    return it->second;
+  }
 
   // Adds bodies for fleet members the world does not have yet.
   void add_new_members() {
@@ -77,8 +93,7 @@ struct PhysicsNode::Impl {
       if (world.has_robot(id)) continue;
       world.add_robot(id, dds::from_msg(m.spawn()));
       barrier.join(id);  // enters at this step boundary
-      state_writers.emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Lockstep,
-                                                             topics::kRobotStateClass));
+      state_writer(id);
       behavior[id] = static_cast<std::uint8_t>(Behavior::Waiting);
       spdlog::info("robot {} added at ({:.1f}, {:.1f}) at step {}", id, m.spawn().x(), m.spawn().y(),
                    world.step_count());
@@ -178,8 +193,8 @@ struct PhysicsNode::Impl {
   }
 
   bool all_matched() const {
-    for (const auto& [id, w] : state_writers) {
-      if (!world.is_lost(id) && w.matched() == 0) return false;
+    for (std::uint16_t id : world.robot_ids()) {
+      if (!world.is_lost(id) && state_writers.at(id).matched() == 0) return false;
     }
     return true;
   }

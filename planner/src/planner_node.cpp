@@ -28,7 +28,7 @@ struct PlannerNode::Impl {
   explicit Impl(const PlannerNodeOptions& o)
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
-        participant(o.common.participant("rp_planner", true)),
+        participant(o.common.participant("rp_planner", true, dds::kPlannerParticipantId)),
         requests(participant, topics::kPlanRequest, dds::Qos::Latched),
         status(participant, topics::kRunStatus, dds::Qos::Latched),
         replies(participant, topics::kPlanReply, dds::Qos::Latched),

@@ -503,18 +503,22 @@ TEST(System, SpawnedRobotJoinsARunningExperiment) {
   EXPECT_TRUE(found) << s["fleet"].dump();
 }
 
-TEST(System, DiscoveryServerRunGivesTheSameTraceAndStopsItsServer) {
+TEST(System, ServerAndCoreDiscoveryRunsGiveTheSameTraceAndStopTheirServer) {
   // Discovery decides who meets whom, never what a step computes: the same
   // run through a Discovery Server and by simple discovery is the same.
   const std::string exp1 = "--scenario scenarios/exp1_rectangle.yaml --robots 3 --seed 5 --domain 70";
   const RunResult simple = run_experiment("discovery_simple", exp1);
   const RunResult server = run_experiment("discovery_server", exp1 + " --discovery server");
+  const RunResult core = run_experiment("discovery_core", exp1 + " --discovery core");
   ASSERT_EQ(simple.exit_code, 0) << simple.output;
   ASSERT_EQ(server.exit_code, 0) << server.output;
+  ASSERT_EQ(core.exit_code, 0) << core.output;
   EXPECT_NE(server.output.find("server discovery"), std::string::npos) << server.output;
+  EXPECT_NE(core.output.find("core discovery"), std::string::npos) << core.output;
   const std::string ta = read_file(fs::path(kRuns) / "discovery_simple" / "trace.csv");
   ASSERT_GT(ta.size(), 1000u);
   EXPECT_TRUE(ta == read_file(fs::path(kRuns) / "discovery_server" / "trace.csv"));
+  EXPECT_TRUE(ta == read_file(fs::path(kRuns) / "discovery_core" / "trace.csv"));
   EXPECT_TRUE(fs::exists(fs::path(kRuns) / "discovery_server" / "logs" / "discovery.log"));
   EXPECT_EQ(shell("pgrep -f 'fast-discovery-serve[r] -i 0 -l 127.0.0.1 -p 7070'"), "") << "the server outlived its run";
 }
@@ -757,6 +761,9 @@ TEST(System, ARunAcrossThreeHostsGivesTheSingleHostTrace) {
   ASSERT_GT(trace.size(), 1000u);
   EXPECT_TRUE(trace == read_file(fs::path(kRuns) / "hosts_three" / "trace.csv"));
   EXPECT_EQ(namespaces_of(60), "") << "the run left its namespaces behind";
+  const RunResult core = run_experiment("hosts_three_core", kSixOnExp1 + " --domain 60 --hosts 3 --discovery core");
+  ASSERT_EQ(core.exit_code, 0) << core.output;
+  EXPECT_TRUE(trace == read_file(fs::path(kRuns) / "hosts_three_core" / "trace.csv"));
   EXPECT_EQ(shell("pgrep -f '[r]p_robot --domain 60 '"), "") << "a robot outlived its run";
 }
 

@@ -85,10 +85,12 @@ namespace {
 
 using rp::dds::Discovery;
 
-TEST(DiscoveryOptions, ParsesTheTwoModesAndRefusesOthers) {
+TEST(DiscoveryOptions, ParsesTheThreeModesAndRefusesOthers) {
   EXPECT_EQ(rp::dds::parse_discovery("simple"), Discovery::Simple);
   EXPECT_EQ(rp::dds::parse_discovery("server"), Discovery::Server);
   EXPECT_EQ(rp::dds::to_string(Discovery::Server), "server");
+  EXPECT_EQ(rp::dds::parse_discovery("core"), Discovery::Core);
+  EXPECT_EQ(rp::dds::to_string(Discovery::Core), "core");
   EXPECT_THROW(rp::dds::parse_discovery("Server"), std::invalid_argument);
   EXPECT_THROW(rp::dds::parse_discovery(""), std::invalid_argument);
 }

@@ -18,6 +18,9 @@ struct PhysicsNodeOptions {
   /// that have not answered (lockstep samples are best-effort; a repeat is
   /// idempotent), and again each interval after.
   double resend_s = 0.2;
+  /// The robots the run expects (the controller's --robots; <= 0: the
+  /// scenario's robots.count). Only their state writers are made early.
+  int robots = 0;
 };
 
 class PhysicsNode {

@@ -17,6 +17,7 @@ struct CommonFlags {
   std::string transport = "shm";
   std::string discovery = "simple";
   std::string discovery_server;  ///< IPv4:PORT; empty: 127.0.0.1 and default_server_port(domain)
+  std::string core_host = "127.0.0.1";  ///< with --discovery core: where the planner, physics and controller run
   std::string qos_file;
   std::string log_level = "info";
   double inject_loss = 0.0;
@@ -31,8 +32,9 @@ struct CommonFlags {
         ->capture_default_str();
     app.add_option("--discovery", discovery,
                    "simple: every participant meets every other; server: each is a client of a Fast DDS "
-                   "Discovery Server (see --discovery-server)")
-        ->check(CLI::IsMember({"simple", "server"}))
+                   "Discovery Server (see --discovery-server); core: unicast only, every participant meets "
+                   "the planner, physics server and controller and no other (see --core-host)")
+        ->check(CLI::IsMember({"simple", "server", "core"}))
         ->capture_default_str();
     app.add_option("--discovery-server", discovery_server,
                    "IPv4:PORT of the Discovery Server (default 127.0.0.1 and port 7000 + domain)")
@@ -44,6 +46,17 @@ struct CommonFlags {
             return std::string(e.what());
           }
         });
+    app.add_option("--core-host", core_host,
+                   "IPv4 address of the host of the planner, physics server and controller (--discovery core)")
+        ->check([](const std::string& v) {
+          try {
+            parse_server_address(v + ":1");
+            return std::string();
+          } catch (const std::invalid_argument& e) {
+            return "--core-host: '" + v + "' is not a dotted IPv4 quad";
+          }
+        })
+        ->capture_default_str();
     app.add_option("--qos", qos_file,
                    "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
@@ -54,9 +67,10 @@ struct CommonFlags {
         ->group("Testing");
   }
 
-  /// `outlives_writers`: see ParticipantOptions.
-  ParticipantOptions participant(const std::string& name, bool outlives_writers) const {
+  /// `outlives_writers` and `participant_id`: see ParticipantOptions.
+  ParticipantOptions participant(const std::string& name, bool outlives_writers, int participant_id = -1) const {
     ParticipantOptions o;
+    o.participant_id = participant_id;
     o.domain = domain;
     o.transport = parse_transport(transport);
     o.discovery = parse_discovery(discovery);
@@ -65,6 +79,7 @@ struct CommonFlags {
     } else {
       o.server = parse_server_address(discovery_server);
     }
+    o.core_host = core_host;
     o.name = name;
     o.qos_file = qos_file;
     o.inject_loss = inject_loss;

@@ -52,12 +52,22 @@ enum class Qos {
 std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers);
 
 /// How participants find each other: Simple (every participant meets every
-/// other, by multicast) or Server (each is a client of one Fast DDS
+/// other, by multicast), Server (each is a client of one Fast DDS
 /// Discovery Server and meets only the server; endpoints still match and
-/// then talk directly).
-enum class Discovery { Simple, Server };
+/// then talk directly) or Core (no multicast: every participant announces
+/// itself by unicast to the core nodes' well-known ports, and a core node
+/// answers whoever announced itself, so a robot meets the planner, the
+/// physics server and the controller, the only participants it talks to,
+/// and never another robot).
+enum class Discovery { Simple, Server, Core };
 
-/// Parses "simple" or "server"; throws std::invalid_argument otherwise.
+/// Participant ids of the core nodes: fixed, so that their well-known
+/// metatraffic ports are known to every participant beforehand.
+inline constexpr int kPlannerParticipantId = 0;
+inline constexpr int kPhysicsParticipantId = 1;
+inline constexpr int kControllerParticipantId = 2;
+
+/// Parses "simple", "server" or "core"; throws std::invalid_argument otherwise.
 Discovery parse_discovery(const std::string& s);
 std::string to_string(Discovery d);
 
@@ -92,6 +102,7 @@ struct ParticipantOptions {
   Transport transport = Transport::Shm;
   Discovery discovery = Discovery::Simple;
   ServerAddress server;  ///< the Discovery Server, with Discovery::Server
+  std::string core_host = "127.0.0.1";  ///< IPv4 of the core nodes, with Discovery::Core
   /// Fast DDS participant id, which numbers the participant's ports; -1:
   /// Fast DDS's own, the first whose ports are free (see participant_id_for).
   int participant_id = -1;
