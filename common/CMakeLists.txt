@@ -1,6 +1,7 @@
 # Pure libraries shared by several processes (no DDS).
 add_library(rp_common STATIC
   src/geometry.cpp
+  src/hop_log.cpp
   src/peer_watch.cpp
   src/push_rule.cpp
   src/reachability.cpp

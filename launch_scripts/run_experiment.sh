@@ -27,6 +27,7 @@ max_steps=""
 robot_trace=""
 capture=0
 inject_loss=0
+hop_log=0
 
 usage() {
   cat <<EOF
@@ -34,7 +35,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--transport shm|udp] [--discovery simple|server|core] [--discovery-server IP:PORT]
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
-                        [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace]
+                        [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -63,6 +64,9 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
   --robot-trace         also write DIR/robots.csv: every robot's position and behaviour per step
+  --hop-log             every process keeps the times of its lockstep hops and writes
+                        DIR/logs/hops_<process>.csv at its end; launch_scripts/hop_times.py DIR
+                        prints where a step's time goes
   --inject-loss P       test aid: every process silently drops this share of its lockstep samples
   --capture             with --transport udp: capture the run on lo with tshark and add the bytes
                         on the wire per topic to summary.json (traffic.rtps_bytes); needs root
@@ -91,6 +95,7 @@ while [ $# -gt 0 ]; do
     --max-steps) max_steps="$2"; shift 2 ;;
     --robot-trace) robot_trace=1; shift ;;
     --capture) capture=1; shift ;;
+    --hop-log) hop_log=1; shift ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -151,7 +156,7 @@ name="$(basename "$scenario" .yaml)"
 [ -n "$out" ] || out="$root/results/${name}_${count}r_s${seed}"
 mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
-rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log
+rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log "$out"/logs/hops_*.csv
 
 core_ip=127.0.0.1
 [ "$hosts" != 0 ] && core_ip="$(hosts_ip "$domain" 0)"
@@ -164,6 +169,7 @@ common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --i
   --discovery "$discovery" --discovery-server "$discovery_server" --core-host "$core_ip")
 pids=()
 names=()
+[ $hop_log -eq 1 ] && export RP_HOP_LOG="$out/logs"
 start() {  # start NAME CMD...: one background process, its log under DIR/logs
   local pname="$1"; shift
   $netns_exec "$@" >"$out/logs/$pname.log" 2>&1 &

@@ -3,6 +3,7 @@
 #include "rigorpush/common/dds/convert.hpp"
 #include "rigorpush/common/dds/messages.hpp"
 #include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/hop_log.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/controller/results.hpp"
@@ -174,6 +175,7 @@ struct ControllerNode::Impl {
   dds::Writer<msg::RunStatus> status_writer;
   std::map<std::uint16_t, dds::Writer<msg::GcReply>> reply_writers;
   dds::Waiter waiter;
+  HopLog& hops = HopLog::process("controller");
 
   explicit Impl(const ControllerNodeOptions& o)
       : opts(o),
@@ -241,6 +243,7 @@ struct ControllerNode::Impl {
     msg::World w;
     while (world_reader.take(w)) {
       run.on_world(from_msg(w), Clock::now());
+      hops.record(Hop::ControllerWorld, w.step());
       flush();  // each step's replies go out before the next world is applied
     }
     msg::Contacts c;

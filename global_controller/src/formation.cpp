@@ -9,12 +9,17 @@ namespace rp::controller {
 
 using geom::Vec2;
 
-TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids, const std::map<std::uint16_t, int>& order) {
+std::vector<std::uint16_t> ranked_team(std::vector<std::uint16_t> team_ids, const std::map<std::uint16_t, int>& order) {
   auto key = [&](std::uint16_t m) {
     const auto it = order.find(m);
     return std::pair{it == order.end() ? std::numeric_limits<int>::max() : it->second, m};
   };
   std::sort(team_ids.begin(), team_ids.end(), [&](std::uint16_t a, std::uint16_t b) { return key(a) < key(b); });
+  return team_ids;
+}
+
+TeamSlot team_slot(std::uint16_t id, std::vector<std::uint16_t> team_ids, const std::map<std::uint16_t, int>& order) {
+  team_ids = ranked_team(std::move(team_ids), order);
   TeamSlot s;
   s.size = std::max<int>(1, static_cast<int>(team_ids.size()));
   const auto it = std::find(team_ids.begin(), team_ids.end(), id);

@@ -358,9 +358,28 @@ PointType PathMonitor::couple_point(Specialty s) const {
   return couple_point_of(s, ccw);
 }
 
+const std::map<std::uint16_t, int>& PathMonitor::ranks_of(Specialty s) const {
+  if (!ranks_fresh_) {
+    ranks_.clear();
+    for (const auto& [spec, team] : teams_) {
+      auto& ranks = ranks_[spec];
+      const std::vector<std::uint16_t> ranked = ranked_team(team, rank_key_);
+      for (std::size_t i = 0; i < ranked.size(); ++i) ranks[ranked[i]] = static_cast<int>(i);
+    }
+    ranks_fresh_ = true;
+  }
+  return ranks_[s];
+}
+
 TeamSlot PathMonitor::slot(std::uint16_t id, Specialty s) const {
   const auto it = teams_.find(s);
-  TeamSlot sl = it == teams_.end() ? TeamSlot{} : team_slot(id, it->second, rank_key_);
+  TeamSlot sl;
+  if (it != teams_.end()) {
+    const auto& ranks = ranks_of(s);
+    const auto r = ranks.find(id);
+    sl.rank = r == ranks.end() ? 0 : r->second;
+    sl.size = std::max<int>(1, static_cast<int>(it->second.size()));
+  }
   sl.couple_rows = couple_needs().rows;
   sl.workers = resting_workers(s, sl.size);
   return sl;
@@ -401,6 +420,7 @@ int PathMonitor::couple_shortfall(Specialty s) const {
 }
 
 void PathMonitor::see_teams(const std::vector<RobotView>& robots) {
+  ranks_fresh_ = false;
   teams_.clear();
   positions_.clear();
   for (const RobotView& r : robots) {
@@ -435,6 +455,7 @@ void PathMonitor::rank_teams(const std::vector<RobotView>& robots) {
       rank_key_[team[best]] = k;
     }
   }
+  ranks_fresh_ = false;
   order_reposition(robots);
 }
 
@@ -451,10 +472,7 @@ void PathMonitor::rank_workers_by_column() {
   const int w = push_workers(Specialty::Pusher, static_cast<int>(team->second.size()));
   if (w <= 1) return;
   std::vector<std::uint16_t> workers(team->second.size());
-  for (const std::uint16_t id : team->second) {
-    const TeamSlot sl = team_slot(id, team->second, rank_key_);
-    workers[static_cast<std::size_t>(sl.rank)] = id;
-  }
+  for (const auto& [id, rank] : ranks_of(Specialty::Pusher)) workers[static_cast<std::size_t>(rank)] = id;
   workers.resize(static_cast<std::size_t>(w));
   // Unranked (no deal yet), the team goes by id: its workers take the
   // first keys and the spares stay after them.
@@ -480,6 +498,7 @@ void PathMonitor::rank_workers_by_column() {
   for (std::size_t i = 0; i < workers.size(); ++i) {
     rank_key_[workers[i]] = keys[static_cast<std::size_t>(slots[i])];
   }
+  ranks_fresh_ = false;
 }
 
 void PathMonitor::order_reposition(const std::vector<RobotView>& robots) {

@@ -4,6 +4,7 @@
 #include "rigorpush/common/dds/messages.hpp"
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/hop_log.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/physics/lockstep_barrier.hpp"
@@ -48,6 +49,7 @@ struct PhysicsNode::Impl {
   std::map<std::uint16_t, std::uint8_t> behavior;   // per robot: behaviour of its last command
   msg::World last_world;                            // the step's samples, kept to re-send
   std::map<std::uint16_t, msg::RobotState> last_states;
+  HopLog& hops = HopLog::process("physics");
 
   explicit Impl(const PhysicsNodeOptions& o)
       : opts(o),
@@ -103,6 +105,7 @@ struct PhysicsNode::Impl {
   // The one place this boundary turns world state into samples.
   void publish_step() {
     const std::uint32_t k = world.step_count();
+    hops.record(Hop::PhysicsPublish, k);
     msg::World w;
     w.step(k);
     const BodyState o = world.object();
@@ -230,6 +233,7 @@ struct PhysicsNode::Impl {
       spdlog::warn("robot {} lost: no command for step {} within {:.1f} s", id, world.step_count(),
                    opts.robot_timeout_s);
     }
+    hops.record(Hop::PhysicsCommands, world.step_count());
     world.step();
     add_new_members();  // robots that joined mid-run enter at a step boundary
     publish_step();

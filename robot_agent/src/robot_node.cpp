@@ -4,6 +4,7 @@
 #include "rigorpush/common/dds/messages.hpp"
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/hop_log.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/robot/lockstep_follower.hpp"
@@ -86,6 +87,7 @@ struct RobotNode::Impl {
   std::string leave_reason;  ///< why the robot gave up on its run, if it did
   std::optional<msg::RobotCommand> last_command;
   Clock::time_point last_step_at = Clock::now();  // a new step, or the last probe
+  HopLog& hops = HopLog::process("robot_" + std::to_string(opts.id));
   std::vector<std::uint32_t> behavior_steps = std::vector<std::uint32_t>(static_cast<std::size_t>(Behavior::Count), 0);
 
   explicit Impl(const RobotNodeOptions& o)
@@ -199,6 +201,7 @@ struct RobotNode::Impl {
         return;
       case LockstepFollower::State::New:
         last_step_at = Clock::now();
+        hops.record(Hop::RobotState, s.step());
         break;
     }
     const SelfState self{s.step(), dds::from_msg(s.position()), dds::from_msg(s.velocity())};
@@ -206,6 +209,7 @@ struct RobotNode::Impl {
     Needs needs = brain->initial_needs();
     std::optional<Decision> decision;
     for (int round = 0; round < 4 && !run_over; ++round) {
+      if (round == 0) hops.record(Hop::RobotRequest, s.step());
       auto r = ask(s.step(), needs, self.position);
       if (!r) return;
       if (r->status() == static_cast<std::uint8_t>(ReplyStatus::RunOver)) {
@@ -219,6 +223,7 @@ struct RobotNode::Impl {
       merge_reply(*r, needs, info);
       auto out = brain->decide(self, info);
       if (auto* d = std::get_if<Decision>(&out)) {
+        hops.record(Hop::RobotReply, s.step());
         decision = *d;
         break;
       }
@@ -232,6 +237,7 @@ struct RobotNode::Impl {
     c.flags(decision->flags);
     c.behavior(static_cast<std::uint8_t>(decision->behavior));
     command_writer.write(c);
+    hops.record(Hop::RobotCommand, s.step());
     last_command = c;
     behavior_steps[static_cast<std::size_t>(decision->behavior)] += 1;
   }

@@ -43,6 +43,10 @@ struct TeamSlot {
   int workers = 0;
 };
 
+/// The team in rank order: by `order` (the rank keys), then by id; members
+/// without a key after those with one.
+std::vector<std::uint16_t> ranked_team(std::vector<std::uint16_t> team_ids, const std::map<std::uint16_t, int>& order);
+
 /// Rank of `id` among `team_ids` (the active members of its specialty):
 /// in ascending `order` (id -> key), members without a key after those
 /// with one, ties and keyless members in ascending id order.

@@ -376,6 +376,12 @@ class PathMonitor {
   std::map<std::uint16_t, geom::Vec2> positions_;          ///< active members' positions this step, px
   std::map<std::uint16_t, int> reposition_order_;          ///< place in its team's queue of the current reposition
   std::map<std::uint16_t, int> rank_key_;                  ///< rank in its team since the last rank_teams
+  /// Each team's members' ranks as team_slot gives them, made once after
+  /// teams_ or rank_key_ change: a slot per request was a sort of its team,
+  /// O(n² log n) a step (13% of the controller's time at 96 robots).
+  mutable std::map<Specialty, std::map<std::uint16_t, int>> ranks_;
+  mutable bool ranks_fresh_ = false;
+  const std::map<std::uint16_t, int>& ranks_of(Specialty s) const;
   std::map<std::uint16_t, geom::Vec2> staged_;             ///< spares sent ahead in this push, to their slot (px)
   FreePoint free_;
   double sweep_radius_ = 0.0;  ///< px from C to M's farthest vertex
