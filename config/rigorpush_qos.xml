@@ -44,6 +44,15 @@
       <type>SHM</type>
       <segment_size>2097152</segment_size>
     </transport_descriptor>
+    <!-- A robot sends two samples of at most a few hundred bytes a step
+         (its request and its command) and its discovery data: 256 KiB is
+         four of Fast DDS's largest (64 KiB) messages in flight, and saves
+         each robot 1.75 MiB of shared memory (336 MiB at 192 robots). -->
+    <transport_descriptor>
+      <transport_id>rp_shm_robot</transport_id>
+      <type>SHM</type>
+      <segment_size>262144</segment_size>
+    </transport_descriptor>
   </transport_descriptors>
 
   <participant profile_name="rp_participant_shm">
@@ -57,6 +66,18 @@
       <useBuiltinTransports>false</useBuiltinTransports>
       <userTransports>
         <transport_id>rp_shm</transport_id>
+        <transport_id>rp_udp4</transport_id>
+      </userTransports>
+    </rtps>
+  </participant>
+
+  <participant profile_name="rp_participant_shm_robot">
+    <rtps>
+      <!-- 1200 port tries: see rp_participant_shm -->
+      <builtin><mutation_tries>1200</mutation_tries></builtin>
+      <useBuiltinTransports>false</useBuiltinTransports>
+      <userTransports>
+        <transport_id>rp_shm_robot</transport_id>
         <transport_id>rp_udp4</transport_id>
       </userTransports>
     </rtps>

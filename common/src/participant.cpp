@@ -169,7 +169,9 @@ Participant::Participant(const ParticipantOptions& opts)
   for (char c : opts.name) loss_state_ = (loss_state_ ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
   load_profiles_once(resolve_qos_file(opts.qos_file));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  const std::string profile = opts.transport == Transport::Shm ? "rp_participant_shm" : "rp_participant_udp";
+  const std::string profile = opts.transport == Transport::Udp ? "rp_participant_udp"
+                              : opts.robot                   ? "rp_participant_shm_robot"
+                                                             : "rp_participant_shm";
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("QoS profile '" + profile + "' missing from the QoS file");

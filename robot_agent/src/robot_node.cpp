@@ -62,6 +62,7 @@ msg::GcRequest to_request(std::uint16_t id, std::uint32_t step, std::uint32_t se
 dds::ParticipantOptions robot_participant(const RobotNodeOptions& o) {
   dds::ParticipantOptions p = o.common.participant("rp_robot_" + std::to_string(o.id), false);
   p.participant_id = dds::participant_id_for(o.common.domain, o.id);
+  p.robot = true;
   return p;
 }
 

@@ -117,6 +117,9 @@ struct ParticipantOptions {
   /// reader's segment locked, and Fast DDS 2.9 then aborts the reader's
   /// process; the SHM transport used instead rebuilds such a port.
   bool outlives_writers = false;
+  /// A robot's participant: with shm, a small transport segment
+  /// (rp_participant_shm_robot), for it sends a few small samples a step.
+  bool robot = false;
 };
 
 class Participant;
