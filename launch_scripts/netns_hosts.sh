@@ -35,43 +35,44 @@ hosts_remove() {
   done
 }
 
+# hosts_try WHAT CMD... [\; CMD...]: runs the commands in turn; at the first
+# that fails prints "cannot make WHAT: <its first error line>", removes what
+# domain $d's hosts made so far and fails. (Uses the caller's $d.)
+hosts_try() {
+  local what="$1" arg err cmd=()
+  shift
+  for arg in "$@" ";"; do
+    if [ "$arg" != ";" ]; then
+      cmd+=("$arg")
+      continue
+    fi
+    if ! err="$("${cmd[@]}" 2>&1)"; then
+      echo "cannot make $what: ${err%%$'\n'*}"
+      hosts_remove "$d"
+      return 1
+    fi
+    cmd=()
+  done
+}
+
 # hosts_create D K: the core host, K robot hosts and their links, all up.
 # On failure it removes what it made and prints why.
 hosts_create() {
   local d="$1" k="$2" core i ns link
   core="$(hosts_ns "$d" 0)"
   hosts_remove "$d"  # what a killed run of this domain left behind
-  if ! {
-    ip netns add "$core" &&
-      ip -n "$core" link set lo up &&
-      ip -n "$core" link add "rp${d}br" type bridge &&
-      ip -n "$core" addr add "$(hosts_ip "$d" 0)/24" dev "rp${d}br" &&
-      ip -n "$core" link set "rp${d}br" up
-  } 2>/tmp/rp_hosts_$$.err; then
-    echo "cannot make the core host's namespace $core: $(head -1 /tmp/rp_hosts_$$.err)"
-    rm -f /tmp/rp_hosts_$$.err
-    hosts_remove "$d"
-    return 1
-  fi
+  hosts_try "the core host's namespace $core" \
+    ip netns add "$core" \; ip -n "$core" link set lo up \; ip -n "$core" link add "rp${d}br" type bridge \; \
+    ip -n "$core" addr add "$(hosts_ip "$d" 0)/24" dev "rp${d}br" \; ip -n "$core" link set "rp${d}br" up || return 1
   for i in $(seq 1 "$k"); do
     ns="$(hosts_ns "$d" "$i")"
     link="$(hosts_link "$d" "$i")"
-    if ! {
-      ip netns add "$ns" &&
-        ip -n "$ns" link set lo up &&
-        ip -n "$ns" link add "$link" type veth peer name "$link" netns "$core" &&
-        ip -n "$core" link set "$link" master "rp${d}br" &&
-        ip -n "$core" link set "$link" up &&
-        ip -n "$ns" addr add "$(hosts_ip "$d" "$i")/24" dev "$link" &&
-        ip -n "$ns" link set "$link" up
-    } 2>/tmp/rp_hosts_$$.err; then
-      echo "cannot make robot host $i ($ns): $(head -1 /tmp/rp_hosts_$$.err)"
-      rm -f /tmp/rp_hosts_$$.err
-      hosts_remove "$d"
-      return 1
-    fi
+    hosts_try "robot host $i ($ns)" \
+      ip netns add "$ns" \; ip -n "$ns" link set lo up \; \
+      ip -n "$ns" link add "$link" type veth peer name "$link" netns "$core" \; \
+      ip -n "$core" link set "$link" master "rp${d}br" \; ip -n "$core" link set "$link" up \; \
+      ip -n "$ns" addr add "$(hosts_ip "$d" "$i")/24" dev "$link" \; ip -n "$ns" link set "$link" up || return 1
   done
-  rm -f /tmp/rp_hosts_$$.err
   return 0
 }
 

@@ -59,7 +59,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         Every namespace and link is removed when the run ends, however it ends
   --remote-robots       start no robot here: the run waits for its robots to be started on other
                         machines with spawn_robot.sh --join IP:PORT (docs/scale.md, "Several hosts")
-  --register-timeout S  the controller waits this long for every robot to register (default 120)
+  --register-timeout S  the controller waits this long for every robot to register, and each robot
+                        as long for the controller (default 120 and 60)
   --timeout SECONDS     give up on the run after this long (default: 900)
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
@@ -247,13 +248,16 @@ controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "
 start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
 controller_pid="${pids[$(( ${#pids[@]} - 1 ))]}"
 core_netns_exec="$netns_exec"
+# A robot waits for the controller as long as the controller waits for it.
+robot_args=()
+[ -n "$register_timeout" ] && robot_args=(--peer-timeout "$register_timeout")
 [ $remote_robots -eq 1 ] && count_here=0 || count_here="$count"
 for i in $(seq 1 "$count_here"); do
   # Consecutive ids per host: the deal goes pusher, left, right in id
   # order, so a host holds some of every team and losing one host takes a
   # share of each, not a whole specialty.
   [ "$hosts" != 0 ] && netns_exec="ip netns exec $(hosts_ns "$domain" $(( (i - 1) * hosts / count + 1 )))"
-  start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i"
+  start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i" "${robot_args[@]}"
 done
 netns_exec="$core_netns_exec"
 where=""

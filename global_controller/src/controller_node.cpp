@@ -173,7 +173,7 @@ struct ControllerNode::Impl {
   dds::Writer<msg::PlanRequest> plan_writer;
   dds::Writer<msg::Fleet> fleet_writer;
   dds::Writer<msg::RunStatus> status_writer;
-  std::map<std::uint16_t, dds::Writer<msg::GcReply>> reply_writers;
+  dds::PerRobotWriters<msg::GcReply> reply_writers;
   dds::Waiter waiter;
   HopLog& hops = HopLog::process("controller");
 
@@ -189,7 +189,8 @@ struct ControllerNode::Impl {
         report_reader(participant, topics::kNodeReport, dds::Qos::Collect),
         plan_writer(participant, topics::kPlanRequest, dds::Qos::Latched),
         fleet_writer(participant, topics::kFleet, dds::Qos::Latched),
-        status_writer(participant, topics::kRunStatus, dds::Qos::Latched) {
+        status_writer(participant, topics::kRunStatus, dds::Qos::Latched),
+        reply_writers(participant, topics::robot_gc_reply, dds::Qos::Lockstep, topics::kRobotGcReplyClass) {
     waiter.attach(plan_reader);
     waiter.attach(world_reader);
     waiter.attach(contact_reader);
@@ -201,26 +202,16 @@ struct ControllerNode::Impl {
     // request (made then, a writer's first reply found no reader yet and a
     // registration waited a further discovery round). A robot that joins
     // later gets its writer at its first reply.
-    for (int id = 1; id <= run.scenario().robots.count; ++id) reply_writer(static_cast<std::uint16_t>(id));
+    for (int id = 1; id <= run.scenario().robots.count; ++id) reply_writers[static_cast<std::uint16_t>(id)];
   }
 
-  dds::Writer<msg::GcReply>& reply_writer(std::uint16_t id) {
-    auto it = reply_writers.find(id);
-    if (it == reply_writers.end()) {
-      it = reply_writers
-               .emplace(id, dds::Writer<msg::GcReply>(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep,
-                                                      topics::kRobotGcReplyClass))
-               .first;
-    }
-    return it->second;
-  }
 
   // Sends what the run put out, in its order, and writes its trace rows.
   void flush() {
     for (const Outgoing& out : run.take_outbox()) {
       if (const auto* s = std::get_if<StatusView>(&out)) status_writer.write(to_msg(*s));
       if (const auto* f = std::get_if<FleetView>(&out)) fleet_writer.write(to_msg(*f));
-      if (const auto* r = std::get_if<Reply>(&out)) reply_writer(r->robot_id).write(to_msg(*r));
+      if (const auto* r = std::get_if<Reply>(&out)) reply_writers[r->robot_id].write(to_msg(*r));
       if (const auto* p = std::get_if<PlanRequestOut>(&out)) {
         const scenario::Scenario& s = run.scenario();
         plan_writer.write(dds::plan_request(p->request_id, s.name, s.planner.algorithm, p->start, p->goal,

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
   app.add_option("--robot-timeout", opts.robot_timeout_s, "seconds a robot may take for one step before it is lost")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--start-timeout", opts.start_timeout_s,
+                 "seconds step 0 waits after the deal for every robot's endpoints to match")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--resend", opts.resend_s, "seconds after which a stalled step is published again")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

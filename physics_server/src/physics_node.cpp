@@ -33,7 +33,7 @@ struct PhysicsNode::Impl {
   dds::Reader<msg::RobotCommand> command_reader;
   dds::Writer<msg::World> world_writer;
   dds::Writer<msg::Contacts> contact_writer;
-  std::map<std::uint16_t, dds::Writer<msg::RobotState>> state_writers;
+  dds::PerRobotWriters<msg::RobotState> state_writers;
   dds::NodeReporter reporter;
   dds::Waiter waiter;
   DropCounter drops;
@@ -61,9 +61,10 @@ struct PhysicsNode::Impl {
         command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
         world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_writer(participant, topics::kContact, dds::Qos::Step),
+        state_writers(participant, topics::robot_state, dds::Qos::Lockstep, topics::kRobotStateClass),
         reporter(participant),
         barrier(LockstepParams{o.robot_timeout_s, o.resend_s}),
-        gate(o.robot_timeout_s),
+        gate(o.start_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
               std::chrono::steady_clock::now()) {
     waiter.attach(fleet_reader);
@@ -73,21 +74,11 @@ struct PhysicsNode::Impl {
     // discovery overlaps the robots' start rather than following the deal
     // (where every one of them then waited a discovery round before step 0).
     const int expected = o.robots > 0 ? o.robots : scenario.robots.count;
-    for (int id = 1; id <= expected; ++id) state_writer(static_cast<std::uint16_t>(id));
+    for (int id = 1; id <= expected; ++id) state_writers[static_cast<std::uint16_t>(id)];
   }
 
   void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
 
-  dds::Writer<msg::RobotState>& state_writer(std::uint16_t id) {
-    auto it = state_writers.find(id);
-    if (it == state_writers.end()) {
-      it = state_writers
-               .emplace(id, dds::Writer<msg::RobotState>(participant, topics::robot_state(id), dds::Qos::Lockstep,
-                                                         topics::kRobotStateClass))
-               .first;
-    }
-    return it->second;
-  }
 
   // Adds bodies for fleet members the world does not have yet.
   void add_new_members() {
@@ -95,7 +86,7 @@ struct PhysicsNode::Impl {
       if (world.has_robot(id)) continue;
       world.add_robot(id, dds::from_msg(m.spawn()));
       barrier.join(id);  // enters at this step boundary
-      state_writer(id);
+      state_writers[id];
       behavior[id] = static_cast<std::uint8_t>(Behavior::Waiting);
       spdlog::info("robot {} added at ({:.1f}, {:.1f}) at step {}", id, m.spawn().x(), m.spawn().y(),
                    world.step_count());
@@ -148,7 +139,7 @@ struct PhysicsNode::Impl {
       s.position(dds::to_msg(r.position));
       s.velocity(dds::to_msg(r.velocity));
       s.omega(static_cast<float>(r.omega));
-      state_writers.at(id).write(s);
+      state_writers[id].write(s);
       last_states[id] = s;
     }
   }
@@ -158,7 +149,7 @@ struct PhysicsNode::Impl {
   // ignored by everyone who already has them).
   void resend_step(const std::vector<std::uint16_t>& silent) {
     world_writer.write(last_world);
-    for (std::uint16_t id : silent) state_writers.at(id).write(last_states.at(id));
+    for (std::uint16_t id : silent) state_writers[id].write(last_states.at(id));
   }
 
   void take_commands() {
@@ -195,14 +186,20 @@ struct PhysicsNode::Impl {
     }
   }
 
+  // Every robot's state reader matched, and as many command writers as
+  // robots: a command from a writer not yet matched is never taken, and a
+  // 192-robot run over UDP lost robots at step 0 for their discovery alone.
   bool all_matched() const {
+    int robots = 0;
     for (std::uint16_t id : world.robot_ids()) {
-      if (!world.is_lost(id) && state_writers.at(id).matched() == 0) return false;
+      if (world.is_lost(id)) continue;
+      if (state_writers.at(id).matched() == 0) return false;
+      ++robots;
     }
-    return true;
+    return command_reader.matched() >= robots;
   }
 
-  // Before step 0: the fleet dealt, its bodies added, every state reader matched.
+  // Before step 0: the fleet dealt, its bodies added, every robot matched both ways.
   void try_start() {
     if (!fleet_dealt) return;
     if (!gate.requested()) {

@@ -88,8 +88,9 @@ class LockstepBarrier {
   std::uint64_t resends_ = 0;
 };
 
-/// The physics server's start: step 0 goes out once every robot's state
-/// reader matched, so none starts a step late, or after the robot timeout
+/// The physics server's start: step 0 goes out once every robot matched
+/// both ways (its state reader, its command writer), so none starts a step
+/// late, or after the robot timeout
 /// (a robot that never matches is lost later by the barrier).
 class StartGate {
  public:

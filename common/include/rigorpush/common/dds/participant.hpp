@@ -19,6 +19,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -170,6 +171,31 @@ class Writer {
 };
 
 /// A typed DataReader owned for its lifetime.
+/// One writer per robot on a per-robot topic (`topic(id)`), each made on
+/// first use, all counted in one traffic class.
+template <typename T>
+class PerRobotWriters {
+ public:
+  using TopicOf = std::string (*)(std::uint16_t);
+  PerRobotWriters(Participant& p, TopicOf topic, Qos qos, std::string traffic_class)
+      : participant_(p), topic_(topic), qos_(qos), traffic_class_(std::move(traffic_class)) {}
+
+  Writer<T>& operator[](std::uint16_t id) {
+    auto it = writers_.find(id);
+    if (it == writers_.end()) it = writers_.emplace(id, Writer<T>(participant_, topic_(id), qos_, traffic_class_)).first;
+    return it->second;
+  }
+  /// A writer already made (std::out_of_range otherwise).
+  const Writer<T>& at(std::uint16_t id) const { return writers_.at(id); }
+
+ private:
+  Participant& participant_;
+  TopicOf topic_;
+  Qos qos_;
+  std::string traffic_class_;
+  std::map<std::uint16_t, Writer<T>> writers_;
+};
+
 template <typename T>
 class Reader {
  public:
