@@ -69,10 +69,16 @@ LockstepBarrier::Decision LockstepBarrier::poll(TimePoint now) {
   for (std::uint16_t id : active()) {
     if (!answered_.count(id)) silent.push_back(id);
   }
-  if (now - published_ > seconds(params_.robot_timeout_s)) {
+  const bool first = *step_ == 0 && std::any_of(silent.begin(), silent.end(), [&](std::uint16_t id) {
+    return !last_answer_.count(id);
+  });
+  const double timeout = first ? std::max(params_.robot_timeout_s, params_.first_answer_timeout_s)
+                               : params_.robot_timeout_s;
+  if (now - published_ > seconds(timeout)) {
     lost_.insert(silent.begin(), silent.end());
     d.kind = Decision::Kind::Step;
     d.lost = std::move(silent);
+    d.timeout_s = timeout;
     return d;
   }
   if (now - last_send_ > resend_interval()) {

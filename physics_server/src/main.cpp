@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--start-timeout", opts.start_timeout_s,
-                 "seconds step 0 waits after the deal for every robot's endpoints to match")
+                 "seconds step 0 waits after the deal for every robot's endpoints to match, and then for its first command")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--resend", opts.resend_s, "seconds after which a stalled step is published again")

@@ -63,7 +63,7 @@ struct PhysicsNode::Impl {
         contact_writer(participant, topics::kContact, dds::Qos::Step),
         state_writers(participant, topics::robot_state, dds::Qos::Lockstep, topics::kRobotStateClass),
         reporter(participant),
-        barrier(LockstepParams{o.robot_timeout_s, o.resend_s}),
+        barrier(LockstepParams{o.robot_timeout_s, o.resend_s, LockstepParams{}.first_resend_s, o.start_timeout_s}),
         gate(o.start_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
               std::chrono::steady_clock::now()) {
@@ -227,8 +227,7 @@ struct PhysicsNode::Impl {
     }
     for (std::uint16_t id : d.lost) {
       world.mark_lost(id);
-      spdlog::warn("robot {} lost: no command for step {} within {:.1f} s", id, world.step_count(),
-                   opts.robot_timeout_s);
+      spdlog::warn("robot {} lost: no command for step {} within {:.1f} s", id, world.step_count(), d.timeout_s);
     }
     hops.record(Hop::PhysicsCommands, world.step_count());
     world.step();

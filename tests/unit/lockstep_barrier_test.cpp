@@ -134,3 +134,27 @@ TEST(StartGate, OpensWhenAllMatchedOrAfterTheTimeout) {
   EXPECT_TRUE(g.open(true, t0 + milliseconds(10)));
   EXPECT_TRUE(g.open(false, t0 + milliseconds(1001)));
 }
+
+TEST(LockstepBarrier, StepZeroWaitsLongerForMembersThatNeverAnsweredThanALaterStep) {
+  LockstepParams p = params();
+  p.first_answer_timeout_s = 3.0;
+  LockstepBarrier b(p);
+  for (int id : {1, 2, 3}) b.join(static_cast<std::uint16_t>(id));
+  b.begin_step(0, t0);
+  b.offer(2, 0);
+  EXPECT_NE(b.poll(t0 + milliseconds(1001)).kind, Kind::Step) << "still matching: not lost at the robot timeout";
+  EXPECT_NE(b.poll(t0 + milliseconds(2999)).kind, Kind::Step);
+  const auto d = b.poll(t0 + milliseconds(3001));
+  ASSERT_EQ(d.kind, Kind::Step);
+  EXPECT_EQ(d.lost, (std::vector<std::uint16_t>{1, 3}));
+  EXPECT_DOUBLE_EQ(d.timeout_s, 3.0);
+
+  // Later, a joiner that never answered has the robot timeout like everyone.
+  b.join(4);
+  b.begin_step(5, t0 + milliseconds(4000));
+  b.offer(2, 5);
+  const auto later = b.poll(t0 + milliseconds(5001));
+  ASSERT_EQ(later.kind, Kind::Step);
+  EXPECT_EQ(later.lost, (std::vector<std::uint16_t>{4}));
+  EXPECT_DOUBLE_EQ(later.timeout_s, 1.0);
+}

@@ -25,6 +25,11 @@ struct LockstepParams {
   /// writer yet when the writer already knows it): its resend interval is
   /// at most this, s.
   double first_resend_s = 0.02;
+  /// Step 0 waits this long for a member that has never answered, s (at
+  /// least robot_timeout_s): its state reader and command writer may still
+  /// be matching the physics server's endpoints (at 192 robots 4 to 90 of
+  /// them had not within 5 s, and were lost for their discovery alone).
+  double first_answer_timeout_s = 60.0;
 };
 
 class LockstepBarrier {
@@ -49,6 +54,8 @@ class LockstepBarrier {
     std::vector<std::uint16_t> silent;
     /// Step: members declared lost by this decision (silent past the timeout).
     std::vector<std::uint16_t> lost;
+    double timeout_s = 0.0;  ///< Step with losses: the timeout they were silent past, s
+
   };
 
   explicit LockstepBarrier(LockstepParams params = {});

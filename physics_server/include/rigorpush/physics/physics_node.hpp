@@ -19,9 +19,10 @@ struct PhysicsNodeOptions {
   /// idempotent), and again each interval after.
   double resend_s = 0.2;
   /// Step 0 waits at most this long (s) after the deal for every robot to
-  /// match both ways; a robot still unmatched then is lost by the barrier.
-  /// Not the robot timeout: at 192 robots the last matches came more than
-  /// 5 s after the deal, and robots were lost for their discovery alone.
+  /// match both ways, and then as long for each robot's first command
+  /// (LockstepParams::first_answer_timeout_s). Not the robot timeout: at 192
+  /// robots the last matches came more than 5 s after the deal, and robots
+  /// were lost for their discovery alone.
   double start_timeout_s = 60.0;
   /// The robots the run expects (the controller's --robots; <= 0: the
   /// scenario's robots.count). Only their state writers are made early.
