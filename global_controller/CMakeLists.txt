@@ -16,7 +16,8 @@ add_library(rp_controller_core STATIC
   src/team_sizing.cpp
   src/role_switch.cpp
   src/run.cpp
-  src/run_recovery.cpp)
+  src/run_recovery.cpp
+  src/progress.cpp)
 target_include_directories(rp_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_controller_core PUBLIC rp_common nlohmann_json::nlohmann_json PRIVATE rp_options)
 

@@ -28,6 +28,7 @@ robot_trace=""
 capture=0
 inject_loss=0
 hop_log=0
+quiet=0
 
 usage() {
   cat <<EOF
@@ -35,7 +36,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--transport shm|udp] [--discovery simple|server|core] [--discovery-server IP:PORT]
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
-                        [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log]
+                        [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log] [--quiet]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -65,6 +66,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --robot-timeout S     a robot silent this long for one step is lost (default: 5)
   --max-steps N         end the run after N time-steps (default: the scenario's controller.max_steps)
   --robot-trace         also write DIR/robots.csv: every robot's position and behaviour per step
+  --quiet               no progress line (by default one refreshed line on a terminal: step, task,
+                        share of the path, deviation, steps/s, ETA; a plain line every 10 s otherwise)
   --hop-log             every process keeps the times of its lockstep hops and writes
                         DIR/logs/hops_<process>.csv at its end; launch_scripts/hop_times.py DIR
                         prints where a step's time goes
@@ -97,6 +100,7 @@ while [ $# -gt 0 ]; do
     --robot-trace) robot_trace=1; shift ;;
     --capture) capture=1; shift ;;
     --hop-log) hop_log=1; shift ;;
+    --quiet) quiet=1; shift ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -157,7 +161,8 @@ name="$(basename "$scenario" .yaml)"
 [ -n "$out" ] || out="$root/results/${name}_${count}r_s${seed}"
 mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
-rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log "$out"/logs/hops_*.csv
+rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log "$out"/logs/hops_*.csv \
+  "$out"/progress.txt*
 
 core_ip=127.0.0.1
 [ "$hosts" != 0 ] && core_ip="$(hosts_ip "$domain" 0)"
@@ -265,9 +270,32 @@ where=""
 [ $remote_robots -eq 1 ] && where=", robots to join from elsewhere through $discovery_server"
 echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery$where): ${#pids[@]} processes started"
 
+# The controller's DIR/progress.txt: refreshed in place on a terminal,
+# a plain line every 10 s otherwise.
+tty_progress=0
+[ -t 1 ] && tty_progress=1
+progress_printed=0
+show_progress() {
+  [ $quiet -eq 0 ] && [ -f "$out/progress.txt" ] || return 0
+  local line now
+  line="$(cat "$out/progress.txt" 2>/dev/null)"
+  [ -n "$line" ] || return 0
+  if [ $tty_progress -eq 1 ]; then
+    printf '\r\033[K%s' "$line"
+    progress_printed=1
+  else
+    now=$(date +%s)
+    if [ $((now - progress_printed)) -ge 10 ]; then
+      echo "run_experiment: $line"
+      progress_printed=$now
+    fi
+  fi
+}
+
 deadline=$(( $(date +%s) + timeout ))
 rc=""
 while [ -z "$rc" ]; do
+  show_progress
   if [ $interrupted -eq 1 ]; then
     echo "run_experiment: interrupted; stopping the processes" >&2
     kill -TERM "$controller_pid" 2>/dev/null
@@ -289,6 +317,7 @@ while [ -z "$rc" ]; do
   fi
   sleep 0.2
 done
+[ $tty_progress -eq 1 ] && [ $progress_printed -eq 1 ] && echo
 stop_all
 rm -f "$run_file" "$run_file.lock"
 trap - INT TERM

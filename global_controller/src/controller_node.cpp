@@ -13,6 +13,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -176,6 +179,7 @@ struct ControllerNode::Impl {
   dds::PerRobotWriters<msg::GcReply> reply_writers;
   dds::Waiter waiter;
   HopLog& hops = HopLog::process("controller");
+  Clock::time_point progress_at{};
 
   explicit Impl(const ControllerNodeOptions& o)
       : opts(o),
@@ -255,6 +259,20 @@ struct ControllerNode::Impl {
     results.write(run.summary(participant.traffic().snapshot()), run.scenario(), run.plan_poses(), run.samples());
   }
 
+  // DIR/progress.txt, the line run_experiment.sh shows, twice a second; a
+  // rename, so the launcher never reads half a line.
+  void write_progress(Clock::time_point now) {
+    if (now - progress_at < std::chrono::milliseconds(500)) return;
+    progress_at = now;
+    const auto p = run.progress(now);
+    if (!p) return;
+    const std::filesystem::path file = std::filesystem::path(opts.out_dir) / "progress.txt";
+    const std::filesystem::path tmp = file.string() + ".tmp";
+    std::ofstream(tmp) << progress_line(*p) << '\n';
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+  }
+
   int run_node() {
     const scenario::Scenario& s = run.scenario();
     spdlog::info("controller for '{}' with {} robots (seed {}) on domain {} ({}), results in {}", s.name,
@@ -270,6 +288,7 @@ struct ControllerNode::Impl {
       drain();
       run.tick(Clock::now());
       flush();
+      write_progress(Clock::now());
     }
     run.end(Clock::now());
     // The results first, so nothing is lost if the teardown goes wrong (with

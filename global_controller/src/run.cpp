@@ -271,6 +271,24 @@ nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traff
   return j;
 }
 
+std::optional<Progress> Run::progress(TimePoint now) {
+  if (!monitor_ || !plan_ || !applied_step_ || !started_at_) return std::nullopt;
+  if (!path_progress_ || progress_plan_ != plan_->request_id) {
+    path_progress_.emplace(plan_->poses);
+    progress_plan_ = plan_->request_id;
+  }
+  Progress p;
+  p.step = *applied_step_;
+  p.task = std::min(monitor_->task_index() + 1, monitor_->task_count());
+  p.tasks = monitor_->task_count();
+  p.path_fraction = path_progress_->update({object_pose_.x, object_pose_.y});
+  p.deviation_px = monitor_->deviation();
+  p.diameter_px = scenario_.object_diameter();
+  const double s = seconds(*started_at_, now);
+  p.steps_per_second = s > 0.0 ? (p.step + 1) / s : 0.0;
+  return p;
+}
+
 void Run::on_world(const WorldView& w, TimePoint now) {
   last_world_at_ = now;
   if (!monitor_ || !fleet_.started()) return;

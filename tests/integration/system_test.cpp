@@ -853,3 +853,17 @@ TEST(System, RobotsStartedElsewhereJoinARunThroughItsServer) {
               read_file(fs::path(run.out()) / "trace.csv"));
   EXPECT_TRUE(fs::exists(fs::path(robots_dir) / "robot_2.log"));
 }
+
+TEST(System, TheLauncherShowsTheRunsProgressUnlessQuiet) {
+  // Not a terminal here: a plain line, the first as soon as the controller
+  // wrote one, then every 10 s.
+  const std::string maze = "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 65";
+  const RunResult shown = run_experiment("progress_shown", maze);
+  ASSERT_EQ(shown.exit_code, 0) << shown.output;
+  EXPECT_NE(shown.output.find("run_experiment: step "), std::string::npos) << shown.output;
+  EXPECT_NE(shown.output.find("% of the path · deviation "), std::string::npos) << shown.output;
+  EXPECT_NE(read_file(fs::path(kRuns) / "progress_shown" / "progress.txt").find(" of the path"), std::string::npos);
+  const RunResult quiet = run_experiment("progress_quiet", maze + " --quiet");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("run_experiment: step "), std::string::npos) << quiet.output;
+}

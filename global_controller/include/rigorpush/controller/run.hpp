@@ -17,6 +17,7 @@
 #include "rigorpush/controller/metrics.hpp"
 #include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/progress.hpp"
 #include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/results.hpp"
 #include "rigorpush/controller/stall.hpp"
@@ -156,6 +157,8 @@ class Run {
   const Fleet& fleet() const { return fleet_; }
   const scenario::Scenario& scenario() const { return scenario_; }
   StatusView status() const;
+  /// The figures of the progress line, once a world of the run was applied.
+  std::optional<Progress> progress(TimePoint now);
   /// Reports still expected ("planner", "physics", each robot not lost).
   std::vector<std::string> expected_reports() const;
   bool all_reports_in() const;
@@ -217,6 +220,8 @@ class Run {
   Fleet fleet_;
   Navigator navigator_;
   std::optional<PathMonitor> monitor_;
+  std::optional<PathProgress> path_progress_;  ///< along plan_, remade with each new plan
+  std::uint32_t progress_plan_ = 0;            ///< request id of the plan path_progress_ follows
   std::optional<TargetProvider> provider_;
   RunMetrics metrics_;
   ThesisTrafficModel thesis_model_;
