@@ -48,6 +48,22 @@ std::string to_string(Discovery d) {
   return "core";
 }
 
+bool is_ipv4_quad(const std::string& ip) {
+  int octets = 0;
+  std::size_t at = 0;
+  while (at <= ip.size()) {
+    const auto dot = std::min(ip.find('.', at), ip.size());
+    const std::string part = ip.substr(at, dot - at);
+    if (part.empty() || part.size() > 3 || part.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoi(part) > 255) {
+      return false;
+    }
+    ++octets;
+    at = dot + 1;
+  }
+  return octets == 4;
+}
+
 ServerAddress parse_server_address(const std::string& s) {
   const auto bad = [&](const std::string& why) {
     return std::invalid_argument("--discovery-server: '" + s + "': " + why);
@@ -56,19 +72,7 @@ ServerAddress parse_server_address(const std::string& s) {
   if (colon == std::string::npos) throw bad("expected IPv4:PORT");
   ServerAddress a;
   a.ip = s.substr(0, colon);
-  int octets = 0;
-  std::size_t at = 0;
-  while (at <= a.ip.size()) {
-    const auto dot = std::min(a.ip.find('.', at), a.ip.size());
-    const std::string part = a.ip.substr(at, dot - at);
-    if (part.empty() || part.size() > 3 || part.find_first_not_of("0123456789") != std::string::npos ||
-        std::stoi(part) > 255) {
-      throw bad("the address is not a dotted IPv4 quad");
-    }
-    ++octets;
-    at = dot + 1;
-  }
-  if (octets != 4) throw bad("the address is not a dotted IPv4 quad");
+  if (!is_ipv4_quad(a.ip)) throw bad("the address is not a dotted IPv4 quad");
   const std::string port = s.substr(colon + 1);
   if (port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
     throw bad("the port is not a number");
@@ -83,8 +87,10 @@ int default_server_port(int domain) { return 7000 + domain; }
 int participant_id_for(int domain, int robot_id) {
   constexpr int kNodeIds = 32;  // planner, physics, controller, tools, late joiners of their own
   const int id = kNodeIds + robot_id;
-  return 7400 + 250 * domain + 11 + 2 * id <= 65535 ? id : -1;
+  return metatraffic_unicast_port(domain, id) + 1 <= 65535 ? id : -1;
 }
+
+int metatraffic_unicast_port(int domain, int participant_id) { return 7400 + 250 * domain + 10 + 2 * participant_id; }
 
 void report_transport_failure(const char* action, const std::string& topic, const char* what) {
   static std::mutex mutex;
@@ -157,7 +163,7 @@ void make_core_peer(fdds::DomainParticipantQos& qos, int domain, const std::stri
     rtps::Locator_t peer;
     peer.kind = LOCATOR_KIND_UDPv4;
     rtps::IPLocator::setIPv4(peer, core_host);
-    peer.port = static_cast<uint32_t>(7400 + 250 * domain + 10 + 2 * id);
+    peer.port = static_cast<uint32_t>(metatraffic_unicast_port(domain, id));
     builtin.initialPeersList.push_back(peer);
   }
 }

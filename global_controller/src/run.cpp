@@ -90,12 +90,12 @@ void Run::on_plan(const PlanResult& r) {
   publish_status();
 }
 
-void Run::refuse_registration(const Request& r, ReplyStatus why) {
+void Run::refuse(const Request& r, ReplyStatus why) {
   Reply no;
   no.robot_id = r.query.robot_id;
   no.step = r.query.step;
   no.seq = r.seq;
-  no.registration = true;
+  no.registration = r.register_only();
   no.answer.status = why;
   outbox_.emplace_back(std::move(no));
 }
@@ -105,12 +105,12 @@ void Run::register_robot(const Request& r) {
   const Member* member = fleet_.find(id);
   const bool known = member != nullptr;
   if (known && member->lost) {
-    refuse_registration(r, ReplyStatus::Lost);  // it asks whether it is still in: no
+    refuse(r, ReplyStatus::Lost);  // it asks whether it is still in: no
     return;
   }
   if (!known && over()) {
     // Too late to join: say so, so the robot leaves now instead of waiting.
-    refuse_registration(r, ReplyStatus::RunOver);
+    refuse(r, ReplyStatus::RunOver);
     return;
   }
   if (!known && fleet_.started() && phase_ != RunPhase::Running) return;  // too late to join
@@ -118,7 +118,7 @@ void Run::register_robot(const Request& r) {
     // Every per-robot sequence on the wire holds kMaxRobots: one more
     // would break the fleet and world samples for everyone.
     drop("registration beyond the most robots a run takes", "robot " + std::to_string(id));
-    refuse_registration(r, ReplyStatus::FleetFull);
+    refuse(r, ReplyStatus::FleetFull);
     return;
   }
   std::vector<Vec2> occupied;
@@ -166,9 +166,7 @@ void Run::on_request(const Request& r) {
   if (m->lost) {
     // Back from a partition longer than the lost-robot timeout: the run
     // has gone on without it (its body is out of the world), so it leaves.
-    Answer lost;
-    lost.status = ReplyStatus::Lost;
-    outbox_.emplace_back(Reply{id, r.query.step, r.seq, std::move(lost), false});
+    refuse(r, ReplyStatus::Lost);
     return;
   }
   if (!applied_step_ || r.query.step > *applied_step_ || (r.query.step == *applied_step_ && holding())) {

@@ -177,9 +177,10 @@ class Run {
   void publish_status() { outbox_.emplace_back(status()); }
   void publish_fleet();
   void register_robot(const Request& r);
-  /// Answers a registration with `why` (the run is over, the fleet full):
-  /// the robot leaves with the reason instead of asking again.
-  void refuse_registration(const Request& r, ReplyStatus why);
+  /// Answers a request with `why` instead of an answer (the run is over,
+  /// the fleet full, the robot lost): the robot leaves with the reason
+  /// instead of asking again.
+  void refuse(const Request& r, ReplyStatus why);
   void answer(const Request& r);
   void start(TimePoint now);
   /// The world's robots as the monitor sees them; books their behaviours and

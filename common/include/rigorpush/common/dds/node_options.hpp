@@ -49,12 +49,7 @@ struct CommonFlags {
     app.add_option("--core-host", core_host,
                    "IPv4 address of the host of the planner, physics server and controller (--discovery core)")
         ->check([](const std::string& v) {
-          try {
-            parse_server_address(v + ":1");
-            return std::string();
-          } catch (const std::invalid_argument& e) {
-            return "--core-host: '" + v + "' is not a dotted IPv4 quad";
-          }
+          return is_ipv4_quad(v) ? std::string() : "'" + v + "' is not a dotted IPv4 quad";
         })
         ->capture_default_str();
     app.add_option("--qos", qos_file,

@@ -78,6 +78,9 @@ struct ServerAddress {
   int port = 11811;  ///< UDP port
 };
 
+/// True for a dotted IPv4 quad ("10.201.3.1"), each part 0..255.
+bool is_ipv4_quad(const std::string& ip);
+
 /// Parses "IPv4:PORT" (a dotted quad and a port 1..65535); throws
 /// std::invalid_argument naming what is wrong.
 ServerAddress parse_server_address(const std::string& s);
@@ -97,6 +100,11 @@ int default_server_port(int domain);
 /// the n-th of n robots started together tried n: their start-up cost
 /// grew with the team (67 / 80 / 105 ms of CPU each at 48 / 96 / 192).
 int participant_id_for(int domain, int robot_id);
+
+/// Fast DDS's well-known metatraffic unicast port of participant `id` on
+/// `domain` (7400 + 250 * domain + 10 + 2 * id); its user unicast port is
+/// the next one.
+int metatraffic_unicast_port(int domain, int participant_id);
 
 struct ParticipantOptions {
   int domain = 0;
