@@ -11,6 +11,13 @@ add_library(rp_common STATIC
 target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_common PUBLIC Eigen3::Eigen spdlog::spdlog PRIVATE rp_options yaml-cpp)
 
+# MCAP files (no DDS): the recorder's writer, replay's and the viewer's reader.
+find_package(ZLIB REQUIRED)
+find_library(RP_ZSTD_LIBRARY zstd REQUIRED)
+add_library(rp_mcap STATIC src/mcap.cpp)
+target_include_directories(rp_mcap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rp_mcap PRIVATE rp_options ZLIB::ZLIB ${RP_ZSTD_LIBRARY})
+
 # The DDS glue: participant from the XML profile, RAII endpoints, WaitSet,
 # signal routing, per-topic byte accounting.
 add_library(rp_dds STATIC

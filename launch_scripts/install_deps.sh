@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libgtest-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
   python3 procps tshark iproute2
+  zlib1g-dev libzstd-dev libwebsocketpp-dev libasio-dev chromium
 )
 
 missing=()
