@@ -29,6 +29,7 @@ capture=0
 inject_loss=0
 hop_log=0
 quiet=0
+record=0
 
 usage() {
   cat <<EOF
@@ -37,6 +38,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log] [--quiet]
+                        [--record]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -68,6 +70,9 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --robot-trace         also write DIR/robots.csv: every robot's position and behaviour per step
   --quiet               no progress line (by default one refreshed line on a terminal: step, task,
                         share of the path, deviation, steps/s, ETA; a plain line every 10 s otherwise)
+  --record              record every rp/ topic to DIR/run.mcap (rp_record: raw CDR per topic, a
+                        foxglove.SceneUpdate /scene channel, the scenario and plan attached); replay
+                        it with rp_replay, watch it with rp_view --replay, or open it in Foxglove
   --hop-log             every process keeps the times of its lockstep hops and writes
                         DIR/logs/hops_<process>.csv at its end; launch_scripts/hop_times.py DIR
                         prints where a step's time goes
@@ -101,6 +106,7 @@ while [ $# -gt 0 ]; do
     --capture) capture=1; shift ;;
     --hop-log) hop_log=1; shift ;;
     --quiet) quiet=1; shift ;;
+    --record) record=1; shift ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -162,7 +168,7 @@ name="$(basename "$scenario" .yaml)"
 mkdir -p "$out/logs"
 # A results directory holds one run: clear what an earlier run left there.
 rm -f "$out/summary.json" "$out/trace.csv" "$out"/plot_*.svg "$out/report.md" "$out"/capture* "$out"/logs/*.log "$out"/logs/hops_*.csv \
-  "$out"/progress.txt*
+  "$out"/progress.txt* "$out/run.mcap"
 
 core_ip=127.0.0.1
 [ "$hosts" != 0 ] && core_ip="$(hosts_ip "$domain" 0)"
@@ -244,6 +250,20 @@ if [ "$discovery" = server ]; then
     exit 2
   fi
 fi
+record_pid=""
+if [ $record -eq 1 ]; then
+  # First, so that it hears every sample from the plan request on; stopped
+  # last, so that it hears every node's report.
+  $netns_exec "$bin/rp_record" "${common[@]}" --scenario "$scenario" --robots "$count" --out "$out/run.mcap" \
+    >"$out/logs/record.log" 2>&1 &
+  record_pid=$!
+  for _ in $(seq 100); do grep -q "recording every" "$out/logs/record.log" 2>/dev/null && break; sleep 0.1; done
+  if ! grep -q "recording every" "$out/logs/record.log" 2>/dev/null; then
+    echo "run_experiment: rp_record did not start within 10 s; see $out/logs/record.log" >&2
+    kill -KILL "$record_pid" 2>/dev/null
+    exit 2
+  fi
+fi
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robots "$count" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
@@ -256,6 +276,7 @@ core_netns_exec="$netns_exec"
 # A robot waits for the controller as long as the controller waits for it.
 robot_args=()
 [ -n "$register_timeout" ] && robot_args=(--peer-timeout "$register_timeout")
+[ $record -eq 1 ] && robot_args+=(--expect-readers 2)
 [ $remote_robots -eq 1 ] && count_here=0 || count_here="$count"
 for i in $(seq 1 "$count_here"); do
   # Consecutive ids per host: the deal goes pusher, left, right in id
@@ -319,6 +340,14 @@ while [ -z "$rc" ]; do
 done
 [ $tty_progress -eq 1 ] && [ $progress_printed -eq 1 ] && echo
 stop_all
+if [ -n "$record_pid" ]; then
+  # The recorder drains what it heard and writes the file's summary.
+  kill -INT "$record_pid" 2>/dev/null
+  for _ in $(seq 600); do kill -0 "$record_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$record_pid" 2>/dev/null
+  wait "$record_pid" 2>/dev/null
+  grep "rp_record: " "$out/logs/record.log" | sed 's/^rp_record: /run_experiment: recorded /'
+fi
 rm -f "$run_file" "$run_file.lock"
 trap - INT TERM
 

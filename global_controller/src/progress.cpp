@@ -34,6 +34,7 @@ double PathProgress::update(const Vec2& centre) {
     }
   }
   segment_ = best_segment;
+  distance_ = best;
   fraction_ = std::max(fraction_, std::clamp(at / along_.back(), 0.0, 1.0));
   return fraction_;
 }

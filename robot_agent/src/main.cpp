@@ -11,6 +11,10 @@ int main(int argc, char** argv) {
   app.add_option("--probe-after", opts.probe_after_s,
                  "seconds without a new step before the robot asks the controller whether it is still in the run")
       ->check(CLI::PositiveNumber);
+  app.add_option("--expect-readers", opts.expect_readers,
+                 "readers of its requests to wait for before the first (1: the controller; 2 with a recorder)")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")
       ->required();
   return rp::dds::run_node<rp::robot::RobotNode>(argc, argv, signals, app, opts,

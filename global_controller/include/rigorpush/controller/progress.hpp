@@ -22,12 +22,15 @@ class PathProgress {
   /// M's centre now (px); returns the share of the path done, 0..1.
   double update(const geom::Vec2& centre);
   double fraction() const { return fraction_; }
+  /// px from M's centre to the nearest path point the last update found.
+  double distance() const { return distance_; }
 
  private:
   std::vector<geom::Vec2> points_;
   std::vector<double> along_;  ///< arc length at each point, px
   std::size_t segment_ = 0;
   double fraction_ = 0.0;
+  double distance_ = 0.0;
 };
 
 struct Progress {

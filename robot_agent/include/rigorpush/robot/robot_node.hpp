@@ -22,6 +22,10 @@ struct RobotNodeOptions {
   /// server's lost-robot timeout the run has gone on without it, sends it
   /// no more steps, and only a question can tell it so.
   double probe_after_s = 2.0;
+  /// Readers the robot's requests must reach before its first one (the
+  /// controller; and a recorder, which then hears the registration too),
+  /// waited for up to the peer timeout.
+  int expect_readers = 1;
 };
 
 class RobotNode {

@@ -223,7 +223,12 @@ class Reader {
   ~Reader() { reset(); }
 
   /// Takes the next valid sample; false when none is left.
-  bool take(T& out);
+  bool take(T& out) {
+    fdds::SampleInfo info;
+    return take(out, info);
+  }
+  /// The same, with the sample's info (source timestamp, writer).
+  bool take(T& out, fdds::SampleInfo& info);
   int matched() const;
   fdds::DataReader* get() const { return reader_; }
   void reset();
@@ -366,8 +371,7 @@ Reader<T>::Reader(Participant& p, const std::string& topic, Qos qos) : participa
 }
 
 template <typename T>
-bool Reader<T>::take(T& out) {
-  fdds::SampleInfo info;
+bool Reader<T>::take(T& out, fdds::SampleInfo& info) {
   // The same shared-memory failure can surface on a take (a writer SIGKILLed
   // while holding a segment's lock): nothing more is read this time, and the
   // node goes on with its lockstep.

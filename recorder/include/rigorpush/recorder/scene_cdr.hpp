@@ -1,0 +1,53 @@
+#pragma once
+// Our DDS samples as CDR bytes and back (the generated types, no
+// participant), and a sample fed by topic into a SceneTracker.
+
+#include "rigorpush/common/dds/messages.hpp"
+#include "rigorpush/recorder/scene.hpp"
+
+#include <cstring>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace rp::recorder {
+
+/// The sample's CDR bytes, encapsulation header first (as on the wire).
+template <typename T>
+std::string to_cdr(const T& sample) {
+  typename dds::PubSubOf<T>::type type;
+  T copy = sample;  // the type support's interface takes a non-const pointer
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&copy)());
+  if (!type.serialize(&copy, &payload)) return {};
+  return std::string(reinterpret_cast<const char*>(payload.data), payload.length);
+}
+
+/// Decodes CDR bytes; false (out unspecified) if they are not a T.
+template <typename T>
+bool from_cdr(std::string_view bytes, T& out) {
+  typename dds::PubSubOf<T>::type type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
+  std::memcpy(payload.data, bytes.data(), bytes.size());
+  payload.length = static_cast<std::uint32_t>(bytes.size());
+  try {
+    return type.deserialize(&payload, &out);
+  } catch (const std::exception&) {
+    return false;  // fastcdr throws on a buffer too short
+  }
+}
+
+/// The IDL type name a topic of ours carries ("rp::msg::World"), or "".
+std::string type_of_topic(const std::string& topic);
+/// The robot id of a per-robot topic ("rp/robot_7/state" -> 7), or -1.
+int robot_of_topic(const std::string& topic);
+
+/// Feeds one sample of `topic` to the tracker. Returns the frame a world
+/// sample makes; nullopt for other topics and for bytes that do not decode
+/// (`bad` is then set).
+std::optional<SceneFrame> feed(SceneTracker& tracker, const std::string& topic, std::string_view cdr,
+                               bool* bad = nullptr);
+
+/// The plan attachment's JSON: poses [x, y, theta] and the reply's figures.
+std::string plan_json(const msg::PlanReply& reply);
+
+}  // namespace rp::recorder

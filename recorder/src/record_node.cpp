@@ -1,0 +1,267 @@
+#include "rigorpush/recorder/record_node.hpp"
+
+#include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/scenario.hpp"
+#include "rigorpush/recorder/recording.hpp"
+#include "rigorpush/recorder/scene_cdr.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace rp::recorder {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::uint64_t now_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+}
+
+struct Item {
+  std::string topic;
+  std::string type;
+  std::string cdr;
+  std::uint64_t log_time = 0;
+  std::uint64_t publish_time = 0;
+};
+
+// Samples handed from the DDS thread to the writer thread. Unbounded: a
+// recording loses nothing it heard; a disk slower than the run only grows it.
+class ItemQueue {
+ public:
+  void push(std::vector<Item>&& batch) {
+    if (batch.empty()) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& i : batch) items_.push_back(std::move(i));
+    }
+    batch.clear();
+    cv_.notify_one();
+  }
+  /// Blocks until items or close(); false when closed and empty.
+  bool pop_all(std::deque<Item>& out) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait(lock, [this] { return !items_.empty() || closed_; });
+    if (items_.empty()) return false;
+    out.swap(items_);
+    return true;
+  }
+  void close() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      closed_ = true;
+    }
+    cv_.notify_one();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Item> items_;
+  bool closed_ = false;
+};
+
+struct Tap {
+  virtual ~Tap() = default;
+  virtual void drain(std::vector<Item>& out, std::uint64_t& clock) = 0;
+};
+
+template <typename T>
+struct TypedTap final : Tap {
+  TypedTap(dds::Participant& p, const std::string& topic, dds::Qos qos)
+      : reader(p, topic, qos), topic_(topic), type_(type_of_topic(topic)) {}
+  void drain(std::vector<Item>& out, std::uint64_t& clock) override {
+    T sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader.take(sample, info)) {
+      // Log times never go back, even if the system clock does.
+      clock = std::max(clock + 1, now_ns());
+      const auto& ts = info.source_timestamp;
+      const std::uint64_t published = static_cast<std::uint64_t>(ts.seconds()) * 1000000000ull + ts.nanosec();
+      out.push_back({topic_, type_, to_cdr(sample), clock, published});
+      if (on_sample) on_sample(sample);
+    }
+  }
+  dds::Reader<T> reader;
+  std::function<void(const T&)> on_sample;
+  std::string topic_, type_;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+struct RecordNode::Impl {
+  explicit Impl(const RecordOptions& o)
+      : opts(o),
+        participant(o.common.participant("rp_record", /*outlives_writers=*/true)),
+        recording(o.out, idl_text(), writer_options(o)) {
+    if (o.scenario_file.empty()) return;
+    tracker = std::make_unique<SceneTracker>(scene_static(scenario::load_scenario(o.scenario_file)));
+    const std::string name = o.scenario_file.substr(o.scenario_file.find_last_of('/') + 1);
+    recording.set_scene(tracker->still(), name, read_file(o.scenario_file), now_ns());
+  }
+
+  static mcap::WriterOptions writer_options(const RecordOptions& o) {
+    mcap::WriterOptions w;
+    w.compression = o.compression == "none" ? mcap::Compression::None : mcap::Compression::Zstd;
+    w.chunk_size = o.chunk_kib * 1024;
+    return w;
+  }
+
+  template <typename T>
+  TypedTap<T>& tap(const std::string& topic, dds::Qos qos) {
+    auto t = std::make_unique<TypedTap<T>>(participant, topic, qos);
+    TypedTap<T>& ref = *t;
+    waiter.attach(t->reader);
+    taps.push_back(std::move(t));
+    return ref;
+  }
+
+  void tap_robot(std::uint16_t id) {
+    if (!robots.insert(id).second) return;
+    tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Lockstep);
+    tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Lockstep);
+  }
+
+  void tap_all() {
+    // Latched topics are read keeping every sample (Collect): a status that
+    // follows another quickly is recorded too.
+    tap<msg::PlanRequest>(topics::kPlanRequest, dds::Qos::Collect);
+    tap<msg::PlanReply>(topics::kPlanReply, dds::Qos::Collect);
+    tap<msg::RunStatus>(topics::kRunStatus, dds::Qos::Collect);
+    tap<msg::NodeReport>(topics::kNodeReport, dds::Qos::Collect);
+    tap<msg::World>(topics::kWorld, dds::Qos::Lockstep);
+    tap<msg::Contacts>(topics::kContact, dds::Qos::Step);
+    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::LockstepKeyed);
+    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::LockstepKeyed);
+    tap<msg::Fleet>(topics::kFleet, dds::Qos::Collect).on_sample = [this](const msg::Fleet& f) {
+      for (const auto& m : f.members()) pending_robots.push_back(m.id());
+    };
+    for (int id = 1; id <= opts.robots; ++id) tap_robot(static_cast<std::uint16_t>(id));
+  }
+
+  // On the writer thread. A write that fails (a full disk) ends the
+  // recording's writing; the DDS side drains on and run() reports it.
+  void write_loop() {
+    try {
+      write_items();
+    } catch (const std::exception& e) {
+      write_error = e.what();
+      std::deque<Item> rest;
+      while (queue.pop_all(rest)) rest.clear();
+    }
+  }
+
+  void write_items() {
+    std::deque<Item> batch;
+    while (queue.pop_all(batch)) {
+      for (const Item& i : batch) {
+        recording.add_sample(i.topic, i.type, i.cdr, i.log_time, i.publish_time);
+        note_world_step(i);
+        if (i.topic == topics::kPlanReply) {
+          msg::PlanReply r;
+          if (from_cdr(i.cdr, r)) recording.add_plan(plan_json(r), i.log_time);
+        }
+        if (!tracker) continue;
+        if (auto frame = feed(*tracker, i.topic, i.cdr)) recording.add_frame(tracker->still(), *frame, i.log_time);
+      }
+      batch.clear();
+    }
+  }
+
+  // Steps the world skipped in what was heard: a best-effort sample missed.
+  void note_world_step(const Item& i) {
+    if (i.topic != topics::kWorld) return;
+    msg::World w;
+    if (!from_cdr(i.cdr, w)) return;
+    if (have_step && w.step() > last_step + 1) missed_steps += w.step() - last_step - 1;
+    if (!have_step) first_step = w.step();
+    have_step = true;
+    last_step = std::max(last_step, w.step());
+  }
+
+  void report() {
+    std::ostringstream line;
+    const auto counts = recording.per_topic();
+    std::uint64_t total = 0;
+    for (const auto& [topic, n] : counts) total += n;
+    line << opts.out << ": " << total << " messages on " << counts.size() << " channels, "
+         << recording.statistics().chunk_count << " chunks";
+    if (have_step) line << "; world steps " << first_step << "-" << last_step << ", " << missed_steps << " missed";
+    std::printf("rp_record: %s\n", line.str().c_str());
+    for (const auto& [topic, n] : counts) std::printf("  %-28s %10llu\n", topic.c_str(), static_cast<unsigned long long>(n));
+    std::fflush(stdout);
+  }
+
+  RecordOptions opts;
+  dds::Participant participant;
+  Recording recording;
+  dds::Waiter waiter;
+  std::vector<std::unique_ptr<Tap>> taps;
+  std::set<std::uint16_t> robots;
+  std::vector<std::uint16_t> pending_robots;
+  std::unique_ptr<SceneTracker> tracker;
+  ItemQueue queue;
+  std::string write_error;
+  std::uint32_t first_step = 0, last_step = 0;
+  std::uint64_t missed_steps = 0;
+  bool have_step = false;
+};
+
+RecordNode::RecordNode(const RecordOptions& opts) : impl_(std::make_unique<Impl>(opts)) {}
+
+RecordNode::~RecordNode() = default;
+
+void RecordNode::stop() { impl_->waiter.stop(); }
+
+int RecordNode::run() {
+  Impl& m = *impl_;
+  m.recording.add_metadata("recording", {{"domain", std::to_string(m.opts.common.domain)},
+                                         {"transport", m.opts.common.transport},
+                                         {"discovery", m.opts.common.discovery},
+                                         {"scenario", m.opts.scenario_file}});
+  m.tap_all();
+  std::thread writer([&m] { m.write_loop(); });
+  spdlog::info("recording every rp/ topic of domain {} to {}", m.opts.common.domain, m.opts.out);
+  const auto start = Clock::now();
+  std::uint64_t clock = 0;
+  std::vector<Item> batch;
+  auto drain = [&] {
+    for (auto& t : m.taps) t->drain(batch, clock);
+    for (std::uint16_t id : m.pending_robots) m.tap_robot(id);
+    m.pending_robots.clear();
+    m.queue.push(std::move(batch));
+  };
+  while (m.waiter.wait(std::chrono::milliseconds(100))) {
+    drain();
+    if (m.opts.seconds > 0 && Clock::now() - start >= std::chrono::duration<double>(m.opts.seconds)) break;
+  }
+  drain();  // what arrived with the stop
+  m.queue.close();
+  writer.join();
+  if (!m.write_error.empty()) {
+    spdlog::error("recording stopped: {}", m.write_error);
+    return 1;
+  }
+  m.recording.close();
+  m.report();
+  return 0;
+}
+
+}  // namespace rp::recorder
