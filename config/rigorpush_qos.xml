@@ -177,9 +177,13 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
+  <!-- Latched: late joiners get the last sample (their readers keep 1). The
+       writer keeps 8 so that a status that quickly follows another (planning,
+       then running) does not replace it before every reader had it: a
+       recorder hears every status. -->
   <data_writer profile_name="rp_writer_latched">
     <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
@@ -224,6 +228,28 @@
 
   <!-- ===== data-sharing off: the udp transport, and the readers of nodes that
        must outlive their writers ===== -->
+
+  <!-- A tool's reader of the best-effort per-step topics (rp_record, rp_view):
+       not in the lockstep, so it may fall behind for a moment; 1024 samples
+       per instance (a second of a fast run) wait for it. Allocated as they
+       come: preallocating 64 k world samples of a large fleet would take GBs. -->
+  <data_reader profile_name="rp_reader_record">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+      <resourceLimitsQos>
+        <max_samples>1048576</max_samples>
+        <max_instances>1024</max_instances>
+        <max_samples_per_instance>1024</max_samples_per_instance>
+        <allocated_samples>64</allocated_samples>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+  </data_reader>
 
   <data_writer profile_name="rp_writer_lockstep_no_sharing">
     <topic>
@@ -308,7 +334,7 @@
 
   <data_writer profile_name="rp_writer_latched_no_sharing">
     <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
     </topic>
     <qos>
       <reliability><kind>RELIABLE</kind></reliability>
@@ -350,5 +376,27 @@
     </qos>
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
+  <!-- A tool's reader of the best-effort per-step topics (rp_record, rp_view):
+       not in the lockstep, so it may fall behind for a moment; 1024 samples
+       per instance (a second of a fast run) wait for it. Allocated as they
+       come: preallocating 64 k world samples of a large fleet would take GBs. -->
+  <data_reader profile_name="rp_reader_record_no_sharing">
+    <topic>
+      <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+      <resourceLimitsQos>
+        <max_samples>1048576</max_samples>
+        <max_instances>1024</max_instances>
+        <max_samples_per_instance>1024</max_samples_per_instance>
+        <allocated_samples>64</allocated_samples>
+      </resourceLimitsQos>
+    </topic>
+    <qos>
+      <reliability><kind>BEST_EFFORT</kind></reliability>
+      <durability><kind>VOLATILE</kind></durability>
+      <data_sharing><kind>OFF</kind></data_sharing>
+    </qos>
+    <historyMemoryPolicy>DYNAMIC_REUSABLE</historyMemoryPolicy>
+  </data_reader>
+
 </profiles>
 </dds>

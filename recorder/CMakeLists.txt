@@ -11,6 +11,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_library(rp_scene_core STATIC
   src/scene.cpp
   src/recording.cpp
+  src/replay_schedule.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/idl_text.cpp)
 target_include_directories(rp_scene_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_scene_core PUBLIC rp_mcap rp_controller_core nlohmann_json::nlohmann_json PRIVATE rp_options)

@@ -62,6 +62,23 @@ gtest_discover_tests(system_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
 
+# Recording, replay and the viewer, checked by independent tools from npm
+# (tests/js, installed into the build tree by launch_scripts/test.sh).
+foreach(f package.json package-lock.json mcap_check.mjs)
+  configure_file(js/${f} ${CMAKE_BINARY_DIR}/js/${f} COPYONLY)
+endforeach()
+add_executable(record_view_test integration/record_view_test.cpp)
+target_link_libraries(record_view_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rp_options)
+target_compile_definitions(record_view_test PRIVATE
+  RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
+  RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  RP_JS_DIR="${CMAKE_BINARY_DIR}/js")
+add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay)
+gtest_discover_tests(record_view_test
+  DISCOVERY_TIMEOUT 30
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
+
 # The campaign's table tool (Python): resuming from a campaign.csv.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME campaign_table_test

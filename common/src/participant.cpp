@@ -234,6 +234,9 @@ std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool out
     case Qos::Collect:
       base = writer ? "latched" : "collect";
       break;
+    case Qos::Record:
+      base = writer ? "lockstep" : "record";
+      break;
   }
   const bool sharing = transport == Transport::Shm && (writer || !outlives_writers);
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (sharing ? "" : "_no_sharing");

@@ -135,8 +135,8 @@ struct RecordNode::Impl {
 
   void tap_robot(std::uint16_t id) {
     if (!robots.insert(id).second) return;
-    tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Lockstep);
-    tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Lockstep);
+    tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Record);
+    tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Record);
   }
 
   void tap_all() {
@@ -146,10 +146,10 @@ struct RecordNode::Impl {
     tap<msg::PlanReply>(topics::kPlanReply, dds::Qos::Collect);
     tap<msg::RunStatus>(topics::kRunStatus, dds::Qos::Collect);
     tap<msg::NodeReport>(topics::kNodeReport, dds::Qos::Collect);
-    tap<msg::World>(topics::kWorld, dds::Qos::Lockstep);
+    tap<msg::World>(topics::kWorld, dds::Qos::Record);
     tap<msg::Contacts>(topics::kContact, dds::Qos::Step);
-    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::LockstepKeyed);
-    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::LockstepKeyed);
+    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::Record);
+    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::Record);
     tap<msg::Fleet>(topics::kFleet, dds::Qos::Collect).on_sample = [this](const msg::Fleet& f) {
       for (const auto& m : f.members()) pending_robots.push_back(m.id());
     };

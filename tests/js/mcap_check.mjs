@@ -3,10 +3,12 @@
 // (footer, summary, chunk and message indexes, CRCs validated) and by the
 // stream reader (every record in order, CRCs validated), and what both
 // found is printed as one JSON object: messages per topic, schemas,
-// channels, statistics, attachments, metadata. Exits 1 if the two readings
+// channels, statistics, attachments, metadata, and per topic a SHA-256 of
+// its messages' bytes in order. Exits 1 if the two readings
 // disagree or either throws.
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { decompress } from "fzstd";
+import { createHash } from "node:crypto";
 import { open, readFile } from "node:fs/promises";
 
 const path = process.argv[2];
@@ -25,9 +27,15 @@ async function indexed() {
   const reader = await McapIndexedReader.Initialize({ readable, decompressHandlers });
   const perTopic = {};
   const firstBytes = {};
+  const hashes = {};
   for await (const m of reader.readMessages({ validateCrcs: true })) {
     const topic = reader.channelsById.get(m.channelId).topic;
     perTopic[topic] = (perTopic[topic] ?? 0) + 1;
+    // The messages' bytes in log-time order, each after its length.
+    const h = (hashes[topic] ??= createHash("sha256"));
+    const len = Buffer.alloc(4);
+    len.writeUInt32LE(m.data.length);
+    h.update(len).update(m.data);
     if (!(topic in firstBytes)) firstBytes[topic] = Buffer.from(m.data).subarray(0, 4).toString("hex");
   }
   const attachments = [];
@@ -36,8 +44,10 @@ async function indexed() {
   for await (const md of reader.readMetadata()) metadata.push({ name: md.name, keys: [...md.metadata.keys()] });
   const st = reader.statistics;
   await fh.close();
+  const digests = Object.fromEntries(Object.entries(hashes).map(([t, h]) => [t, h.digest("hex")]));
   return {
     perTopic,
+    digests,
     firstBytes,
     schemas: [...reader.schemasById.values()].map((s) => ({ name: s.name, encoding: s.encoding })),
     channels: [...reader.channelsById.values()].map((c) => ({ topic: c.topic, messageEncoding: c.messageEncoding, schemaId: c.schemaId })),

@@ -20,7 +20,7 @@ using rp::dds::Transport;
 namespace xml = eprosima::fastrtps::xmlparser;
 using eprosima::fastdds::dds::DataSharingKind;
 
-constexpr Qos kRoles[] = {Qos::Lockstep, Qos::LockstepKeyed, Qos::Step, Qos::Latched, Qos::Collect};
+constexpr Qos kRoles[] = {Qos::Lockstep, Qos::LockstepKeyed, Qos::Step, Qos::Latched, Qos::Collect, Qos::Record};
 
 class QosProfiles : public ::testing::Test {
  protected:

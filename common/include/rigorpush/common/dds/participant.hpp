@@ -45,6 +45,10 @@ enum class Qos {
   Step,           ///< other per-step traffic: reliable, volatile, keep-last
   Latched,        ///< state that late joiners need: reliable, transient-local, keep-last 1
   Collect,        ///< reader of one latched sample from each of many writers (reports)
+  /// A tool's reader of the per-step best-effort topics (rp_record, rp_view):
+  /// a deep history (1024 per instance), so a reader that is not in the
+  /// lockstep and falls behind for a moment loses nothing.
+  Record,
 };
 
 /// The XML profile of a role: "rp_<writer|reader>_<role>", with

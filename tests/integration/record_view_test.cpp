@@ -1,0 +1,133 @@
+// Integration tests of recording, replay and the viewer: the real
+// executables and launcher on private domains, checked by independent
+// tools (@mcap/core's reader, headless Chromium driven by playwright-core).
+
+#include "system_helpers.hpp"
+
+namespace {
+
+const std::string kBin = RP_BIN_DIR;
+const std::string kJs = RP_JS_DIR;
+
+// @mcap/core's reading of a file (tests/js/mcap_check.mjs), as JSON.
+json mcap_check(const std::string& file) {
+  const std::string modules = kJs + "/node_modules/@mcap/core";
+  EXPECT_TRUE(fs::exists(modules)) << modules << " missing: launch_scripts/test.sh installs tests/js's packages";
+  const std::string out = shell("cd '" + kJs + "' && node mcap_check.mjs '" + file + "' 2>&1");
+  try {
+    return json::parse(out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "mcap_check: " << out;
+    return json::object();
+  }
+}
+
+// The samples a run counted per topic (its summary's traffic), per-robot
+// classes as they are.
+std::map<std::string, std::uint64_t> counted(const json& summary) {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [topic, t] : summary["traffic"]["payload_bytes_per_topic"].items()) out[topic] = t["samples"];
+  return out;
+}
+
+// The recording's messages per topic, per-robot topics summed into their class.
+std::map<std::string, std::uint64_t> recorded(const json& check) {
+  std::map<std::string, std::uint64_t> out;
+  for (const auto& [topic, n] : check["perTopic"].items()) {
+    std::string cls = topic;
+    const std::size_t slash = topic.find('/', 9);
+    if (topic.rfind("rp/robot_", 0) == 0 && slash != std::string::npos) cls = "rp/robot_*" + topic.substr(slash);
+    out[cls] += n.get<std::uint64_t>();
+  }
+  return out;
+}
+
+}  // namespace
+
+// Every topic's count is the run's, with one exception not understood yet
+// (docs/record_replay.md, "Known gaps"): the controller's answers to the
+// robots' last requests, after the run completed (RunOver), reach the
+// recorder in about three runs of five; in the others 1-4 of them are
+// counted by the controller and never heard, on shm and udp alike.
+TEST(System, ARecordedRunHoldsEverySampleTheRunCountedReadByAnIndependentReader) {
+  const RunResult r = run_experiment(
+      "recorded", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 66 --record --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string file = kRuns + "/recorded/run.mcap";
+  ASSERT_TRUE(fs::exists(file)) << r.output;
+  EXPECT_NE(r.output.find("run_experiment: recorded "), std::string::npos) << r.output;
+  const json c = mcap_check(file);
+  ASSERT_TRUE(c.contains("perTopic")) << c.dump();
+  EXPECT_TRUE(c["streamAgrees"].get<bool>());
+  const auto rec = recorded(c);
+  for (const auto& [topic, n] : counted(r.summary)) {
+    ASSERT_TRUE(rec.count(topic)) << topic << " not recorded";
+    if (topic == "rp/robot_*/gc_reply") {
+      EXPECT_LE(rec.at(topic), n) << topic;
+      EXPECT_GE(rec.at(topic) + 3 * 2, n) << topic;  // at most the last answers of 3 robots (2 each)
+    } else {
+      EXPECT_EQ(rec.at(topic), n) << topic;
+    }
+  }
+  EXPECT_EQ(rec.at("/scene"), rec.at("rp/world"));  // a scene update per world sample
+  EXPECT_EQ(rec.at("rp/node_report"), 5u);          // planner, physics, 3 robots
+  // Raw CDR (little-endian encapsulation 00 01) under our IDL; JSON scenes.
+  EXPECT_EQ(c["firstBytes"]["rp/world"], "00010000");
+  bool omgidl = false, scene_schema = false;
+  for (const auto& s : c["schemas"]) {
+    omgidl |= s["name"] == "rp::msg::World" && s["encoding"] == "omgidl";
+    scene_schema |= s["name"] == "foxglove.SceneUpdate" && s["encoding"] == "jsonschema";
+  }
+  EXPECT_TRUE(omgidl && scene_schema) << c["schemas"].dump();
+  EXPECT_GT(c["statistics"]["chunkCount"].get<int>(), 1);
+  for (const auto& z : c["chunks"]) EXPECT_EQ(z, "zstd");
+  std::set<std::string> attached;
+  for (const auto& a : c["attachments"]) attached.insert(a["name"]);
+  EXPECT_EQ(attached, (std::set<std::string>{"exp1_rectangle.yaml", "plan.json"}));
+}
+
+TEST(System, AReplayedRecordingGivesAFreshReaderTheSameWorldSamplesInOrder) {
+  const RunResult r = run_experiment("replayed", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 67 --record --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string original = kRuns + "/replayed/run.mcap", again = kRuns + "/replayed/again.mcap",
+                    late = kRuns + "/replayed/late.mcap";
+  // A recorder with no controller, no physics, no robot: only the replay,
+  // at the run's own pace (the lockstep topics are best-effort: a replay
+  // many times faster than the run can outrun a reader on a slow machine,
+  // which the recorder then reports as missed steps).
+  auto replay_into = [&](const std::string& file, const std::string& from) {
+    std::ofstream(file + ".sh") << kBin << "/rp_record --domain 68 --robots 3 --out '" << file << "' > '" << file
+                                << ".log' 2>&1 &\nrec=$!\nsleep 1\n"
+                                << kBin << "/rp_replay '" << original << "' --domain 68 --rate 1 " << from
+                                << " 2>&1\nkill -INT $rec\nwait $rec\ncat '" << file << ".log'\n";
+    return shell("timeout 120 bash '" + file + ".sh'");
+  };
+  const std::string out = replay_into(again, "");
+  EXPECT_NE(out.find("rp_replay: "), std::string::npos) << out;
+  const json a = mcap_check(original), b = mcap_check(again);
+  ASSERT_TRUE(b.contains("digests")) << out;
+  EXPECT_EQ(b["perTopic"]["rp/world"], a["perTopic"]["rp/world"]) << out;
+  EXPECT_EQ(b["digests"]["rp/world"], a["digests"]["rp/world"]) << out;
+  EXPECT_EQ(b["perTopic"]["rp/plan_reply"], 1);
+  // From a later step: the plan and fleet first, then the world from there.
+  // (A step's world sample is sent twice where the lockstep repaired it,
+  // so the steps are compared, not the counts.)
+  const std::string log = read_file(kRuns + "/replayed/logs/record.log");
+  const std::size_t at = log.find("world steps 0-");
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::string last = log.substr(at + 14, log.find(',', at) - at - 14);
+  const std::string out2 = replay_into(late, "--from 2000");
+  EXPECT_NE(out2.find("world steps 2000-" + last + ", 0 missed"), std::string::npos) << out2;
+  const json l = mcap_check(late);
+  EXPECT_EQ(l["perTopic"]["rp/plan_reply"], 1) << out2;
+  EXPECT_EQ(l["perTopic"]["rp/fleet"], 1) << out2;
+}
+
+TEST(System, ReplayRefusesABadFileOrStepWithOneLine) {
+  const std::string bad = kRuns + "/not_an_mcap.mcap";
+  std::ofstream(bad) << "name: hello\n";
+  const std::string out = shell(kBin + "/rp_replay '" + bad + "' --domain 69 2>&1; echo rc=$?");
+  EXPECT_NE(out.find("bad magic"), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=2"), std::string::npos) << out;
+  EXPECT_EQ(count_lines(out), 2u) << out;
+}
