@@ -17,7 +17,7 @@ target_include_directories(rp_scene_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(rp_scene_core PUBLIC rp_mcap rp_controller_core nlohmann_json::nlohmann_json PRIVATE rp_options)
 
 # CDR bytes <-> the generated types, and samples -> the scene (no participant).
-add_library(rp_scene_cdr STATIC src/scene_cdr.cpp)
+add_library(rp_scene_cdr STATIC src/scene_cdr.cpp src/taps.cpp)
 target_link_libraries(rp_scene_cdr PUBLIC rp_scene_core rp_dds PRIVATE rp_options)
 
 add_executable(rp_record src/record_main.cpp src/record_node.cpp)

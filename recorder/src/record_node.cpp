@@ -4,6 +4,7 @@
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/recorder/recording.hpp"
 #include "rigorpush/recorder/scene_cdr.hpp"
+#include "rigorpush/recorder/taps.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -21,19 +22,6 @@ namespace rp::recorder {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::uint64_t now_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
-}
-
-struct Item {
-  std::string topic;
-  std::string type;
-  std::string cdr;
-  std::uint64_t log_time = 0;
-  std::uint64_t publish_time = 0;
-};
 
 // Samples handed from the DDS thread to the writer thread. Unbounded: a
 // recording loses nothing it heard; a disk slower than the run only grows it.
@@ -71,32 +59,6 @@ class ItemQueue {
   bool closed_ = false;
 };
 
-struct Tap {
-  virtual ~Tap() = default;
-  virtual void drain(std::vector<Item>& out, std::uint64_t& clock) = 0;
-};
-
-template <typename T>
-struct TypedTap final : Tap {
-  TypedTap(dds::Participant& p, const std::string& topic, dds::Qos qos)
-      : reader(p, topic, qos), topic_(topic), type_(type_of_topic(topic)) {}
-  void drain(std::vector<Item>& out, std::uint64_t& clock) override {
-    T sample;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (reader.take(sample, info)) {
-      // Log times never go back, even if the system clock does.
-      clock = std::max(clock + 1, now_ns());
-      const auto& ts = info.source_timestamp;
-      const std::uint64_t published = static_cast<std::uint64_t>(ts.seconds()) * 1000000000ull + ts.nanosec();
-      out.push_back({topic_, type_, to_cdr(sample), clock, published});
-      if (on_sample) on_sample(sample);
-    }
-  }
-  dds::Reader<T> reader;
-  std::function<void(const T&)> on_sample;
-  std::string topic_, type_;
-};
-
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
@@ -122,38 +84,6 @@ struct RecordNode::Impl {
     w.compression = o.compression == "none" ? mcap::Compression::None : mcap::Compression::Zstd;
     w.chunk_size = o.chunk_kib * 1024;
     return w;
-  }
-
-  template <typename T>
-  TypedTap<T>& tap(const std::string& topic, dds::Qos qos) {
-    auto t = std::make_unique<TypedTap<T>>(participant, topic, qos);
-    TypedTap<T>& ref = *t;
-    waiter.attach(t->reader);
-    taps.push_back(std::move(t));
-    return ref;
-  }
-
-  void tap_robot(std::uint16_t id) {
-    if (!robots.insert(id).second) return;
-    tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Record);
-    tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Record);
-  }
-
-  void tap_all() {
-    // Latched topics are read keeping every sample (Collect): a status that
-    // follows another quickly is recorded too.
-    tap<msg::PlanRequest>(topics::kPlanRequest, dds::Qos::Collect);
-    tap<msg::PlanReply>(topics::kPlanReply, dds::Qos::Collect);
-    tap<msg::RunStatus>(topics::kRunStatus, dds::Qos::Collect);
-    tap<msg::NodeReport>(topics::kNodeReport, dds::Qos::Collect);
-    tap<msg::World>(topics::kWorld, dds::Qos::Record);
-    tap<msg::Contacts>(topics::kContact, dds::Qos::Step);
-    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::Record);
-    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::Record);
-    tap<msg::Fleet>(topics::kFleet, dds::Qos::Collect).on_sample = [this](const msg::Fleet& f) {
-      for (const auto& m : f.members()) pending_robots.push_back(m.id());
-    };
-    for (int id = 1; id <= opts.robots; ++id) tap_robot(static_cast<std::uint16_t>(id));
   }
 
   // On the writer thread. A write that fails (a full disk) ends the
@@ -212,10 +142,8 @@ struct RecordNode::Impl {
   RecordOptions opts;
   dds::Participant participant;
   Recording recording;
+  std::unique_ptr<Taps> taps;  // before the waiter: it detaches from their readers when it goes
   dds::Waiter waiter;
-  std::vector<std::unique_ptr<Tap>> taps;
-  std::set<std::uint16_t> robots;
-  std::vector<std::uint16_t> pending_robots;
   std::unique_ptr<SceneTracker> tracker;
   ItemQueue queue;
   std::string write_error;
@@ -236,16 +164,13 @@ int RecordNode::run() {
                                          {"transport", m.opts.common.transport},
                                          {"discovery", m.opts.common.discovery},
                                          {"scenario", m.opts.scenario_file}});
-  m.tap_all();
+  m.taps = std::make_unique<Taps>(m.participant, m.waiter, TapSet::All, m.opts.robots);
   std::thread writer([&m] { m.write_loop(); });
   spdlog::info("recording every rp/ topic of domain {} to {}", m.opts.common.domain, m.opts.out);
   const auto start = Clock::now();
-  std::uint64_t clock = 0;
   std::vector<Item> batch;
   auto drain = [&] {
-    for (auto& t : m.taps) t->drain(batch, clock);
-    for (std::uint16_t id : m.pending_robots) m.tap_robot(id);
-    m.pending_robots.clear();
+    m.taps->drain(batch);
     m.queue.push(std::move(batch));
   };
   while (m.waiter.wait(std::chrono::milliseconds(100))) {

@@ -1,0 +1,59 @@
+#pragma once
+// Readers of a run's rp/ topics that hand each sample on as its CDR bytes
+// with its topic and times: what rp_record writes and rp_view draws. The
+// per-robot topics of robots 1..N are read from the start, those of any
+// robot that joins later from rp/fleet. Best-effort readers with a deep
+// history (Qos::Record) on the per-step topics: a tap never slows the run.
+
+#include "rigorpush/common/dds/messages.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace rp::recorder {
+
+struct Item {
+  std::string topic;
+  std::string type;  ///< IDL name, "rp::msg::World"
+  std::string cdr;
+  std::uint64_t log_time = 0;      ///< ns since the epoch, when taken (never decreasing)
+  std::uint64_t publish_time = 0;  ///< ns, the writer's source timestamp
+};
+
+/// Which topics to read: every rp/ topic, or what a picture of the run needs
+/// (world, plan reply, status, fleet, replies).
+enum class TapSet { All, Scene };
+
+class Taps {
+ public:
+  /// Creates the readers on `p`, each attached to `waiter`.
+  Taps(dds::Participant& p, dds::Waiter& waiter, TapSet set, int robots);
+  ~Taps();
+  /// Appends every sample taken since the last call to `out`.
+  void drain(std::vector<Item>& out);
+
+ private:
+  struct Tap;
+  template <typename T>
+  struct TypedTap;
+  template <typename T>
+  TypedTap<T>& tap(const std::string& topic, dds::Qos qos);
+  void tap_robot(std::uint16_t id);
+
+  dds::Participant& participant_;
+  dds::Waiter& waiter_;
+  TapSet set_;
+  std::vector<std::unique_ptr<Tap>> taps_;
+  std::set<std::uint16_t> robots_;
+  std::vector<std::uint16_t> pending_robots_;
+  std::uint64_t clock_ = 0;
+};
+
+/// ns since the Unix epoch.
+std::uint64_t now_ns();
+
+}  // namespace rp::recorder
