@@ -34,6 +34,7 @@ add_subdirectory(physics_server)
 add_subdirectory(global_controller)
 add_subdirectory(robot_agent)
 add_subdirectory(recorder)
+add_subdirectory(viewer)
 add_subdirectory(tools)
 
 if(RP_BUILD_TESTS)

@@ -264,6 +264,16 @@ SceneFrame SceneTracker::on_world(SceneFrame f) {
   f.phase = phase_;
   f.task = task_;
   f.tasks = tasks_;
+  last_ = f;
+  return f;
+}
+
+std::optional<SceneFrame> SceneTracker::last_frame() const {
+  if (!last_) return std::nullopt;
+  SceneFrame f = *last_;
+  f.phase = phase_;
+  f.task = task_;
+  f.tasks = tasks_;
   return f;
 }
 

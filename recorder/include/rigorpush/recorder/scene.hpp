@@ -106,11 +106,15 @@ class SceneTracker {
   SceneFrame on_world(SceneFrame f);
   const SceneStatic& still() const { return still_; }
   bool have_plan() const { return progress_ != nullptr; }
+  /// The last world sample's frame with the status as it is now (a run's
+  /// end comes after its last world sample); nullopt before any.
+  std::optional<SceneFrame> last_frame() const;
 
  private:
   SceneStatic still_;
   std::unique_ptr<controller::PathProgress> progress_;
   TargetBoard targets_;
+  std::optional<SceneFrame> last_;
   std::uint8_t phase_ = 0;
   std::uint16_t task_ = 0, tasks_ = 0;
 };
