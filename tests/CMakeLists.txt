@@ -64,7 +64,7 @@ gtest_discover_tests(system_test
 
 # Recording, replay and the viewer, checked by independent tools from npm
 # (tests/js, installed into the build tree by launch_scripts/test.sh).
-foreach(f package.json package-lock.json mcap_check.mjs)
+foreach(f package.json package-lock.json mcap_check.mjs view_check.mjs)
   configure_file(js/${f} ${CMAKE_BINARY_DIR}/js/${f} COPYONLY)
 endforeach()
 add_executable(record_view_test integration/record_view_test.cpp)
@@ -74,7 +74,7 @@ target_compile_definitions(record_view_test PRIVATE
   RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
   RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RP_JS_DIR="${CMAKE_BINARY_DIR}/js")
-add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay)
+add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay rp_view)
 gtest_discover_tests(record_view_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

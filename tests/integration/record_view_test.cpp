@@ -131,3 +131,135 @@ TEST(System, ReplayRefusesABadFileOrStepWithOneLine) {
   EXPECT_NE(out.find("rc=2"), std::string::npos) << out;
   EXPECT_EQ(count_lines(out), 2u) << out;
 }
+
+namespace {
+
+// rp_view in the background: its log names its port; SIGINT stops it.
+class Viewer {
+ public:
+  Viewer(const std::string& args, const std::string& log) : log_(log) {
+    fs::remove(log);  // an earlier run's address is not this one's
+    const std::string cmd = "exec " + kBin + "/rp_view --port 0 " + args + " > '" + log + "' 2>&1";
+    pid_ = fork();
+    if (pid_ == 0) {
+      execl("/bin/bash", "bash", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  ~Viewer() { stop(); }
+  /// The page's address once rp_view serves it (waits up to 20 s), or "".
+  std::string url() {
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < end) {
+      const std::string text = read_file(log_);
+      const std::size_t at = text.find("http://127.0.0.1:");
+      if (at != std::string::npos && text.find('\n', at) != std::string::npos) return text.substr(at, text.find('\n', at) - at);
+      std::this_thread::sleep_for(50ms);
+    }
+    return "";
+  }
+  /// SIGINT; true if it exited within 10 s.
+  bool stop() {
+    if (pid_ <= 0) return true;
+    kill(pid_, SIGINT);
+    for (int i = 0; i < 100; ++i) {
+      if (waitpid(pid_, nullptr, WNOHANG) == pid_) {
+        pid_ = -1;
+        return true;
+      }
+      std::this_thread::sleep_for(100ms);
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    return false;
+  }
+
+ private:
+  std::string log_;
+  pid_t pid_ = -1;
+};
+
+// The page in headless Chromium (tests/js/view_check.mjs), as JSON.
+json view_check(const std::string& url, const std::string& args) {
+  const std::string out = shell("cd '" + kJs + "' && timeout 400 node view_check.mjs '" + url + "' " + args + " 2>&1");
+  try {
+    return json::parse(out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "view_check: " << out;
+    return json::object();
+  }
+}
+
+::testing::AssertionResult advancing(const json& steps) {
+  std::set<int> distinct;
+  int last = -1;
+  for (const auto& s : steps) {
+    if (s.get<int>() < last) return ::testing::AssertionFailure() << "the step went back: " << steps.dump();
+    last = s.get<int>();
+    distinct.insert(last);
+  }
+  if (distinct.size() < 5) return ::testing::AssertionFailure() << "the step hardly moved: " << steps.dump();
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace
+
+TEST(System, TheViewerPlaysARecordingInChromiumAndSeeksIt) {
+  const RunResult r = run_experiment("view_replay", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 57 --record --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string dir = kRuns + "/view_replay";
+  Viewer viewer("--replay '" + dir + "/run.mcap'", dir + "/view.log");
+  const std::string url = viewer.url();
+  ASSERT_FALSE(url.empty()) << read_file(dir + "/view.log");
+  const json v = view_check(url, "--seconds 2 --seek 0.5 --shot '" + dir + "/viewer_replay.png'");
+  EXPECT_TRUE(v["errors"].empty()) << v.dump();
+  EXPECT_EQ(v["mode"], "recording");
+  EXPECT_EQ(v["robots"], 3) << v.dump();
+  EXPECT_TRUE(advancing(v["steps"]));  // it plays from the start at the run's pace
+  // A frame a step, and one more where the status changed after a step's
+  // world sample (the start, the end).
+  EXPECT_GE(v["frames"].get<int>(), r.summary["time_steps"].get<int>() + 1) << v.dump();
+  EXPECT_LE(v["frames"].get<int>(), r.summary["time_steps"].get<int>() + 3) << v.dump();
+  EXPECT_GT(v["deviationPoints"].get<int>(), 100);
+  // Seeking to the middle while paused shows the middle, and stays there.
+  EXPECT_NEAR(v["seekStep"].get<double>(), r.summary["time_steps"].get<double>() / 2, 2.0) << v.dump();
+  EXPECT_EQ(v["seekStep"], v["seekStepLater"]);
+  ASSERT_TRUE(fs::exists(dir + "/viewer_replay.png"));
+  EXPECT_GT(fs::file_size(dir + "/viewer_replay.png"), 10000u);
+  EXPECT_TRUE(viewer.stop());
+}
+
+TEST(System, TheViewerFollowsALiveRunInChromium) {
+  const std::string dir = out_dir("view_live");
+  fs::create_directories(dir);
+  Viewer viewer("--domain 58 --scenario '" + kSource + "/scenarios/exp6_maze.yaml' --robots 3", dir + ".view.log");
+  const std::string url = viewer.url();
+  ASSERT_FALSE(url.empty()) << read_file(dir + ".view.log");
+  // The page first, then the run it watches.
+  const std::string run = launcher("--scenario scenarios/exp6_maze.yaml --robots 3 --domain 58 --quiet", dir) + " > '" +
+                          dir + ".launcher.log' 2>&1";
+  const json v = view_check(url, "--start \"" + run + "\" --shot '" + dir + ".viewer_live.png'");
+  EXPECT_TRUE(v["errors"].empty()) << v.dump();
+  EXPECT_EQ(v["runExit"], 0) << read_file(dir + ".launcher.log");
+  EXPECT_EQ(v["mode"], "live");
+  EXPECT_EQ(v["robots"], 3) << v.dump();
+  EXPECT_TRUE(advancing(v["steps"]));  // while the run went
+  const json summary = json::parse(read_file(dir + "/summary.json"));
+  EXPECT_EQ(v["finalStep"].get<int>() + 1, summary["time_steps"].get<int>()) << v.dump();
+  EXPECT_GE(v["frames"].get<int>(), summary["time_steps"].get<int>() + 1) << v.dump();  // none lost
+  EXPECT_LE(v["frames"].get<int>(), summary["time_steps"].get<int>() + 3) << v.dump();
+  EXPECT_GT(fs::file_size(dir + ".viewer_live.png"), 10000u);
+  EXPECT_TRUE(viewer.stop());
+}
+
+TEST(System, TheViewerRefusesAFileWithoutAScenarioAndALiveViewWithoutOne) {
+  const std::string empty = kRuns + "/no_scene.mcap";
+  shell(kBin + "/rp_record --domain 59 --seconds 0.2 --out '" + empty + "' 2>&1");
+  std::string out = shell(kBin + "/rp_view --replay '" + empty + "' --port 0 2>&1; echo rc=$?");
+  EXPECT_NE(out.find("no scenario attached"), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=2"), std::string::npos) << out;
+  out = shell(kBin + "/rp_view --domain 59 --port 0 2>&1; echo rc=$?");
+  EXPECT_NE(out.find("--scenario FILE is required"), std::string::npos) << out;
+  EXPECT_EQ(out.find("rc=0"), std::string::npos) << out;
+}

@@ -32,7 +32,10 @@ void take_sample(SceneTracker& tracker, FrameStore& store, const std::string& to
                  std::uint64_t log_time, std::uint64_t& t0) {
   const bool had_plan = tracker.have_plan();
   const auto before = tracker.last_frame();
-  if (auto f = recorder::feed(tracker, topic, cdr)) store.append(frame_json(*f, log_time, t0));
+  // A world sample the lockstep re-sent repeats its step: one frame a step.
+  if (auto f = recorder::feed(tracker, topic, cdr); f && !(before && before->step == f->step)) {
+    store.append(frame_json(*f, log_time, t0));
+  }
   if (!had_plan && tracker.have_plan()) store.set_still(recorder::view_static_json(tracker.still()).dump());
   // The run's end arrives after its last world sample: that frame again,
   // with the final phase, so the page says how the run ended.
