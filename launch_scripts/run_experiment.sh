@@ -30,6 +30,7 @@ inject_loss=0
 hop_log=0
 quiet=0
 record=0
+view_port=""
 
 usage() {
   cat <<EOF
@@ -38,7 +39,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log] [--quiet]
-                        [--record]
+                        [--record] [--view PORT]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -73,6 +74,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
   --record              record every rp/ topic to DIR/run.mcap (rp_record: raw CDR per topic, a
                         foxglove.SceneUpdate /scene channel, the scenario and plan attached); replay
                         it with rp_replay, watch it with rp_view --replay, or open it in Foxglove
+  --view PORT           watch the run in a browser at http://127.0.0.1:PORT/ (rp_view, live; stopped
+                        with the run: watch a recording again with rp_view --replay DIR/run.mcap)
   --hop-log             every process keeps the times of its lockstep hops and writes
                         DIR/logs/hops_<process>.csv at its end; launch_scripts/hop_times.py DIR
                         prints where a step's time goes
@@ -107,6 +110,7 @@ while [ $# -gt 0 ]; do
     --hop-log) hop_log=1; shift ;;
     --quiet) quiet=1; shift ;;
     --record) record=1; shift ;;
+    --view) view_port="$2"; shift 2 ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -155,6 +159,11 @@ done
 if [ $capture -eq 1 ] && [ "$hosts" != 0 ]; then
   echo "run_experiment: --capture sees lo only; with --hosts the traffic crosses the namespaces' bridge" >&2
   exit 2
+fi
+
+if [ -n "$view_port" ]; then
+  case "$view_port" in ''|*[!0-9]*) echo "run_experiment: --view: '$view_port' is not a port number" >&2; exit 2 ;; esac
+  [ "$hosts" = 0 ] || { echo "run_experiment: --view: the page would be served inside the core host's namespace, out of the browser's reach; use --record and rp_view --replay" >&2; exit 2; }
 fi
 
 # Refuse a bad scenario before starting anything.
@@ -264,6 +273,19 @@ if [ $record -eq 1 ]; then
     exit 2
   fi
 fi
+view_pid=""
+if [ -n "$view_port" ]; then
+  "$bin/rp_view" "${common[@]}" --scenario "$scenario" --robots "$count" --port "$view_port" >"$out/logs/view.log" 2>&1 &
+  view_pid=$!
+  for _ in $(seq 100); do grep -q "rp_view: " "$out/logs/view.log" 2>/dev/null && break; kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
+  if ! grep -q "rp_view: " "$out/logs/view.log" 2>/dev/null; then
+    echo "run_experiment: rp_view did not start; $(tail -1 "$out/logs/view.log" 2>/dev/null)" >&2
+    kill -KILL "$view_pid" 2>/dev/null
+    [ -n "$record_pid" ] && kill -KILL "$record_pid" 2>/dev/null
+    exit 2
+  fi
+  echo "run_experiment: watch the run at $(grep -o 'http://[^ ]*' "$out/logs/view.log" | head -1)"
+fi
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario"
 start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robots "$count" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
@@ -340,6 +362,12 @@ while [ -z "$rc" ]; do
 done
 [ $tty_progress -eq 1 ] && [ $progress_printed -eq 1 ] && echo
 stop_all
+if [ -n "$view_pid" ]; then
+  kill -INT "$view_pid" 2>/dev/null
+  for _ in $(seq 50); do kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -KILL "$view_pid" 2>/dev/null
+  wait "$view_pid" 2>/dev/null
+fi
 if [ -n "$record_pid" ]; then
   # The recorder drains what it heard and writes the file's summary.
   kill -INT "$record_pid" 2>/dev/null
