@@ -142,7 +142,7 @@ struct RecordNode::Impl {
   RecordOptions opts;
   dds::Participant participant;
   Recording recording;
-  std::unique_ptr<Taps> taps;  // before the waiter: it detaches from their readers when it goes
+  std::unique_ptr<Taps> taps;
   dds::Waiter waiter;
   std::unique_ptr<SceneTracker> tracker;
   ItemQueue queue;
@@ -164,7 +164,7 @@ int RecordNode::run() {
                                          {"transport", m.opts.common.transport},
                                          {"discovery", m.opts.common.discovery},
                                          {"scenario", m.opts.scenario_file}});
-  m.taps = std::make_unique<Taps>(m.participant, m.waiter, TapSet::All, m.opts.robots);
+  m.taps = std::make_unique<Taps>(m.participant, TapSet::All, m.opts.robots);
   std::thread writer([&m] { m.write_loop(); });
   spdlog::info("recording every rp/ topic of domain {} to {}", m.opts.common.domain, m.opts.out);
   const auto start = Clock::now();
@@ -173,7 +173,7 @@ int RecordNode::run() {
     m.taps->drain(batch);
     m.queue.push(std::move(batch));
   };
-  while (m.waiter.wait(std::chrono::milliseconds(100))) {
+  while (m.waiter.wait(kPollPeriod)) {
     drain();
     if (m.opts.seconds > 0 && Clock::now() - start >= std::chrono::duration<double>(m.opts.seconds)) break;
   }

@@ -42,7 +42,6 @@ template <typename T>
 Taps::TypedTap<T>& Taps::tap(const std::string& topic, dds::Qos qos) {
   auto t = std::make_unique<TypedTap<T>>(participant_, topic, qos);
   TypedTap<T>& ref = *t;
-  waiter_.attach(t->reader);
   taps_.push_back(std::move(t));
   return ref;
 }
@@ -53,8 +52,7 @@ void Taps::tap_robot(std::uint16_t id) {
   tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Record);
 }
 
-Taps::Taps(dds::Participant& p, dds::Waiter& waiter, TapSet set, int robots)
-    : participant_(p), waiter_(waiter), set_(set) {
+Taps::Taps(dds::Participant& p, TapSet set, int robots) : participant_(p), set_(set) {
   // Latched topics are read keeping every sample (Collect): a status that
   // follows another quickly is heard too.
   tap<msg::PlanReply>(topics::kPlanReply, dds::Qos::Collect);

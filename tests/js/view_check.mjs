@@ -27,6 +27,9 @@ const browser = await chromium.launch({
          "--disable-component-update", "--disable-sync"],
 });
 const result = { steps: [], errors: [] };
+// Stopped from outside (a benchmark's page): close the browser, never leave it running.
+let stopping = false;
+for (const sig of ["SIGTERM", "SIGINT"]) process.on(sig, () => (stopping = true));
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 800 } });
   page.on("pageerror", (e) => result.errors.push(String(e)));
@@ -41,7 +44,7 @@ try {
     run.on("exit", (code) => (runExit = code));
   }
   const t0 = Date.now();
-  while (run ? runExit === null && Date.now() - t0 < 300000 : Date.now() - t0 < seconds * 1000) {
+  while (!stopping && (run ? runExit === null && Date.now() - t0 < 300000 : Date.now() - t0 < seconds * 1000)) {
     const s = await page.textContent("#step");
     if (/^\d+$/.test(s)) result.steps.push(Number(s));
     await page.waitForTimeout(100);

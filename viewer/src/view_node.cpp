@@ -60,7 +60,7 @@ struct ViewNode::Impl {
     if (o.replay_file.empty()) {
       tracker = std::make_unique<SceneTracker>(recorder::scene_static(scenario::load_scenario(o.scenario_file)));
       participant = std::make_unique<dds::Participant>(o.common.participant("rp_view", /*outlives_writers=*/true));
-      taps = std::make_unique<recorder::Taps>(*participant, waiter, recorder::TapSet::Scene, o.robots);
+      taps = std::make_unique<recorder::Taps>(*participant, recorder::TapSet::Scene, o.robots);
     } else {
       load_recording();
     }
@@ -83,7 +83,7 @@ struct ViewNode::Impl {
   void follow() {
     std::vector<recorder::Item> batch;
     std::uint64_t t0 = 0;
-    while (waiter.wait(std::chrono::milliseconds(100))) {
+    while (waiter.wait(recorder::kPollPeriod)) {
       taps->drain(batch);
       for (const auto& i : batch) take_sample(*tracker, store, i.topic, i.cdr, i.log_time, t0);
       batch.clear();
@@ -94,7 +94,7 @@ struct ViewNode::Impl {
   FrameStore store;
   std::unique_ptr<SceneTracker> tracker;
   std::unique_ptr<dds::Participant> participant;
-  std::unique_ptr<recorder::Taps> taps;  // before the waiter: it detaches from their readers when it goes
+  std::unique_ptr<recorder::Taps> taps;
   dds::Waiter waiter;
   std::unique_ptr<ViewServer> server;
 };

@@ -131,8 +131,6 @@ function show(i) {
   view.layers.object.setAttribute("transform", `translate(${x} ${y}) rotate(${(th * 180) / Math.PI})`);
   drawRobots(f);
   drawTargets(f);
-  view.layers.trail.setAttribute("points", pts(sampled(i, (g) => g.object)));
-  drawDeviation(i);
   document.getElementById("step").textContent = f.step;
   document.getElementById("task").textContent = `task ${f.task}/${f.tasks}`;
   document.getElementById("progress").textContent = `${Math.round(100 * f.progress)}%`;
@@ -144,13 +142,32 @@ function show(i) {
   document.body.dataset.shown = i;
 }
 
+// C's trail and the deviation plot: a few times a second while playing
+// (their points cost far more than the robots), at once otherwise.
+let historyAt = -1e9;
+let historyShown = -1;
+function drawHistory(now, force) {
+  if (view.index < 0 || view.index === historyShown) return;
+  if (!force && now - historyAt < 250) return;
+  historyAt = now;
+  historyShown = view.index;
+  view.layers.trail.setAttribute("points", pts(sampled(view.index, (g) => g.object)));
+  drawDeviation(view.index);
+}
+
 function setPlaying(on) {
   view.playing = on;
   document.getElementById("play").textContent = on ? "pause" : "play";
 }
 
+// At most 30 redraws a second: a page costs the machine the run steps on
+// less (a browser at 60 fps took a core's share on a 2-core machine).
 let lastTick = null;
 function tick(now) {
+  if (lastTick !== null && now - lastTick < 30) {
+    requestAnimationFrame(tick);
+    return;
+  }
   const dt = lastTick === null ? 0 : now - lastTick;
   lastTick = now;
   const n = view.frames.length;
@@ -168,6 +185,7 @@ function tick(now) {
       }
     }
   }
+  drawHistory(now, !view.playing);
   requestAnimationFrame(tick);
 }
 
@@ -188,6 +206,7 @@ function onMessage(m) {
     mode.textContent = m.live ? "live" : "recording";
     mode.className = "badge " + (m.live ? "live" : "replay");
     buildScene(m.scene);
+    historyShown = -1;
     if (view.index >= 0) show(view.index);
   } else if (m.type === "frames") {
     for (const f of m.frames) view.frames.push(f);

@@ -7,6 +7,7 @@
 
 #include "rigorpush/common/dds/messages.hpp"
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -30,8 +31,12 @@ enum class TapSet { All, Scene };
 
 class Taps {
  public:
-  /// Creates the readers on `p`, each attached to `waiter`.
-  Taps(dds::Participant& p, dds::Waiter& waiter, TapSet set, int robots);
+  /// Creates the readers on `p`. They are attached to no waiter: the owner
+  /// drains them every kPollPeriod instead of waking for each sample, for a
+  /// tap woken 26,000 times a second (3 robots at 2,000 steps/s) took a
+  /// core's share from the lockstep on a 2-core machine (steps/s halved);
+  /// the deep history holds what arrives in between.
+  Taps(dds::Participant& p, TapSet set, int robots);
   ~Taps();
   /// Appends every sample taken since the last call to `out`.
   void drain(std::vector<Item>& out);
@@ -45,13 +50,16 @@ class Taps {
   void tap_robot(std::uint16_t id);
 
   dds::Participant& participant_;
-  dds::Waiter& waiter_;
   TapSet set_;
   std::vector<std::unique_ptr<Tap>> taps_;
   std::set<std::uint16_t> robots_;
   std::vector<std::uint16_t> pending_robots_;
   std::uint64_t clock_ = 0;
 };
+
+/// How often a tap's owner drains it: 10 ms, 20 samples a topic at 2,000
+/// steps/s, well inside Qos::Record's 1024.
+inline constexpr std::chrono::milliseconds kPollPeriod{10};
 
 /// ns since the Unix epoch.
 std::uint64_t now_ns();
