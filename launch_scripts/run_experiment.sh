@@ -262,8 +262,11 @@ fi
 record_pid=""
 if [ $record -eq 1 ]; then
   # First, so that it hears every sample from the plan request on; stopped
-  # last, so that it hears every node's report.
-  $netns_exec "$bin/rp_record" "${common[@]}" --scenario "$scenario" --robots "$count" --out "$out/run.mcap" \
+  # last, so that it hears every node's report. At a lower priority than the
+  # run: on a machine short of cores the lockstep gets the CPU first, and the
+  # recorder's deep history (1024 samples a topic) waits for it to catch up
+  # (at 3 robots on 2 cores: 0.81 of the plain run's steps/s, against 0.43).
+  $netns_exec nice -n 10 "$bin/rp_record" "${common[@]}" --scenario "$scenario" --robots "$count" --out "$out/run.mcap" \
     >"$out/logs/record.log" 2>&1 &
   record_pid=$!
   for _ in $(seq 100); do grep -q "recording every" "$out/logs/record.log" 2>/dev/null && break; sleep 0.1; done
@@ -275,7 +278,7 @@ if [ $record -eq 1 ]; then
 fi
 view_pid=""
 if [ -n "$view_port" ]; then
-  "$bin/rp_view" "${common[@]}" --scenario "$scenario" --robots "$count" --port "$view_port" >"$out/logs/view.log" 2>&1 &
+  nice -n 10 "$bin/rp_view" "${common[@]}" --scenario "$scenario" --robots "$count" --port "$view_port" >"$out/logs/view.log" 2>&1 &
   view_pid=$!
   for _ in $(seq 100); do grep -q "rp_view: " "$out/logs/view.log" 2>/dev/null && break; kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
   if ! grep -q "rp_view: " "$out/logs/view.log" 2>/dev/null; then

@@ -69,11 +69,15 @@ std::string statistics_record(const Statistics& st) {
   return record(Op::Statistics, o.buf);
 }
 
-// Bounds-checked little-endian decoding of one record's content.
+}  // namespace
+
+namespace detail {
+
+// Bounds-checked little-endian decoding of one record's content; a field
+// that runs past it is a McapError naming the file and the offset.
 class In {
  public:
-  In(std::string_view s, std::uint64_t at, const std::function<void(std::uint64_t, const std::string&)>& fail)
-      : s_(s), at_(at), fail_(fail) {}
+  In(std::string_view s, std::uint64_t at, const std::string& path) : s_(s), at_(at), path_(path) {}
   std::uint8_t u8() { return static_cast<std::uint8_t>(le(1)); }
   std::uint16_t u16() { return static_cast<std::uint16_t>(le(2)); }
   std::uint32_t u32() { return static_cast<std::uint32_t>(le(4)); }
@@ -81,8 +85,8 @@ class In {
   std::string str() { return std::string(take(u32())); }
   std::string_view bytes64() { return take(u64()); }
   KeyValues map() {
-    const std::string_view body = take(u32());
-    In in(body, at_ + pos_ - body.size(), fail_);
+    const std::uint64_t at = at_ + pos_;
+    In in(take(u32()), at, path_);
     KeyValues m;
     while (!in.done()) {
       std::string k = in.str();
@@ -91,7 +95,10 @@ class In {
     return m;
   }
   std::string_view take(std::uint64_t n) {
-    if (n > s_.size() - pos_) fail_(at_ + pos_, "field runs past its record (" + std::to_string(n) + " bytes)");
+    if (n > s_.size() - pos_) {
+      throw McapError(path_ + ": offset " + std::to_string(at_ + pos_) + ": field runs past its record (" +
+                      std::to_string(n) + " bytes)");
+    }
     const std::string_view v = s_.substr(pos_, n);
     pos_ += n;
     return v;
@@ -110,8 +117,48 @@ class In {
   std::string_view s_;
   std::uint64_t at_;
   std::size_t pos_ = 0;
-  const std::function<void(std::uint64_t, const std::string&)>& fail_;
+  const std::string& path_;
 };
+
+}  // namespace detail
+
+namespace {
+
+using detail::In;
+
+[[noreturn]] void fail_at(const std::string& path, std::uint64_t at, const std::string& problem) {
+  throw McapError(path + ": offset " + std::to_string(at) + ": " + problem);
+}
+
+// Calls f(opcode, content, offset) for each record of `bytes`, whose first
+// byte is at file offset `base` (for a chunk's records: the chunk's offset,
+// `what` saying so).
+template <typename F>
+void for_each_record(std::string_view bytes, std::uint64_t base, const std::string& path, const char* what, F f) {
+  std::size_t pos = 0;
+  while (pos < bytes.size()) {
+    const std::uint64_t at = base + (what[0] ? 0 : pos);
+    const std::string where = what[0] ? std::string(what) + " record at " + std::to_string(pos) + ": " : "";
+    if (bytes.size() - pos < 9) fail_at(path, at, where + "truncated record header");
+    In head(bytes.substr(pos, 9), at, path);
+    const std::uint8_t op = head.u8();
+    const std::uint64_t len = head.u64();
+    if (len > bytes.size() - pos - 9) fail_at(path, at, where + "record of " + std::to_string(len) + " bytes runs past its end");
+    f(op, bytes.substr(pos + 9, len), at);
+    pos += 9 + len;
+  }
+}
+
+MessageView parse_message(std::string_view body, std::uint64_t at, const std::string& path) {
+  In m(body, at, path);
+  MessageView v;
+  v.channel_id = m.u16();
+  v.sequence = m.u32();
+  v.log_time = m.u64();
+  v.publish_time = m.u64();
+  v.data = m.rest();
+  return v;
+}
 
 }  // namespace
 
@@ -319,9 +366,7 @@ Reader::Reader(const std::string& path) : path_(path) {
   scan();
 }
 
-void Reader::fail(std::uint64_t at, const std::string& problem) const {
-  throw McapError(path_ + ": offset " + std::to_string(at) + ": " + problem);
-}
+void Reader::fail(std::uint64_t at, const std::string& problem) const { fail_at(path_, at, problem); }
 
 void Reader::scan() {
   const std::size_t n = bytes_.size();
@@ -329,23 +374,15 @@ void Reader::scan() {
   if (std::memcmp(bytes_.data() + n - sizeof kMagic, kMagic, sizeof kMagic) != 0) {
     fail(n - sizeof kMagic, "no trailing magic (the recording was cut short?)");
   }
-  std::uint64_t at = sizeof kMagic;
   bool in_summary = false;
-  const std::function<void(std::uint64_t, const std::string&)> f = [this](std::uint64_t a, const std::string& p) { fail(a, p); };
-  while (at < n - sizeof kMagic) {
-    if (n - sizeof kMagic - at < 9) fail(at, "truncated record header");
-    In head(std::string_view(bytes_).substr(at, 9), at, f);
-    const std::uint8_t op = head.u8();
-    const std::uint64_t len = head.u64();
-    if (len > n - sizeof kMagic - at - 9) fail(at, "record of " + std::to_string(len) + " bytes runs past the file");
-    const std::string_view body = std::string_view(bytes_).substr(at + 9, len);
+  const std::string_view records = std::string_view(bytes_).substr(sizeof kMagic, n - 2 * sizeof kMagic);
+  for_each_record(records, sizeof kMagic, path_, "", [&](std::uint8_t op, std::string_view body, std::uint64_t at) {
+    In in(body, at + 9, path_);
     if (op == static_cast<std::uint8_t>(Op::DataEnd)) {
-      In in(body, at + 9, f);
       const std::uint32_t want = in.u32();
       if (want != 0 && want != crc32(bytes_.data(), at)) fail(at, "data section CRC mismatch");
       in_summary = true;
     } else if (op == static_cast<std::uint8_t>(Op::Footer)) {
-      In in(body, at + 9, f);
       const std::uint64_t summary_start = in.u64();
       in.u64();
       const std::uint32_t want = in.u32();
@@ -353,31 +390,32 @@ void Reader::scan() {
         fail(at, "summary CRC mismatch");
       }
     } else if (op == static_cast<std::uint8_t>(Op::Statistics) && in_summary) {
-      In in(body, at + 9, f);
-      stats_.message_count = in.u64();
-      stats_.schema_count = in.u16();
-      stats_.channel_count = in.u32();
-      stats_.attachment_count = in.u32();
-      stats_.metadata_count = in.u32();
-      stats_.chunk_count = in.u32();
-      stats_.message_start_time = in.u64();
-      stats_.message_end_time = in.u64();
-      In counts(in.take(in.u32()), at, f);
-      while (!counts.done()) {
-        const std::uint16_t id = counts.u16();
-        stats_.channel_message_counts[id] = counts.u64();
-      }
-      have_stats_ = true;
+      read_statistics(in);
     } else if (!in_summary) {
       read_data_record(op, body, at);
     }
-    at += 9 + len;
+  });
+}
+
+void Reader::read_statistics(In& in) {
+  stats_.message_count = in.u64();
+  stats_.schema_count = in.u16();
+  stats_.channel_count = in.u32();
+  stats_.attachment_count = in.u32();
+  stats_.metadata_count = in.u32();
+  stats_.chunk_count = in.u32();
+  stats_.message_start_time = in.u64();
+  stats_.message_end_time = in.u64();
+  In counts(in.take(in.u32()), 0, path_);
+  while (!counts.done()) {
+    const std::uint16_t id = counts.u16();
+    stats_.channel_message_counts[id] = counts.u64();
   }
+  have_stats_ = true;
 }
 
 void Reader::read_data_record(std::uint8_t op, std::string_view body, std::uint64_t at) {
-  const std::function<void(std::uint64_t, const std::string&)> f = [this](std::uint64_t a, const std::string& p) { fail(a, p); };
-  In in(body, at + 9, f);
+  In in(body, at + 9, path_);
   switch (static_cast<Op>(op)) {
     case Op::Header:
       profile_ = in.str();
@@ -431,9 +469,10 @@ void Reader::read_data_record(std::uint8_t op, std::string_view body, std::uint6
   }
 }
 
+// The chunk's records, decompressed. Without `f`: checks the CRC and
+// registers the schemas and channels it holds; with `f`: its messages.
 void Reader::read_chunk(std::string_view body, std::uint64_t at, const std::function<void(const MessageView&)>* f) const {
-  const std::function<void(std::uint64_t, const std::string&)> failf = [this](std::uint64_t a, const std::string& p) { fail(a, p); };
-  In in(body, at + 9, failf);
+  In in(body, at + 9, path_);
   in.u64();
   in.u64();
   const std::uint64_t size = in.u64();
@@ -452,46 +491,23 @@ void Reader::read_chunk(std::string_view body, std::uint64_t at, const std::func
   }
   if (plain.size() != size) fail(at, "chunk holds " + std::to_string(plain.size()) + " bytes, says " + std::to_string(size));
   if (!f && want != 0 && want != crc32(plain.data(), plain.size())) fail(at, "chunk CRC mismatch");
-  std::size_t pos = 0;
-  while (pos < plain.size()) {
-    if (plain.size() - pos < 9) fail(at, "chunk: truncated record header at " + std::to_string(pos));
-    In head(std::string_view(plain).substr(pos, 9), at, failf);
-    const std::uint8_t op = head.u8();
-    const std::uint64_t len = head.u64();
-    if (len > plain.size() - pos - 9) fail(at, "chunk: record at " + std::to_string(pos) + " runs past the chunk");
-    const std::string_view rec = std::string_view(plain).substr(pos + 9, len);
+  for_each_record(plain, at, path_, "chunk", [&](std::uint8_t op, std::string_view rec, std::uint64_t) {
     if (op == static_cast<std::uint8_t>(Op::Message) && f) {
-      In m(rec, at, failf);
-      MessageView v;
-      v.channel_id = m.u16();
-      v.sequence = m.u32();
-      v.log_time = m.u64();
-      v.publish_time = m.u64();
-      v.data = m.rest();
-      (*f)(v);
+      (*f)(parse_message(rec, at, path_));
     } else if (!f && (op == static_cast<std::uint8_t>(Op::Schema) || op == static_cast<std::uint8_t>(Op::Channel))) {
       const_cast<Reader*>(this)->read_data_record(op, rec, at);
     }
-    pos += 9 + len;
-  }
+  });
 }
 
 void Reader::for_each_message(const std::function<void(const MessageView&)>& f) const {
-  const std::function<void(std::uint64_t, const std::string&)> failf = [this](std::uint64_t a, const std::string& p) { fail(a, p); };
   for (const auto& [at, end] : data_records_) {
     const std::string_view body = std::string_view(bytes_).substr(at + 9, end - at - 9);
     if (static_cast<std::uint8_t>(bytes_[at]) == static_cast<std::uint8_t>(Op::Chunk)) {
       read_chunk(body, at, &f);
-      continue;
+    } else {
+      f(parse_message(body, at, path_));
     }
-    In m(body, at, failf);
-    MessageView v;
-    v.channel_id = m.u16();
-    v.sequence = m.u32();
-    v.log_time = m.u64();
-    v.publish_time = m.u64();
-    v.data = m.rest();
-    f(v);
   }
 }
 

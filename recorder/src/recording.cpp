@@ -45,7 +45,8 @@ void Recording::add_plan(const std::string& plan_json, std::uint64_t time) {
 
 void Recording::add_frame(const SceneStatic& still, const SceneFrame& frame, std::uint64_t time) {
   if (!scene_channel_) return;
-  const std::string update = foxglove_scene_update(still, frame, time);
+  if (!scene_ || scene_->plan_size() != still.plan.size()) scene_.emplace(still);
+  const std::string update = scene_->update(frame, time);
   writer_.write(*scene_channel_, scene_sequence_++, time, time, update.data(), update.size());
 }
 

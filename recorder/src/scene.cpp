@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fmt/format.h>
+
+#include <iterator>
 #include <map>
 
 namespace rp::recorder {
@@ -35,85 +38,108 @@ std::string behavior_color(std::uint8_t behavior) {
 
 namespace {
 
-json fox_color(const std::string& hex, double alpha = 1.0) {
-  auto channel = [&hex](int i) { return std::stoi(hex.substr(1 + 2 * i, 2), nullptr, 16) / 255.0; };
-  return {{"r", channel(0)}, {"g", channel(1)}, {"b", channel(2)}, {"a", alpha}};
-}
-
-json fox_point(const geom::Vec2& p, double z = 0.0) {
-  return {{"x", p.x() * kFoxgloveMetresPerPx}, {"y", p.y() * kFoxgloveMetresPerPx}, {"z", z}};
-}
-
-json fox_pose(const geom::Vec2& p, double z = 0.0) {
-  return {{"position", fox_point(p, z)}, {"orientation", {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 1}}}};
-}
-
-json fox_line(int type, const std::vector<geom::Vec2>& points, const std::string& color, double thickness_px,
-              double alpha = 1.0) {
-  json pts = json::array();
-  for (const auto& p : points) pts.push_back(fox_point(p));
-  return {{"type", type},          {"pose", fox_pose({0, 0})}, {"thickness", thickness_px * kFoxgloveMetresPerPx},
-          {"scale_invariant", false}, {"points", pts},           {"color", fox_color(color, alpha)},
-          {"colors", json::array()},  {"indices", json::array()}};
-}
-
+// foxglove.SceneUpdate written as text: one per world sample, so built
+// without a JSON tree (which took a tenth of the recorder's CPU).
 constexpr int kLineStrip = 0, kLineLoop = 1;
 
-json fox_entity(const std::string& id, std::uint64_t time_ns, json body) {
-  json e = {{"timestamp", {{"sec", time_ns / 1000000000u}, {"nsec", time_ns % 1000000000u}}},
-            {"frame_id", "rp_world"},
-            {"id", id},
-            {"lifetime", {{"sec", 0}, {"nsec", 0}}},
-            {"frame_locked", false},
-            {"metadata", json::array()},
-            {"arrows", json::array()},
-            {"cubes", json::array()},
-            {"spheres", json::array()},
-            {"cylinders", json::array()},
-            {"lines", json::array()},
-            {"triangles", json::array()},
-            {"texts", json::array()},
-            {"models", json::array()}};
-  e.update(body);
-  return e;
+void put_color(std::string& out, const std::string& hex, double alpha) {
+  auto channel = [&hex](int i) { return std::stoi(hex.substr(1 + 2 * i, 2), nullptr, 16) / 255.0; };
+  fmt::format_to(std::back_inserter(out), R"({{"r":{},"g":{},"b":{},"a":{}}})", channel(0), channel(1), channel(2), alpha);
 }
 
-json fox_still(const SceneStatic& s, std::uint64_t t) {
-  json lines = json::array();
-  lines.push_back(fox_line(kLineLoop, {{0, 0}, {s.width, 0}, {s.width, s.height}, {0, s.height}}, "#000000", 2));
-  for (const auto& o : s.obstacles) lines.push_back(fox_line(kLineLoop, o, "#555555", 2));
-  std::vector<geom::Vec2> path;
-  for (const auto& p : s.plan) path.push_back(p.position());
-  json plan = json::array();
-  if (path.size() > 1) plan.push_back(fox_line(kLineStrip, path, "#2a9d3a", 1.5));
-  return json::array({fox_entity("workspace", t, {{"lines", lines}}), fox_entity("path", t, {{"lines", plan}})});
+void put_point(std::string& out, const geom::Vec2& p, double z = 0.0) {
+  fmt::format_to(std::back_inserter(out), R"({{"x":{},"y":{},"z":{}}})", p.x() * kFoxgloveMetresPerPx,
+                 p.y() * kFoxgloveMetresPerPx, z);
+}
+
+void put_pose(std::string& out, const geom::Vec2& p, double z = 0.0) {
+  out += R"({"position":)";
+  put_point(out, p, z);
+  out += R"(,"orientation":{"x":0,"y":0,"z":0,"w":1}})";
+}
+
+void put_line(std::string& out, int type, const std::vector<geom::Vec2>& points, const std::string& color,
+              double thickness_px, double alpha = 1.0) {
+  if (out.back() == '}') out += ',';
+  fmt::format_to(std::back_inserter(out), R"({{"type":{},"pose":)", type);
+  put_pose(out, {0, 0});
+  fmt::format_to(std::back_inserter(out), R"(,"thickness":{},"scale_invariant":false,"points":[)",
+                 thickness_px * kFoxgloveMetresPerPx);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) out += ',';
+    put_point(out, points[i]);
+  }
+  out += R"(],"color":)";
+  put_color(out, color, alpha);
+  out += R"(,"colors":[],"indices":[]})";
+}
+
+// One entity: `field` ("lines", "cylinders", "spheres") holds `items` (JSON
+// objects, comma-separated), every other primitive list empty.
+void put_entity(std::string& out, const char* id, std::uint64_t t, const std::string& field, const std::string& items) {
+  if (out.back() == '}') out += ',';
+  fmt::format_to(std::back_inserter(out),
+                 R"({{"timestamp":{{"sec":{},"nsec":{}}},"frame_id":"rp_world","id":"{}","lifetime":{{"sec":0,"nsec":0}},)"
+                 R"("frame_locked":false,"metadata":[])",
+                 t / 1000000000u, t % 1000000000u, id);
+  for (const char* f : {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"}) {
+    fmt::format_to(std::back_inserter(out), R"(,"{}":[{}])", f, f == field ? items : std::string());
+  }
+  out += '}';
 }
 
 }  // namespace
 
-std::string foxglove_scene_update(const SceneStatic& s, const SceneFrame& f, std::uint64_t t) {
-  json entities = fox_still(s, t);
-  json object = json::array({fox_line(kLineLoop, geom::transform(s.object, f.object), "#1f4e9c", 2),
-                             fox_line(kLineLoop, geom::transform(s.buffered_object, f.object), "#1f4e9c", 0.6, 0.5)});
-  entities.push_back(fox_entity("object", t, {{"lines", object}}));
-  const double d = s.robot_diameter * kFoxgloveMetresPerPx;
-  json robots = json::array();
+FoxgloveScene::FoxgloveScene(const SceneStatic& s) : still_(s) {
+  workspace_ = "{";
+  put_line(workspace_, kLineLoop, {{0, 0}, {s.width, 0}, {s.width, s.height}, {0, s.height}}, "#000000", 2);
+  for (const auto& o : s.obstacles) put_line(workspace_, kLineLoop, o, "#555555", 2);
+  workspace_.erase(0, 1);
+  std::vector<geom::Vec2> path;
+  for (const auto& p : s.plan) path.push_back(p.position());
+  if (path.size() > 1) {
+    path_ = "{";
+    put_line(path_, kLineStrip, path, "#2a9d3a", 1.5);
+    path_.erase(0, 1);
+  }
+}
+
+std::string FoxgloveScene::update(const SceneFrame& f, std::uint64_t t) const {
+  std::string out = R"({"deletions":[],"entities":[)";
+  out.reserve(4096 + 256 * f.robots.size());
+  put_entity(out, "workspace", t, "lines", workspace_);
+  put_entity(out, "path", t, "lines", path_);
+  std::string items = "{";
+  put_line(items, kLineLoop, geom::transform(still_.object, f.object), "#1f4e9c", 2);
+  put_line(items, kLineLoop, geom::transform(still_.buffered_object, f.object), "#1f4e9c", 0.6, 0.5);
+  put_entity(out, "object", t, "lines", items.substr(1));
+  const double d = still_.robot_diameter * kFoxgloveMetresPerPx;
+  items.clear();
   for (const auto& r : f.robots) {
-    robots.push_back({{"pose", fox_pose(r.position, d / 2)},
-                      {"size", {{"x", d}, {"y", d}, {"z", d}}},
-                      {"bottom_scale", 1},
-                      {"top_scale", 1},
-                      {"color", fox_color(r.lost ? "#000000" : behavior_color(r.behavior), r.lost ? 0.3 : 1.0)}});
+    if (!items.empty()) items += ',';
+    items += R"({"pose":)";
+    put_pose(items, r.position, d / 2);
+    fmt::format_to(std::back_inserter(items), R"(,"size":{{"x":{},"y":{},"z":{}}},"bottom_scale":1,"top_scale":1,"color":)", d, d, d);
+    put_color(items, r.lost ? "#000000" : behavior_color(r.behavior), r.lost ? 0.3 : 1.0);
+    items += '}';
   }
-  entities.push_back(fox_entity("robots", t, {{"cylinders", robots}}));
-  json targets = json::array();
+  put_entity(out, "robots", t, "cylinders", items);
+  items.clear();
   for (const auto& p : f.targets) {
-    targets.push_back({{"pose", fox_pose(p.point, 0.0)},
-                       {"size", {{"x", d / 2}, {"y", d / 2}, {"z", d / 2}}},
-                       {"color", fox_color("#000000", 0.8)}});
+    if (!items.empty()) items += ',';
+    items += R"({"pose":)";
+    put_pose(items, p.point);
+    fmt::format_to(std::back_inserter(items), R"(,"size":{{"x":{},"y":{},"z":{}}},"color":)", d / 2, d / 2, d / 2);
+    put_color(items, "#000000", 0.8);
+    items += '}';
   }
-  entities.push_back(fox_entity("targets", t, {{"spheres", targets}}));
-  return json{{"deletions", json::array()}, {"entities", entities}}.dump();
+  put_entity(out, "targets", t, "spheres", items);
+  out += "]}";
+  return out;
+}
+
+std::string foxglove_scene_update(const SceneStatic& s, const SceneFrame& f, std::uint64_t t) {
+  return FoxgloveScene(s).update(f, t);
 }
 
 const std::string& foxglove_scene_update_schema() {

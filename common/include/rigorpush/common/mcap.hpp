@@ -161,6 +161,10 @@ struct MessageView {
 /// Reads a whole MCAP file into memory and checks it: magic, record
 /// framing, every chunk's CRC, every attachment's CRC, the data-section CRC
 /// and the summary CRC where the writer set them.
+namespace detail {
+class In;
+}
+
 class Reader {
  public:
   explicit Reader(const std::string& path);
@@ -184,6 +188,7 @@ class Reader {
  private:
   void scan();
   void read_data_record(std::uint8_t op, std::string_view body, std::uint64_t at);
+  void read_statistics(detail::In& in);
   void read_chunk(std::string_view body, std::uint64_t at, const std::function<void(const MessageView&)>* f) const;
   [[noreturn]] void fail(std::uint64_t at, const std::string& problem) const;
 

@@ -53,6 +53,7 @@ class Recording {
   std::map<std::string, std::uint16_t> schemas_;                              ///< IDL type -> schema id
   std::map<std::string, std::pair<std::uint16_t, std::uint32_t>> channels_;  ///< topic -> (channel, next sequence)
   std::optional<std::uint16_t> scene_channel_;
+  std::optional<FoxgloveScene> scene_;  ///< remade when the plan arrives
   std::uint32_t scene_sequence_ = 0;
 };
 

@@ -62,9 +62,22 @@ struct SceneFrame {
 /// "#rrggbb" of a behaviour (rp::Behavior code), one table for every picture.
 std::string behavior_color(std::uint8_t behavior);
 
-/// A foxglove.SceneUpdate (JSON) of one frame, the still entities included
-/// so that a seek in Foxglove's 3D panel shows the whole scene at once.
-/// `time_ns`: the message's log time.
+/// foxglove.SceneUpdate messages (JSON) of a run's frames, the still
+/// entities included in each so that a seek in Foxglove's 3D panel shows the
+/// whole scene at once; their JSON made once.
+class FoxgloveScene {
+ public:
+  explicit FoxgloveScene(const SceneStatic& still);
+  /// `time_ns`: the message's log time.
+  std::string update(const SceneFrame& f, std::uint64_t time_ns) const;
+  std::size_t plan_size() const { return still_.plan.size(); }
+
+ private:
+  SceneStatic still_;
+  std::string workspace_, path_;  ///< their lines, JSON
+};
+
+/// One update without keeping the still part (tests, a single frame).
 std::string foxglove_scene_update(const SceneStatic& s, const SceneFrame& f, std::uint64_t time_ns);
 /// The JSON Schema of foxglove.SceneUpdate's fields used above.
 const std::string& foxglove_scene_update_schema();

@@ -15,17 +15,18 @@ namespace rp::recorder {
 /// The sample's CDR bytes, encapsulation header first (as on the wire).
 template <typename T>
 std::string to_cdr(const T& sample) {
-  typename dds::PubSubOf<T>::type type;
-  T copy = sample;  // the type support's interface takes a non-const pointer
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&copy)());
-  if (!type.serialize(&copy, &payload)) return {};
+  static thread_local typename dds::PubSubOf<T>::type type;
+  // The type support takes a non-const pointer; serializing reads only.
+  T* data = const_cast<T*>(&sample);
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(data)());
+  if (!type.serialize(data, &payload)) return {};
   return std::string(reinterpret_cast<const char*>(payload.data), payload.length);
 }
 
 /// Decodes CDR bytes; false (out unspecified) if they are not a T.
 template <typename T>
 bool from_cdr(std::string_view bytes, T& out) {
-  typename dds::PubSubOf<T>::type type;
+  static thread_local typename dds::PubSubOf<T>::type type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
   std::memcpy(payload.data, bytes.data(), bytes.size());
   payload.length = static_cast<std::uint32_t>(bytes.size());
