@@ -57,7 +57,7 @@ target_compile_definitions(system_test PRIVATE
   RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
   RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
-add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic
+add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic rp_record rp_replay rp_view rp_mcap_info
   rp_plan rp_plan_request rp_plan_bench inject_bad_samples)
 gtest_discover_tests(system_test
   DISCOVERY_TIMEOUT 30
@@ -75,7 +75,7 @@ target_compile_definitions(record_view_test PRIVATE
   RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
   RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RP_JS_DIR="${CMAKE_BINARY_DIR}/js")
-add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay rp_view)
+add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay rp_view rp_mcap_info)
 gtest_discover_tests(record_view_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

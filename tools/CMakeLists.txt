@@ -18,3 +18,6 @@ target_link_libraries(rp_scenario_gen_core PUBLIC rp_planner_core PRIVATE rp_opt
 
 add_executable(rp_scenario_gen scenario_gen.cpp)
 target_link_libraries(rp_scenario_gen PRIVATE rp_scenario_gen_core CLI11::CLI11 rp_options)
+
+add_executable(rp_mcap_info mcap_info.cpp)
+target_link_libraries(rp_mcap_info PRIVATE rp_mcap CLI11::CLI11 rp_options)

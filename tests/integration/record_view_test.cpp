@@ -84,6 +84,12 @@ TEST(System, ARecordedRunHoldsEverySampleTheRunCountedReadByAnIndependentReader)
   std::set<std::string> attached;
   for (const auto& a : c["attachments"]) attached.insert(a["name"]);
   EXPECT_EQ(attached, (std::set<std::string>{"exp1_rectangle.yaml", "plan.json"}));
+  // Our own reading agrees, and says it as `mcap info` would.
+  const std::string info = shell(kBin + "/rp_mcap_info '" + file + "' 2>&1; echo rc=$?");
+  EXPECT_NE(info.find("messages:    " + std::to_string(c["statistics"]["messageCount"].get<long>()) + " on 16 channels"),
+            std::string::npos) << info;
+  EXPECT_NE(info.find("rp::msg::World (cdr / omgidl)"), std::string::npos) << info;
+  EXPECT_NE(info.find("rc=0"), std::string::npos) << info;
 }
 
 TEST(System, AReplayedRecordingGivesAFreshReaderTheSameWorldSamplesInOrder) {
@@ -130,6 +136,9 @@ TEST(System, ReplayRefusesABadFileOrStepWithOneLine) {
   EXPECT_NE(out.find("bad magic"), std::string::npos) << out;
   EXPECT_NE(out.find("rc=2"), std::string::npos) << out;
   EXPECT_EQ(count_lines(out), 2u) << out;
+  const std::string info = shell(kBin + "/rp_mcap_info '" + bad + "' 2>&1; echo rc=$?");
+  EXPECT_NE(info.find("rp_mcap_info: " + bad + ": offset 0: not an MCAP file (bad magic)"), std::string::npos) << info;
+  EXPECT_NE(info.find("rc=2"), std::string::npos) << info;
 }
 
 namespace {

@@ -572,7 +572,8 @@ TEST(System, PlanCliPrintsThePlanAndWritesJsonAndSvg) {
 
 TEST(System, EveryExecutableHasHelp) {
   for (const char* exe : {"rp_planner", "rp_physics", "rp_controller", "rp_robot", "rp_scenario_check", "rp_traffic",
-                          "rp_plan", "rp_plan_request", "rp_plan_bench"}) {
+                          "rp_plan", "rp_plan_request", "rp_plan_bench", "rp_record", "rp_replay", "rp_view",
+                          "rp_mcap_info"}) {
     const std::string out = shell(std::string(RP_BIN_DIR) + "/" + exe + " --help 2>&1");
     EXPECT_NE(out.find("--"), std::string::npos) << exe;
   }
