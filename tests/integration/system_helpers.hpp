@@ -94,6 +94,19 @@ class BackgroundRun {
   /// Waits until the controller logs that the run started.
   bool wait_for_start(std::chrono::seconds limit) { return wait_for_log("run starts", limit); }
 
+  /// Waits until the run has stepped past `step` (its progress file), at
+  /// most `limit`: "run starts" comes before step 0, which waits for every
+  /// robot's first command.
+  bool wait_for_step(unsigned step, std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    while (std::chrono::steady_clock::now() < end) {
+      const std::string p = read_file(fs::path(out_) / "progress.txt");
+      if (p.rfind("step ", 0) == 0 && std::stoul(p.substr(5)) > step) return true;
+      std::this_thread::sleep_for(50ms);
+    }
+    return false;
+  }
+
   /// Waits until the controller's log says `text`, at most `limit`.
   bool wait_for_log(const std::string& text, std::chrono::seconds limit) {
     const auto end = std::chrono::steady_clock::now() + limit;

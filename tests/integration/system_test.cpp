@@ -652,7 +652,9 @@ TEST(System, AHostCutOffLongerThanTheLostRobotTimeoutLosesItsRobotsAndTheRunGoes
   // once ended while the link was still down).
   BackgroundRun run("partition_long",
                     "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 62 --hosts 3 --robot-timeout 2");
-  ASSERT_TRUE(run.wait_for_start(60s));
+  // Once it steps: a cut during step 0's wait for the robots' first
+  // commands only delays the start (seen once: no robot lost).
+  ASSERT_TRUE(run.wait_for_step(100, 60s));
   const std::string said = partition(62, 2, "--seconds 5");
   EXPECT_NE(said.find("link up"), std::string::npos) << said;
   const std::optional<RunResult> r = run.wait(180s);
