@@ -50,35 +50,32 @@ rp_unit_test(lockstep_follower_test unit/lockstep_follower_test.cpp rp_robot_cor
 add_executable(inject_bad_samples integration/inject_bad_samples.cpp)
 target_link_libraries(inject_bad_samples PRIVATE rp_dds rp_options)
 
-add_executable(system_test integration/system_test.cpp)
-target_link_libraries(system_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rp_options)
-target_compile_definitions(system_test PRIVATE
-  RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
-  RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
-add_dependencies(system_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic rp_record rp_replay rp_view rp_mcap_info
-  rp_plan rp_plan_request rp_plan_bench inject_bad_samples)
-gtest_discover_tests(system_test
-  DISCOVERY_TIMEOUT 30
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
+# One integration test executable: real processes, run one test at a time;
+# every executable and tool of ours built first.
+function(rp_integration_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rp_options)
+  target_compile_definitions(${name} PRIVATE
+    RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
+    RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    RP_JS_DIR="${CMAKE_BINARY_DIR}/js"
+    RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
+  add_dependencies(${name} rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic rp_record
+    rp_replay rp_view rp_mcap_info rp_plan rp_plan_request rp_plan_bench inject_bad_samples)
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 30
+    PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
+endfunction()
+
+rp_integration_test(system_test integration/system_test.cpp)
 
 # Recording, replay and the viewer, checked by independent tools from npm
 # (tests/js, installed into the build tree by launch_scripts/test.sh).
 foreach(f package.json package-lock.json mcap_check.mjs view_check.mjs)
   configure_file(js/${f} ${CMAKE_BINARY_DIR}/js/${f} COPYONLY)
 endforeach()
-add_executable(record_view_test integration/record_view_test.cpp)
-target_link_libraries(record_view_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json rp_options)
-target_compile_definitions(record_view_test PRIVATE
-  RP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
-  RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  RP_JS_DIR="${CMAKE_BINARY_DIR}/js")
-add_dependencies(record_view_test rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_record rp_replay rp_view rp_mcap_info)
-gtest_discover_tests(record_view_test
-  DISCOVERY_TIMEOUT 30
-  PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
+rp_integration_test(record_view_test integration/record_view_test.cpp)
 
 # The campaign's table tool (Python): resuming from a campaign.csv.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
