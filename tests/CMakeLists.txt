@@ -72,7 +72,7 @@ rp_integration_test(system_test integration/system_test.cpp)
 
 # Recording, replay and the viewer, checked by independent tools from npm
 # (tests/js, installed into the build tree by launch_scripts/test.sh).
-foreach(f package.json package-lock.json mcap_check.mjs view_check.mjs)
+foreach(f package.json package-lock.json mcap_check.mjs foxglove_check.mjs view_check.mjs)
   configure_file(js/${f} ${CMAKE_BINARY_DIR}/js/${f} COPYONLY)
 endforeach()
 rp_integration_test(record_view_test integration/record_view_test.cpp)

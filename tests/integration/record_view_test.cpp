@@ -22,6 +22,17 @@ json mcap_check(const std::string& file) {
   }
 }
 
+// Foxglove's reading of a file (tests/js/foxglove_check.mjs), as JSON.
+json foxglove_check(const std::string& file) {
+  const std::string out = shell("cd '" + kJs + "' && node foxglove_check.mjs '" + file + "' 2>&1");
+  try {
+    return json::parse(out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "foxglove_check: " << out;
+    return json::object();
+  }
+}
+
 // The samples a run counted per topic (its summary's traffic), per-robot
 // classes as they are.
 std::map<std::string, std::uint64_t> counted(const json& summary) {
@@ -84,6 +95,19 @@ TEST(System, ARecordedRunHoldsEverySampleTheRunCountedReadByAnIndependentReader)
   std::set<std::string> attached;
   for (const auto& a : c["attachments"]) attached.insert(a["name"]);
   EXPECT_EQ(attached, (std::set<std::string>{"exp1_rectangle.yaml", "plan.json"}));
+  // Foxglove's own decoder reads every DDS message from our IDL, and every
+  // scene update is valid against Foxglove's published schema.
+  const json fx = foxglove_check(file);
+  ASSERT_TRUE(fx.contains("decoded")) << fx.dump();
+  EXPECT_TRUE(fx["errors"].empty()) << fx.dump();
+  for (const auto& [topic, n] : c["perTopic"].items()) {
+    if (topic == "/scene") continue;
+    EXPECT_EQ(fx["decoded"].value(topic, 0), n.get<int>()) << topic;
+  }
+  EXPECT_EQ(fx["scenes"], c["perTopic"]["/scene"]);
+  EXPECT_EQ(fx["scenesValid"], fx["scenes"]);
+  EXPECT_EQ(fx["worldStep"].get<int>() + 1, r.summary["time_steps"].get<int>());
+  EXPECT_EQ(fx["worldRobots"], 3);
   // Our own reading agrees, and says it as `mcap info` would.
   const std::string info = shell(kBin + "/rp_mcap_info '" + file + "' 2>&1; echo rc=$?");
   EXPECT_NE(info.find("messages:    " + std::to_string(c["statistics"]["messageCount"].get<long>()) + " on 16 channels"),
