@@ -5,6 +5,7 @@
 # at each team size; prints the medians, the ratios to plain and the
 # recordings' sizes. Usage:
 #   launch_scripts/bench_record_view.sh [--robots "3 12 48"] [--runs 3] [--scenario FILE] [--out DIR]
+#                                       [--setups "plain record view page both"]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
@@ -12,19 +13,20 @@ robots="3 12 48"
 runs=3
 scenario="$root/scenarios/exp1_rectangle.yaml"
 out="$root/results/bench_record_view"
+setups="plain record view page both"
 while [ $# -gt 0 ]; do
   case "$1" in
     --robots) robots="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
     --scenario) scenario="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
+    --setups) setups="$2"; shift 2 ;;
     *) echo "bench_record_view: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
 js="$root/build/js"
 [ -d "$js/node_modules/playwright-core" ] || (cd "$js" && npm ci --no-audit --no-fund --loglevel=error)
 mkdir -p "$out"
-setups="plain record view page both"
 for n in $robots; do
   for r in $(seq "$runs"); do
     for s in $setups; do

@@ -262,11 +262,10 @@ fi
 record_pid=""
 if [ $record -eq 1 ]; then
   # First, so that it hears every sample from the plan request on; stopped
-  # last, so that it hears every node's report. At a lower priority than the
-  # run: on a machine short of cores the lockstep gets the CPU first, and the
-  # recorder's deep history (1024 samples a topic) waits for it to catch up
-  # (at 3 robots on 2 cores: 0.81 of the plain run's steps/s, against 0.43).
-  $netns_exec nice -n 10 "$bin/rp_record" "${common[@]}" --scenario "$scenario" --robots "$count" --out "$out/run.mcap" \
+  # last, so that it hears every node's report. Not at a lower priority: a
+  # starved recorder fell behind the robots' small shared-memory segments,
+  # whose buffers are then reused under it (77 requests lost in one run).
+  $netns_exec "$bin/rp_record" "${common[@]}" --scenario "$scenario" --robots "$count" --out "$out/run.mcap" \
     >"$out/logs/record.log" 2>&1 &
   record_pid=$!
   for _ in $(seq 100); do grep -q "recording every" "$out/logs/record.log" 2>/dev/null && break; sleep 0.1; done
@@ -278,6 +277,7 @@ if [ $record -eq 1 ]; then
 fi
 view_pid=""
 if [ -n "$view_port" ]; then
+  # At a lower priority than the run (a frame it misses is drawn by the next).
   nice -n 10 "$bin/rp_view" "${common[@]}" --scenario "$scenario" --robots "$count" --port "$view_port" >"$out/logs/view.log" 2>&1 &
   view_pid=$!
   for _ in $(seq 100); do grep -q "rp_view: " "$out/logs/view.log" 2>/dev/null && break; kill -0 "$view_pid" 2>/dev/null || break; sleep 0.1; done
@@ -297,6 +297,14 @@ controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "
 [ -n "$register_timeout" ] && controller_args+=(--register-timeout "$register_timeout")
 start controller "$bin/rp_controller" "${common[@]}" "${controller_args[@]}"
 controller_pid="${pids[$(( ${#pids[@]} - 1 ))]}"
+if [ -n "$record_pid" ]; then
+  # The robots once the recorder reads every topic the physics server and
+  # the controller write (it says so): then it hears the first replies and
+  # states too. Only the readers' side can tell who matched whom.
+  for _ in $(seq 100); do grep -q "hears the run's writers" "$out/logs/record.log" 2>/dev/null && break; sleep 0.1; done
+  grep -q "hears the run's writers" "$out/logs/record.log" 2>/dev/null ||
+    echo "run_experiment: the recorder does not read every topic of the run after 10 s; starting the robots anyway" >&2
+fi
 core_netns_exec="$netns_exec"
 # A robot waits for the controller as long as the controller waits for it.
 robot_args=()

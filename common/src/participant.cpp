@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 #include <mutex>
 #include <set>
 
@@ -295,5 +296,13 @@ bool Waiter::wait(std::chrono::microseconds timeout) {
 void Waiter::stop() { guard_.set_trigger_value(true); }
 
 bool Waiter::stopped() const { return guard_.get_trigger_value(); }
+
+bool wait_until(const std::function<bool()>& done, std::chrono::duration<double> timeout, Waiter& waiter) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(timeout);
+  while (!done() && std::chrono::steady_clock::now() < end && !waiter.stopped()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return done();
+}
 
 }  // namespace rp::dds

@@ -173,8 +173,14 @@ int RecordNode::run() {
     m.taps->drain(batch);
     m.queue.push(std::move(batch));
   };
+  bool heard = false;
   while (m.waiter.wait(kPollPeriod)) {
     drain();
+    if (!heard && m.taps->hears_core_writers()) {
+      heard = true;  // run_experiment.sh starts the robots on this line
+      std::printf("rp_record: hears the run's writers (world, states and replies of robots 1-%d)\n", m.opts.robots);
+      std::fflush(stdout);
+    }
     if (m.opts.seconds > 0 && Clock::now() - start >= std::chrono::duration<double>(m.opts.seconds)) break;
   }
   drain();  // what arrived with the stop

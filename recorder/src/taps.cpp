@@ -15,6 +15,7 @@ std::uint64_t now_ns() {
 struct Taps::Tap {
   virtual ~Tap() = default;
   virtual void drain(std::vector<Item>& out, std::uint64_t& clock) = 0;
+  virtual int matched() const = 0;
 };
 
 template <typename T>
@@ -33,6 +34,7 @@ struct Taps::TypedTap final : Taps::Tap {
       if (on_sample) on_sample(sample);
     }
   }
+  int matched() const override { return reader.matched(); }
   dds::Reader<T> reader;
   std::function<void(const T&)> on_sample;
   std::string topic_, type_;
@@ -46,10 +48,21 @@ Taps::TypedTap<T>& Taps::tap(const std::string& topic, dds::Qos qos) {
   return ref;
 }
 
-void Taps::tap_robot(std::uint16_t id) {
+void Taps::tap_robot(std::uint16_t id, bool core) {
   if (!robots_.insert(id).second) return;
-  if (set_ == TapSet::All) tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Record);
-  tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Record);
+  if (set_ == TapSet::All) {
+    auto& state = tap<msg::RobotState>(topics::robot_state(id), dds::Qos::Record);
+    if (core) core_.push_back(&state);
+  }
+  auto& reply = tap<msg::GcReply>(topics::robot_gc_reply(id), dds::Qos::Record);
+  if (core) core_.push_back(&reply);
+}
+
+bool Taps::hears_core_writers() const {
+  for (const Tap* t : core_) {
+    if (t->matched() < 1) return false;
+  }
+  return true;
 }
 
 Taps::Taps(dds::Participant& p, TapSet set, int robots) : participant_(p), set_(set) {
@@ -57,7 +70,7 @@ Taps::Taps(dds::Participant& p, TapSet set, int robots) : participant_(p), set_(
   // follows another quickly is heard too.
   tap<msg::PlanReply>(topics::kPlanReply, dds::Qos::Collect);
   tap<msg::RunStatus>(topics::kRunStatus, dds::Qos::Collect);
-  tap<msg::World>(topics::kWorld, dds::Qos::Record);
+  core_.push_back(&tap<msg::World>(topics::kWorld, dds::Qos::Record));
   tap<msg::Fleet>(topics::kFleet, dds::Qos::Collect).on_sample = [this](const msg::Fleet& f) {
     for (const auto& m : f.members()) pending_robots_.push_back(m.id());
   };
@@ -68,7 +81,7 @@ Taps::Taps(dds::Participant& p, TapSet set, int robots) : participant_(p), set_(
     tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::Record);
     tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::Record);
   }
-  for (int id = 1; id <= robots; ++id) tap_robot(static_cast<std::uint16_t>(id));
+  for (int id = 1; id <= robots; ++id) tap_robot(static_cast<std::uint16_t>(id), true);
 }
 
 Taps::~Taps() = default;

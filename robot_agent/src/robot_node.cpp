@@ -144,12 +144,9 @@ struct RobotNode::Impl {
   // A request written before a reader matched reaches nobody; the first
   // one is re-sent anyway, but a recorder would miss it.
   void await_request_readers() {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(opts.common.peer_timeout_s);
-    while (request_writer.matched() < opts.expect_readers && std::chrono::steady_clock::now() < deadline &&
-           !waiter.stopped()) {
-      waiter.wait(std::chrono::milliseconds(5));
-    }
-    if (request_writer.matched() < opts.expect_readers && !waiter.stopped()) {
+    const bool all = dds::wait_until([this] { return request_writer.matched() >= opts.expect_readers; },
+                                     std::chrono::duration<double>(opts.common.peer_timeout_s), waiter);
+    if (!all && !waiter.stopped()) {
       spdlog::warn("{} of {} readers of the requests matched after {} s; registering anyway", request_writer.matched(),
                    opts.expect_readers, opts.common.peer_timeout_s);
     }

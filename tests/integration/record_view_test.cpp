@@ -55,11 +55,6 @@ std::map<std::string, std::uint64_t> recorded(const json& check) {
 
 }  // namespace
 
-// Every topic's count is the run's, with one exception not understood yet
-// (docs/record_replay.md, "Known gaps"): the controller's answers to the
-// robots' last requests, after the run completed (RunOver), reach the
-// recorder in about three runs of five; in the others 1-4 of them are
-// counted by the controller and never heard, on shm and udp alike.
 TEST(System, ARecordedRunHoldsEverySampleTheRunCountedReadByAnIndependentReader) {
   const RunResult r = run_experiment(
       "recorded", "--scenario scenarios/exp1_rectangle.yaml --robots 3 --domain 66 --record --quiet");
@@ -73,12 +68,7 @@ TEST(System, ARecordedRunHoldsEverySampleTheRunCountedReadByAnIndependentReader)
   const auto rec = recorded(c);
   for (const auto& [topic, n] : counted(r.summary)) {
     ASSERT_TRUE(rec.count(topic)) << topic << " not recorded";
-    if (topic == "rp/robot_*/gc_reply") {
-      EXPECT_LE(rec.at(topic), n) << topic;
-      EXPECT_GE(rec.at(topic) + 3 * 2, n) << topic;  // at most the last answers of 3 robots (2 each)
-    } else {
-      EXPECT_EQ(rec.at(topic), n) << topic;
-    }
+    EXPECT_EQ(rec.at(topic), n) << topic;
   }
   EXPECT_EQ(rec.at("/scene"), rec.at("rp/world"));  // a scene update per world sample
   EXPECT_EQ(rec.at("rp/node_report"), 5u);          // planner, physics, 3 robots

@@ -40,6 +40,10 @@ class Taps {
   ~Taps();
   /// Appends every sample taken since the last call to `out`.
   void drain(std::vector<Item>& out);
+  /// True once the world topic and every per-robot topic of robots 1..N
+  /// (the physics server's and the controller's writers, made before any
+  /// robot) have a matched writer.
+  bool hears_core_writers() const;
 
  private:
   struct Tap;
@@ -47,11 +51,12 @@ class Taps {
   struct TypedTap;
   template <typename T>
   TypedTap<T>& tap(const std::string& topic, dds::Qos qos);
-  void tap_robot(std::uint16_t id);
+  void tap_robot(std::uint16_t id, bool core = false);
 
   dds::Participant& participant_;
   TapSet set_;
   std::vector<std::unique_ptr<Tap>> taps_;
+  std::vector<const Tap*> core_;  ///< the taps hears_core_writers() looks at
   std::set<std::uint16_t> robots_;
   std::vector<std::uint16_t> pending_robots_;
   std::uint64_t clock_ = 0;

@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -200,6 +201,7 @@ class PerRobotWriters {
   /// A writer already made (std::out_of_range otherwise).
   const Writer<T>& at(std::uint16_t id) const { return writers_.at(id); }
 
+
  private:
   Participant& participant_;
   TopicOf topic_;
@@ -306,6 +308,11 @@ class Waiter {
   fdds::GuardCondition guard_;
   std::vector<fdds::DataReader*> readers_;
 };
+
+/// Waits in 5-ms slices until `done()` holds, `timeout` passes or the
+/// waiter is stopped; returns done(). For waits on matching (a robot's
+/// first readers), which no condition signals.
+bool wait_until(const std::function<bool()>& done, std::chrono::duration<double> timeout, Waiter& waiter);
 
 // ---- implementation of the templates ------------------------------------
 
