@@ -103,27 +103,30 @@ struct RecordNode::Impl {
     while (queue.pop_all(batch)) {
       for (const Item& i : batch) {
         recording.add_sample(i.topic, i.type, i.cdr, i.log_time, i.publish_time);
-        note_world_step(i);
+        if (i.topic == topics::kWorld) {
+          // Decoded once, for the missed-step count and the scene.
+          msg::World w;
+          if (!from_cdr(i.cdr, w)) continue;
+          note_world_step(w.step());
+          if (tracker) recording.add_frame(tracker->still(), tracker->on_world(frame_of(w)), i.log_time);
+          continue;
+        }
         if (i.topic == topics::kPlanReply) {
           msg::PlanReply r;
           if (from_cdr(i.cdr, r)) recording.add_plan(plan_json(r), i.log_time);
         }
-        if (!tracker) continue;
-        if (auto frame = feed(*tracker, i.topic, i.cdr)) recording.add_frame(tracker->still(), *frame, i.log_time);
+        if (tracker) feed(*tracker, i.topic, i.cdr);
       }
       batch.clear();
     }
   }
 
   // Steps the world skipped in what was heard: a best-effort sample missed.
-  void note_world_step(const Item& i) {
-    if (i.topic != topics::kWorld) return;
-    msg::World w;
-    if (!from_cdr(i.cdr, w)) return;
-    if (have_step && w.step() > last_step + 1) missed_steps += w.step() - last_step - 1;
-    if (!have_step) first_step = w.step();
+  void note_world_step(std::uint32_t step) {
+    if (have_step && step > last_step + 1) missed_steps += step - last_step - 1;
+    if (!have_step) first_step = step;
     have_step = true;
-    last_step = std::max(last_step, w.step());
+    last_step = std::max(last_step, step);
   }
 
   void report() {

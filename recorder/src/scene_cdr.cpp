@@ -17,6 +17,8 @@ std::string_view robot_suffix(const std::string& topic) {
   return slash == std::string::npos ? std::string_view{} : std::string_view(topic).substr(slash);
 }
 
+}  // namespace
+
 SceneFrame frame_of(const msg::World& w) {
   SceneFrame f;
   f.step = w.step();
@@ -24,8 +26,6 @@ SceneFrame frame_of(const msg::World& w) {
   for (const auto& r : w.robots()) f.robots.push_back({r.id(), r.behavior(), r.lost(), dds::from_msg(r.position())});
   return f;
 }
-
-}  // namespace
 
 std::string type_of_topic(const std::string& topic) {
   static const std::map<std::string, std::string> types{

@@ -31,17 +31,17 @@ std::string frame_json(const recorder::SceneFrame& f, std::uint64_t log_time, st
 void take_sample(SceneTracker& tracker, FrameStore& store, const std::string& topic, std::string_view cdr,
                  std::uint64_t log_time, std::uint64_t& t0) {
   const bool had_plan = tracker.have_plan();
-  const auto before = tracker.last_frame();
+  const auto step_before = tracker.last_step();
+  const std::uint8_t phase_before = tracker.phase();
   // A world sample the lockstep re-sent repeats its step: one frame a step.
-  if (auto f = recorder::feed(tracker, topic, cdr); f && !(before && before->step == f->step)) {
+  if (auto f = recorder::feed(tracker, topic, cdr); f && step_before != f->step) {
     store.append(frame_json(*f, log_time, t0));
   }
   if (!had_plan && tracker.have_plan()) store.set_still(recorder::view_static_json(tracker.still()).dump());
   // The run's end arrives after its last world sample: that frame again,
   // with the final phase, so the page says how the run ended.
-  const auto after = tracker.last_frame();
-  if (before && after && topic == topics::kRunStatus && after->phase != before->phase) {
-    store.append(frame_json(*after, log_time, t0));
+  if (step_before && topic == topics::kRunStatus && tracker.phase() != phase_before) {
+    store.append(frame_json(*tracker.last_frame(), log_time, t0));
   }
 }
 

@@ -122,6 +122,10 @@ class SceneTracker {
   /// The last world sample's frame with the status as it is now (a run's
   /// end comes after its last world sample); nullopt before any.
   std::optional<SceneFrame> last_frame() const;
+  /// The last world sample's step (nullopt before any) and the run's phase
+  /// now: what last_frame() would say, without copying the frame.
+  std::optional<std::uint32_t> last_step() const { return last_ ? std::optional(last_->step) : std::nullopt; }
+  std::uint8_t phase() const { return phase_; }
 
  private:
   SceneStatic still_;

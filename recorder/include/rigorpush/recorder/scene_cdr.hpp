@@ -48,6 +48,10 @@ int robot_of_topic(const std::string& topic);
 std::optional<SceneFrame> feed(SceneTracker& tracker, const std::string& topic, std::string_view cdr,
                                bool* bad = nullptr);
 
+/// A world sample's frame: step, M's pose, the robots (the rest is the
+/// tracker's to fill in).
+SceneFrame frame_of(const msg::World& w);
+
 /// The plan attachment's JSON: poses [x, y, theta] and the reply's figures.
 std::string plan_json(const msg::PlanReply& reply);
 
