@@ -6,6 +6,7 @@ add_library(rp_common STATIC
   src/push_rule.cpp
   src/reachability.cpp
   src/scenario.cpp
+  src/sender_check.cpp
   src/svg.cpp
   src/traffic.cpp)
 target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -26,4 +27,5 @@ add_library(rp_dds STATIC
   src/node_report.cpp)
 target_include_directories(rp_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rp_dds PUBLIC rp_common rp_idl fastrtps fastcdr CLI11::CLI11 spdlog::spdlog PRIVATE rp_options)
-target_compile_definitions(rp_dds PRIVATE RP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/rigorpush_qos.xml")
+target_compile_definitions(rp_dds PRIVATE RP_DEFAULT_QOS_FILE="${PROJECT_SOURCE_DIR}/config/rigorpush_qos.xml"
+                                          RP_DEFAULT_CERTS_DIR="${PROJECT_BINARY_DIR}/certs")

@@ -31,6 +31,8 @@ hop_log=0
 quiet=0
 record=0
 view_port=""
+secure=0
+certs="${RP_CERTS_DIR:-$root/build/certs}"
 
 usage() {
   cat <<EOF
@@ -39,7 +41,7 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         [--hosts K | --remote-robots] [--register-timeout SECONDS]
                         [--timeout SECONDS] [--robot-timeout SECONDS]
                         [--log-level LEVEL] [--max-steps N] [--capture] [--robot-trace] [--hop-log] [--quiet]
-                        [--record] [--view PORT]
+                        [--record] [--view PORT] [--secure [--certs DIR]]
 
   --scenario FILE       scenario YAML (default: scenarios/exp1_rectangle.yaml)
   --robots N            robot processes to start (default: the scenario's robots.count)
@@ -76,6 +78,13 @@ usage: $(basename "$0") [--scenario FILE] [--robots N] [--out DIR] [--seed S] [-
                         it with rp_replay, watch it with rp_view --replay, or open it in Foxglove
   --view PORT           watch the run in a browser at http://127.0.0.1:PORT/ (rp_view, live; stopped
                         with the run: watch a recording again with rp_view --replay DIR/run.mcap)
+  --secure              DDS Security: every process authenticates with its own certificate, obeys
+                        its signed permissions (a robot writes only its own commands and requests and
+                        reads only its own state and replies) and encrypts discovery, every RTPS
+                        message and the user data; make_certs.sh is run first (docs/security.md).
+                        With simple or core discovery
+  --certs DIR           with --secure: the certificates (default: \$RP_CERTS_DIR or build/certs);
+                        identities the run needs and DIR lacks are added
   --hop-log             every process keeps the times of its lockstep hops and writes
                         DIR/logs/hops_<process>.csv at its end; launch_scripts/hop_times.py DIR
                         prints where a step's time goes
@@ -111,6 +120,8 @@ while [ $# -gt 0 ]; do
     --quiet) quiet=1; shift ;;
     --record) record=1; shift ;;
     --view) view_port="$2"; shift 2 ;;
+    --secure) secure=1; shift ;;
+    --certs) certs="$2"; shift 2 ;;
     --inject-loss) inject_loss="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "run_experiment: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -166,6 +177,11 @@ if [ -n "$view_port" ]; then
   [ "$hosts" = 0 ] || { echo "run_experiment: --view: the page would be served inside the core host's namespace, out of the browser's reach; use --record and rp_view --replay" >&2; exit 2; }
 fi
 
+if [ $secure -eq 1 ] && [ "$discovery" = server ]; then
+  echo "run_experiment: --secure with --discovery server: the Discovery Server has no identity of its own here; use --discovery core (or simple)" >&2
+  exit 2
+fi
+
 # Refuse a bad scenario before starting anything.
 count_args=()
 [ -n "$robots" ] && count_args=(--robots "$robots")
@@ -188,6 +204,14 @@ case "$discovery_server" in
 esac
 common=(--domain "$domain" --transport "$transport" --log-level "$log_level" --inject-loss "$inject_loss"
   --discovery "$discovery" --discovery-server "$discovery_server" --core-host "$core_ip")
+if [ $secure -eq 1 ]; then
+  if ! made="$("$here/make_certs.sh" --dir "$certs" --robots "$count")"; then
+    echo "run_experiment: --secure: make_certs.sh failed" >&2
+    exit 2
+  fi
+  certs="$(cd "$certs" && pwd)"
+  common+=(--secure --certs "$certs")
+fi
 pids=()
 names=()
 [ $hop_log -eq 1 ] && export RP_HOP_LOG="$out/logs"
@@ -228,8 +252,9 @@ mkdir -p "$run_dir"
 run_file="$run_dir/domain_${domain}.env"
 scenario_abs="$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")"
 out_abs="$(cd "$out" && pwd)"
-printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\nRP_HOSTS=%q\nRP_CORE_HOST=%q\n' \
-  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" "$hosts" "$core_ip" >"$run_file"
+printf 'RP_SCENARIO=%q\nRP_TRANSPORT=%q\nRP_OUT=%q\nRP_LOG_LEVEL=%q\nRP_DISCOVERY=%q\nRP_DISCOVERY_SERVER=%q\nRP_HOSTS=%q\nRP_CORE_HOST=%q\nRP_SECURE=%q\nRP_CERTS=%q\n' \
+  "$scenario_abs" "$transport" "$out_abs" "$log_level" "$discovery" "$discovery_server" "$hosts" "$core_ip" \
+  "$secure" "$certs" >"$run_file"
 
 capture_pid=""
 if [ $capture -eq 1 ]; then
@@ -322,7 +347,9 @@ netns_exec="$core_netns_exec"
 where=""
 [ "$hosts" != 0 ] && where=", core host $core_ip and $hosts robot hosts"
 [ $remote_robots -eq 1 ] && where=", robots to join from elsewhere through $discovery_server"
-echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery$where): ${#pids[@]} processes started"
+secured=""
+[ $secure -eq 1 ] && secured=", secure"
+echo "run_experiment: $name with $count robots (seed $seed, domain $domain, $transport, $discovery discovery$secured$where): ${#pids[@]} processes started"
 
 # The controller's DIR/progress.txt: refreshed in place on a terminal,
 # a plain line every 10 s otherwise.

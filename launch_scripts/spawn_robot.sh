@@ -18,13 +18,15 @@ scenario=""
 count=1
 log_dir=""
 log_level=info
+secure=""
+certs=""
 
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server|core] [--discovery-server IP:PORT]
-                        [--host I]
+                        [--host I] [--secure [--certs DIR]]
        $(basename "$0") (--join IP:PORT | --join-core IP) --scenario FILE --id N [--count M] [--domain D]
-                        [--log-dir DIR] [--log-level LEVEL]
+                        [--log-dir DIR] [--log-level LEVEL] [--secure --certs DIR]
 
   --domain D   domain of the running experiment (default: 0)
   --id N       robot id (default: one more than the highest id of the run)
@@ -33,6 +35,10 @@ usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server|core] [
                server it joins through the run's Discovery Server)
   --host I     with a run of run_experiment.sh --hosts K: start the robot on
                emulated robot host I (default: (id - 1) mod K + 1)
+  --secure, --certs DIR
+               DDS Security with the identity robot_<id> from DIR (made there
+               with make_certs.sh if missing). The first form follows the run:
+               a --secure run's robots are secure, with its certificates
 
 The first form adds a robot to an experiment that run_experiment.sh started
 on this machine; its log goes to the run's DIR/logs/robot_<id>.log.
@@ -59,10 +65,23 @@ while [ $# -gt 0 ]; do
     --count) count="$2"; shift 2 ;;
     --log-dir) log_dir="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
+    --secure) secure=1; shift ;;
+    --certs) certs="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "spawn_robot: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+
+# make_secure FIRST LAST: with --secure, the identities robot_FIRST ...
+# robot_LAST made where missing, and the robots' flags in secure_args.
+secure_args=()
+make_secure() {
+  [ "$secure" = 1 ] || return 0
+  certs="${certs:-${RP_CERTS_DIR:-$root/build/certs}}"
+  "$here/make_certs.sh" --dir "$certs" --robots 0 --ids "$1-$2" >/dev/null ||
+    { echo "spawn_robot: --secure: make_certs.sh failed" >&2; exit 2; }
+  secure_args=(--secure --certs "$(cd "$certs" && pwd)")
+}
 
 if [ -n "$join" ] || [ -n "$join_core" ]; then
   [ -z "$join" ] || [ -z "$join_core" ] || { echo "spawn_robot: --join and --join-core: choose one" >&2; exit 2; }
@@ -75,9 +94,10 @@ if [ -n "$join" ] || [ -n "$join_core" ]; then
   done
   log_dir="${log_dir:-.}"
   mkdir -p "$log_dir"
+  make_secure "$id" $((id + count - 1))
   for i in $(seq "$id" $((id + count - 1))); do
     nohup "$bin/rp_robot" --domain "$domain" --transport udp --log-level "$log_level" \
-      "${how[@]}" --scenario "$scenario" --id "$i" >"$log_dir/robot_$i.log" 2>&1 &
+      "${how[@]}" "${secure_args[@]}" --scenario "$scenario" --id "$i" >"$log_dir/robot_$i.log" 2>&1 &
     echo "spawn_robot: robot $i started (pid $!), log $log_dir/robot_$i.log"
   done
   exit 0
@@ -89,7 +109,9 @@ if [ ! -f "$run_file" ]; then
   exit 2
 fi
 # shellcheck source=/dev/null
-. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER, RP_HOSTS, RP_CORE_HOST
+. "$run_file"   # RP_SCENARIO, RP_TRANSPORT, RP_OUT, RP_LOG_LEVEL, RP_DISCOVERY, RP_DISCOVERY_SERVER, RP_HOSTS, RP_CORE_HOST, RP_SECURE, RP_CERTS
+[ -n "$secure" ] || secure="${RP_SECURE:-0}"
+[ -n "$certs" ] || certs="${RP_CERTS:-}"
 [ -n "$discovery" ] || discovery="${RP_DISCOVERY:-simple}"
 [ -n "$discovery_server" ] || discovery_server="${RP_DISCOVERY_SERVER:-127.0.0.1:$((7000 + domain))}"
 
@@ -124,7 +146,8 @@ elif [ -n "$host" ]; then
   echo "spawn_robot: --host: the run on domain $domain was not started with --hosts" >&2
   exit 2
 fi
+make_secure "$id" "$id"
 nohup $netns_exec "$bin/rp_robot" --domain "$domain" --transport "$RP_TRANSPORT" --log-level "$RP_LOG_LEVEL" \
   --discovery "$discovery" --discovery-server "$discovery_server" --core-host "${RP_CORE_HOST:-127.0.0.1}" \
-  --scenario "$RP_SCENARIO" --id "$id" >"$log" 2>&1 &
+  "${secure_args[@]}" --scenario "$RP_SCENARIO" --id "$id" >"$log" 2>&1 &
 echo "spawn_robot: robot $id started (pid $!), log $log"

@@ -27,8 +27,9 @@ struct Watched {
 
 template <typename T>
 struct WatchedTopic final : Watched {
-  WatchedTopic(rp::dds::Participant& p, const std::string& topic, rp::dds::Qos qos, std::string cls)
-      : reader(p, topic, qos), type(typename rp::dds::PubSubOf<T>::type()), cls_(std::move(cls)) {}
+  WatchedTopic(rp::dds::Participant& p, const std::string& topic, rp::dds::Qos qos, std::string cls,
+               const std::string& partition)
+      : reader(p, topic, qos, partition), type(typename rp::dds::PubSubOf<T>::type()), cls_(std::move(cls)) {}
   void drain(rp::TrafficCounter& counter) override {
     T sample;
     while (reader.take(sample)) {
@@ -94,17 +95,18 @@ int main(int argc, char** argv) {
     rp::msg::RunStatus status;
     bool have_status = false;
     std::map<std::uint16_t, bool> robots;  // robots whose per-robot topics are watched
-    auto watch = [&](auto* tag, const std::string& topic, rp::dds::Qos qos, const std::string& cls) {
+    auto watch = [&](auto* tag, const std::string& topic, rp::dds::Qos qos, const std::string& cls,
+                     const std::string& partition = "") {
       using T = std::remove_pointer_t<decltype(tag)>;
-      auto w = std::make_unique<WatchedTopic<T>>(p, topic, qos, cls);
+      auto w = std::make_unique<WatchedTopic<T>>(p, topic, qos, cls, partition);
       waiter.attach(w->reader);
       watched.push_back(std::move(w));
     };
     watch(static_cast<rp::msg::World*>(nullptr), rp::topics::kWorld, rp::dds::Qos::Lockstep, rp::topics::kWorld);
     watch(static_cast<rp::msg::RobotCommand*>(nullptr), rp::topics::kRobotCommand, rp::dds::Qos::LockstepKeyed,
-          rp::topics::kRobotCommand);
+          rp::topics::kRobotCommand, rp::topics::kRobotPartitions);
     watch(static_cast<rp::msg::GcRequest*>(nullptr), rp::topics::kGcRequest, rp::dds::Qos::LockstepKeyed,
-          rp::topics::kGcRequest);
+          rp::topics::kGcRequest, rp::topics::kRobotPartitions);
     watch(static_cast<rp::msg::Contacts*>(nullptr), rp::topics::kContact, rp::dds::Qos::Step, rp::topics::kContact);
 
     const auto start = Clock::now();

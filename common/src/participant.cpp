@@ -1,6 +1,9 @@
 #include "rigorpush/common/dds/participant.hpp"
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
@@ -13,6 +16,10 @@
 #include <thread>
 #include <mutex>
 #include <set>
+
+#ifndef RP_DEFAULT_CERTS_DIR
+#define RP_DEFAULT_CERTS_DIR "build/certs"
+#endif
 
 #ifndef RP_DEFAULT_QOS_FILE
 #define RP_DEFAULT_QOS_FILE "config/rigorpush_qos.xml"
@@ -169,10 +176,71 @@ void make_core_peer(fdds::DomainParticipantQos& qos, int domain, const std::stri
   }
 }
 
+WriterGuid to_writer_guid(const eprosima::fastrtps::rtps::GUID_t& g) {
+  WriterGuid out{};
+  std::copy(g.guidPrefix.value, g.guidPrefix.value + 12, out.begin());
+  std::copy(g.entityId.value, g.entityId.value + 4, out.begin() + 12);
+  return out;
+}
+
 }  // namespace
 
+std::string resolve_certs_dir(const std::string& requested) {
+  if (!requested.empty()) return requested;
+  if (const char* env = std::getenv("RP_CERTS_DIR"); env && *env) return env;
+  return RP_DEFAULT_CERTS_DIR;
+}
+
+std::vector<std::pair<std::string, std::string>> security_properties(const std::string& certs_dir,
+                                                                      const std::string& identity) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(certs_dir);
+  const auto file = [&](const fs::path& rel) {
+    const fs::path f = dir / rel;
+    if (!fs::exists(f)) {
+      throw std::runtime_error("--certs " + certs_dir + ": " + rel.string() +
+                               " not found (create it with launch_scripts/make_certs.sh --dir " + certs_dir + ")");
+    }
+    return "file://" + f.string();
+  };
+  if (identity.empty()) throw std::runtime_error("--secure: this process has no identity");
+  const std::string pki = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string acl = "dds.sec.access.builtin.Access-Permissions.";
+  return {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
+          {pki + "identity_ca", file("ca.pem")},
+          {pki + "identity_certificate", file(fs::path(identity) / "cert.pem")},
+          {pki + "private_key", file(fs::path(identity) / "key.pem")},
+          {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+          {acl + "permissions_ca", file("ca.pem")},
+          {acl + "governance", file("governance.p7s")},
+          {acl + "permissions", file(fs::path(identity) / "permissions.p7s")},
+          {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
+}
+
+// Learns the partitions of every remote writer, for sender().
+class Participant::DiscoveryListener : public fdds::DomainParticipantListener {
+ public:
+  explicit DiscoveryListener(WriterRobots& robots) : robots_(robots) {}
+  void on_publisher_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using Info = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    const WriterGuid guid = to_writer_guid(info.info.guid());
+    if (info.status == Info::REMOVED_WRITER) {
+      robots_.on_removed(guid);
+    } else {
+      robots_.on_discovered(guid, info.info.m_qos.m_partition.names());
+    }
+  }
+
+ private:
+  WriterRobots& robots_;
+};
+
 Participant::Participant(const ParticipantOptions& opts)
-    : transport_(opts.transport), inject_loss_(opts.inject_loss), outlives_writers_(opts.outlives_writers) {
+    : listener_(std::make_unique<DiscoveryListener>(writer_robots_)),
+      transport_(opts.transport),
+      secure_(!opts.certs_dir.empty()),
+      inject_loss_(opts.inject_loss),
+      outlives_writers_(opts.outlives_writers) {
   for (char c : opts.name) loss_state_ = (loss_state_ ^ static_cast<unsigned char>(c)) * 0x100000001B3ull;
   load_profiles_once(resolve_qos_file(opts.qos_file));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
@@ -187,11 +255,49 @@ Participant::Participant(const ParticipantOptions& opts)
   if (opts.discovery == Discovery::Server) make_client(qos, opts.server);
   if (opts.discovery == Discovery::Core) make_core_peer(qos, opts.domain, opts.core_host);
   qos.wire_protocol().participant_id = opts.participant_id;
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos);
-  if (!participant_) throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain));
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (!publisher_ || !subscriber_) throw std::runtime_error("cannot create DDS publisher/subscriber");
+  if (secure_) {
+    for (const auto& [name, value] : security_properties(opts.certs_dir, opts.identity)) {
+      qos.properties().properties().emplace_back(name, value);
+    }
+  }
+  // Discovery callbacks only: no status of this listener's mask, so every
+  // entity's own status stays with its own condition.
+  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(opts.domain), qos, listener_.get(),
+                                             fdds::StatusMask::none());
+  if (!participant_) {
+    throw std::runtime_error("cannot create DDS participant on domain " + std::to_string(opts.domain) +
+                             (secure_ ? " with identity '" + opts.identity + "' from " + opts.certs_dir +
+                                            " (its certificate, key, permissions or the governance was refused)"
+                                      : std::string()));
+  }
+  publisher();
+  subscriber();
+}
+
+fdds::Publisher* Participant::publisher(const std::string& partition) {
+  if (auto it = publishers_.find(partition); it != publishers_.end()) return it->second;
+  fdds::PublisherQos q = participant_->get_default_publisher_qos();
+  if (!partition.empty()) q.partition().push_back(partition.c_str());
+  fdds::Publisher* pub = participant_->create_publisher(q);
+  if (!pub) throw std::runtime_error("cannot create a DDS publisher in partition '" + partition + "'");
+  return publishers_[partition] = pub;
+}
+
+fdds::Subscriber* Participant::subscriber(const std::string& partition) {
+  if (auto it = subscribers_.find(partition); it != subscribers_.end()) return it->second;
+  fdds::SubscriberQos q = participant_->get_default_subscriber_qos();
+  if (!partition.empty()) q.partition().push_back(partition.c_str());
+  fdds::Subscriber* sub = participant_->create_subscriber(q);
+  if (!sub) throw std::runtime_error("cannot create a DDS subscriber in partition '" + partition + "'");
+  return subscribers_[partition] = sub;
+}
+
+SenderVerdict Participant::sender(const fdds::SampleInfo& info, std::uint16_t id) const {
+  return writer_robots_.check(to_writer_guid(eprosima::fastrtps::rtps::iHandle2GUID(info.publication_handle)), id);
+}
+
+std::string not_permitted_hint(const Participant& p) {
+  return p.secure() ? " (not permitted by this identity's permissions, or refused by the governance)" : "";
 }
 
 bool Participant::lose_sample() {
@@ -217,7 +323,7 @@ fdds::Topic* Participant::create_topic(const std::string& name, fdds::TypeSuppor
   return t;
 }
 
-std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers) {
+std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers, bool secure) {
   std::string base;
   switch (qos) {
     case Qos::Lockstep:
@@ -239,36 +345,48 @@ std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool out
       base = writer ? "lockstep" : "record";
       break;
   }
-  const bool sharing = transport == Transport::Shm && (writer || !outlives_writers);
+  const bool sharing = transport == Transport::Shm && !secure && (writer || !outlives_writers);
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (sharing ? "" : "_no_sharing");
 }
 
 std::string Participant::profile(Qos qos, bool writer) const {
-  return qos_profile_name(qos, writer, transport_, outlives_writers_);
+  return qos_profile_name(qos, writer, transport_, outlives_writers_, secure_);
 }
 
-fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos) {
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition) {
   fdds::DataWriterQos wq;
   const std::string name = p.profile(qos, true);
-  if (p.publisher()->get_datawriter_qos_from_profile(name, wq) != ReturnCode_t::RETCODE_OK) {
+  fdds::Publisher* pub = p.publisher(partition);
+  if (pub->get_datawriter_qos_from_profile(name, wq) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
   }
-  return p.publisher()->create_datawriter(topic, wq);
+  return pub->create_datawriter(topic, wq);
 }
 
-fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos) {
+fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition) {
   fdds::DataReaderQos rq;
   const std::string name = p.profile(qos, false);
-  if (p.subscriber()->get_datareader_qos_from_profile(name, rq) != ReturnCode_t::RETCODE_OK) {
+  fdds::Subscriber* sub = p.subscriber(partition);
+  if (sub->get_datareader_qos_from_profile(name, rq) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
   }
-  return p.subscriber()->create_datareader(topic, rq);
+  return sub->create_datareader(topic, rq);
 }
 
-void delete_writer(Participant& p, fdds::DataWriter* w) { p.publisher()->delete_datawriter(w); }
-void delete_reader(Participant& p, fdds::DataReader* r) {
+void delete_writer(Participant& p, fdds::DataWriter* w) { p.remove(w); }
+void delete_reader(Participant& p, fdds::DataReader* r) { p.remove(r); }
+
+void Participant::remove(fdds::DataWriter* w) {
+  for (auto& [partition, pub] : publishers_) {
+    if (pub == w->get_publisher()) pub->delete_datawriter(w);
+  }
+}
+
+void Participant::remove(fdds::DataReader* r) {
   r->delete_contained_entities();
-  p.subscriber()->delete_datareader(r);
+  for (auto& [partition, sub] : subscribers_) {
+    if (sub == r->get_subscriber()) sub->delete_datareader(r);
+  }
 }
 
 Waiter::Waiter() { waitset_.attach_condition(guard_); }

@@ -189,7 +189,7 @@ struct ControllerNode::Impl {
         plan_reader(participant, topics::kPlanReply, dds::Qos::Latched),
         world_reader(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_reader(participant, topics::kContact, dds::Qos::Step),
-        request_reader(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
+        request_reader(participant, topics::kGcRequest, dds::Qos::LockstepKeyed, topics::kRobotPartitions),
         report_reader(participant, topics::kNodeReport, dds::Qos::Collect),
         plan_writer(participant, topics::kPlanRequest, dds::Qos::Latched),
         fleet_writer(participant, topics::kFleet, dds::Qos::Latched),
@@ -244,7 +244,12 @@ struct ControllerNode::Impl {
     msg::Contacts c;
     while (contact_reader.take(c)) run.on_contacts(from_msg(c));
     msg::GcRequest q;
-    while (request_reader.take(q)) {
+    dds::fdds::SampleInfo info;
+    while (request_reader.take(q, info)) {
+      if (const auto why = refused_sender(participant.sender(info, q.robot_id()))) {
+        run.drop(std::string("gc_request ") + why, "robot " + std::to_string(q.robot_id()));
+        continue;
+      }
       if (!request_valid(q)) {
         run.drop("malformed gc_request", "robot " + std::to_string(q.robot_id()));
         continue;

@@ -58,7 +58,7 @@ struct PhysicsNode::Impl {
         participant(o.common.participant("rp_physics", true, dds::kPhysicsParticipantId)),
         fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
+        command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, topics::kRobotPartitions),
         world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
         contact_writer(participant, topics::kContact, dds::Qos::Step),
         state_writers(participant, topics::robot_state, dds::Qos::Lockstep, topics::kRobotStateClass),
@@ -155,9 +155,14 @@ struct PhysicsNode::Impl {
   void take_commands() {
     using V = LockstepBarrier::Verdict;
     msg::RobotCommand c;
-    while (command_reader.take(c)) {
+    dds::fdds::SampleInfo info;
+    while (command_reader.take(c, info)) {
       const std::uint16_t id = c.robot_id();
       const std::string who = "robot " + std::to_string(id);
+      if (const auto why = refused_sender(participant.sender(info, id))) {
+        drop(std::string("command ") + why, who);
+        continue;
+      }
       switch (barrier.offer(id, c.step())) {
         case V::Unknown:
           drop("unknown robot id", who);

@@ -40,6 +40,33 @@ struct TypedRepublisher final : Republisher {
   dds::Writer<T> writer;
 };
 
+// Robots' commands and requests, each written in its robot's partition as
+// the robot wrote it: one writer per robot, made at its first sample.
+template <typename T>
+struct PerRobotRepublisher final : Republisher {
+  PerRobotRepublisher(dds::Participant& part, std::string name, dds::Qos role)
+      : p(part), topic(std::move(name)), qos(role) {}
+  bool publish(std::string_view cdr) override {
+    T sample;
+    if (!from_cdr(cdr, sample)) return false;
+    auto it = writers.find(sample.robot_id());
+    if (it == writers.end()) {
+      it = writers.emplace(sample.robot_id(), dds::Writer<T>(p, topic, qos, dds::kUncounted,
+                                                             robot_partition(sample.robot_id()))).first;
+    }
+    it->second.write(sample);
+    return true;
+  }
+  int matched() const override { return writers.empty() ? 0 : writers.begin()->second.matched(); }
+  void linger(std::chrono::milliseconds timeout) override {
+    for (auto& [id, w] : writers) w.wait_for_acks(timeout);
+  }
+  dds::Participant& p;
+  std::string topic;
+  dds::Qos qos;
+  std::map<std::uint16_t, dds::Writer<T>> writers;
+};
+
 // The system's QoS role of each of our topics, so that every reader of a
 // live run matches the replay too.
 std::unique_ptr<Republisher> republisher(dds::Participant& p, const std::string& topic, const std::string& type) {
@@ -47,8 +74,8 @@ std::unique_ptr<Republisher> republisher(dds::Participant& p, const std::string&
   if (type == "rp::msg::World") return std::make_unique<TypedRepublisher<msg::World>>(p, topic, Qos::Lockstep);
   if (type == "rp::msg::RobotState") return std::make_unique<TypedRepublisher<msg::RobotState>>(p, topic, Qos::Lockstep);
   if (type == "rp::msg::GcReply") return std::make_unique<TypedRepublisher<msg::GcReply>>(p, topic, Qos::Lockstep);
-  if (type == "rp::msg::RobotCommand") return std::make_unique<TypedRepublisher<msg::RobotCommand>>(p, topic, Qos::LockstepKeyed);
-  if (type == "rp::msg::GcRequest") return std::make_unique<TypedRepublisher<msg::GcRequest>>(p, topic, Qos::LockstepKeyed);
+  if (type == "rp::msg::RobotCommand") return std::make_unique<PerRobotRepublisher<msg::RobotCommand>>(p, topic, Qos::LockstepKeyed);
+  if (type == "rp::msg::GcRequest") return std::make_unique<PerRobotRepublisher<msg::GcRequest>>(p, topic, Qos::LockstepKeyed);
   if (type == "rp::msg::Contacts") return std::make_unique<TypedRepublisher<msg::Contacts>>(p, topic, Qos::Step);
   if (type == "rp::msg::PlanRequest") return std::make_unique<TypedRepublisher<msg::PlanRequest>>(p, topic, Qos::Latched);
   if (type == "rp::msg::PlanReply") return std::make_unique<TypedRepublisher<msg::PlanReply>>(p, topic, Qos::Latched);

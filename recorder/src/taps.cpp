@@ -20,8 +20,8 @@ struct Taps::Tap {
 
 template <typename T>
 struct Taps::TypedTap final : Taps::Tap {
-  TypedTap(dds::Participant& p, const std::string& topic, dds::Qos qos)
-      : reader(p, topic, qos), topic_(topic), type_(type_of_topic(topic)) {}
+  TypedTap(dds::Participant& p, const std::string& topic, dds::Qos qos, const std::string& partition)
+      : reader(p, topic, qos, partition), topic_(topic), type_(type_of_topic(topic)) {}
   void drain(std::vector<Item>& out, std::uint64_t& clock) override {
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
@@ -41,8 +41,8 @@ struct Taps::TypedTap final : Taps::Tap {
 };
 
 template <typename T>
-Taps::TypedTap<T>& Taps::tap(const std::string& topic, dds::Qos qos) {
-  auto t = std::make_unique<TypedTap<T>>(participant_, topic, qos);
+Taps::TypedTap<T>& Taps::tap(const std::string& topic, dds::Qos qos, const std::string& partition) {
+  auto t = std::make_unique<TypedTap<T>>(participant_, topic, qos, partition);
   TypedTap<T>& ref = *t;
   taps_.push_back(std::move(t));
   return ref;
@@ -78,8 +78,8 @@ Taps::Taps(dds::Participant& p, TapSet set, int robots) : participant_(p), set_(
     tap<msg::PlanRequest>(topics::kPlanRequest, dds::Qos::Collect);
     tap<msg::NodeReport>(topics::kNodeReport, dds::Qos::Collect);
     tap<msg::Contacts>(topics::kContact, dds::Qos::Step);
-    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::Record);
-    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::Record);
+    tap<msg::RobotCommand>(topics::kRobotCommand, dds::Qos::Record, topics::kRobotPartitions);
+    tap<msg::GcRequest>(topics::kGcRequest, dds::Qos::Record, topics::kRobotPartitions);
   }
   for (int id = 1; id <= robots; ++id) tap_robot(static_cast<std::uint16_t>(id), true);
 }

@@ -99,8 +99,10 @@ struct RobotNode::Impl {
         state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
         reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
         status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed),
-        command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed),
+        // In the robot's own partition: the one its permissions let it write
+        // in, and the one the physics server and controller take its word from.
+        request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed, "", robot_partition(id)),
+        command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, "", robot_partition(id)),
         reporter(participant),
         lockstep(o.reply_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(), Clock::now()) {

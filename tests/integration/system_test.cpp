@@ -398,18 +398,20 @@ TEST(System, BadSamplesAreDroppedCountedAndTheRunGoesOn) {
   BackgroundRun run("bad_samples", "--scenario scenarios/exp6_maze.yaml --robots 12 --domain 77");
   ASSERT_TRUE(run.wait_for_start(60s));
   const std::string said = shell(std::string(RP_INJECT) + " --domain 77 2>&1");
-  EXPECT_NE(said.find("5 bad samples written"), std::string::npos) << said;
+  EXPECT_NE(said.find("6 bad samples written"), std::string::npos) << said;
   const auto r = run.wait(300s);
   ASSERT_TRUE(r.has_value());
   ASSERT_EQ(r->exit_code, 0) << r->output;
   const json& d = r->summary["dropped_samples"];
   EXPECT_GE(d["controller"].value("gc_request from an unregistered robot", 0), 1) << d.dump();
   EXPECT_GE(d["controller"].value("malformed gc_request", 0), 1) << d.dump();
-  EXPECT_GE(d["other_nodes"].get<int>(), 3) << d.dump();  // physics: unknown id, past step, future step
+  // physics: unknown id, past step, future step, another robot's writer
+  EXPECT_GE(d["other_nodes"].get<int>(), 4) << d.dump();
   const std::string physics_log = read_file(fs::path(run.out()) / "logs" / "physics.log");
   EXPECT_NE(physics_log.find("dropped sample: unknown robot id"), std::string::npos);
   EXPECT_NE(physics_log.find("dropped sample: command for a past step"), std::string::npos);
   EXPECT_NE(physics_log.find("dropped sample: command for a future step"), std::string::npos);
+  EXPECT_NE(physics_log.find("dropped sample: command from another robot's writer"), std::string::npos);
 }
 
 TEST(System, UdpTransportRunCompletes) {

@@ -50,7 +50,7 @@ class Taps {
   template <typename T>
   struct TypedTap;
   template <typename T>
-  TypedTap<T>& tap(const std::string& topic, dds::Qos qos);
+  TypedTap<T>& tap(const std::string& topic, dds::Qos qos, const std::string& partition = "");
   void tap_robot(std::uint16_t id, bool core = false);
 
   dds::Participant& participant_;

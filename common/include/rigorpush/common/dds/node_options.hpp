@@ -22,6 +22,8 @@ struct CommonFlags {
   std::string log_level = "info";
   double inject_loss = 0.0;
   double peer_timeout_s = 60.0;  ///< no controller within this: no run to join (PeerWatch)
+  bool secure = false;            ///< DDS Security (authentication, access control, encryption)
+  std::string certs;              ///< make_certs.sh's directory; empty: $RP_CERTS_DIR or build/certs
 
   void add_to(CLI::App& app) {
     app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
@@ -54,6 +56,10 @@ struct CommonFlags {
         ->capture_default_str();
     app.add_option("--qos", qos_file,
                    "Fast DDS XML QoS profile file (default: $RP_QOS_FILE or config/rigorpush_qos.xml)");
+    app.add_flag("--secure", secure,
+                 "DDS Security: authenticate with this process's certificate, obey its signed permissions, "
+                 "encrypt everything on the wire (files from launch_scripts/make_certs.sh, see --certs)");
+    app.add_option("--certs", certs, "with --secure: make_certs.sh's directory (default: $RP_CERTS_DIR or build/certs)");
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
         ->capture_default_str();
@@ -79,6 +85,10 @@ struct CommonFlags {
     o.qos_file = qos_file;
     o.inject_loss = inject_loss;
     o.outlives_writers = outlives_writers;
+    if (secure) {
+      o.certs_dir = resolve_certs_dir(certs);
+      o.identity = name.rfind("rp_", 0) == 0 ? name.substr(3) : name;  // rp_robot_3: robot_3
+    }
     return o;
   }
 

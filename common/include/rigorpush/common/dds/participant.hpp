@@ -4,6 +4,7 @@
 // guard condition wakes for shutdown, and per-topic accounting of the
 // serialized bytes each writer sends.
 
+#include "rigorpush/common/sender_check.hpp"
 #include "rigorpush/common/traffic.hpp"
 
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
@@ -27,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace rp::dds {
 
@@ -55,7 +57,8 @@ enum class Qos {
 /// The XML profile of a role: "rp_<writer|reader>_<role>", with
 /// "_no_sharing" where data-sharing is off (the udp transport, and the readers
 /// of a node that outlives its writers; see ParticipantOptions).
-std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers);
+/// `secure`: a DDS Security participant, whose endpoints never share data.
+std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool outlives_writers, bool secure = false);
 
 /// How participants find each other: Simple (every participant meets every
 /// other, by multicast), Server (each is a client of one Fast DDS
@@ -134,7 +137,23 @@ struct ParticipantOptions {
   /// A robot's participant: with shm, a small transport segment
   /// (rp_participant_shm_robot), for it sends a few small samples a step.
   bool robot = false;
+  /// DDS Security: the directory make_certs.sh wrote; empty: no security.
+  /// The participant authenticates as `identity` (its certificate, key and
+  /// permissions are in certs_dir/identity/), and data-sharing is off, for
+  /// it would hand samples over outside the security plugins.
+  std::string certs_dir;
+  std::string identity;  ///< "physics", "robot_3", ...: see make_certs.sh
 };
+
+/// The certificate directory of a --secure process: `requested`, else
+/// $RP_CERTS_DIR, else the build tree's certs/.
+std::string resolve_certs_dir(const std::string& requested);
+
+/// The security properties of a participant authenticating as `identity`
+/// with the files under `certs_dir` (see make_certs.sh); throws
+/// std::runtime_error naming the first file that is missing.
+std::vector<std::pair<std::string, std::string>> security_properties(const std::string& certs_dir,
+                                                                      const std::string& identity);
 
 class Participant;
 
@@ -149,7 +168,9 @@ template <typename T>
 class Writer {
  public:
   Writer() = default;
-  Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class = "");
+  /// `partition`: the DDS partition of the writer ("": the default one).
+  Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class = "",
+         const std::string& partition = "");
   Writer(Writer&& o) noexcept { *this = std::move(o); }
   Writer& operator=(Writer&& o) noexcept {
     if (this != &o) {
@@ -214,7 +235,9 @@ template <typename T>
 class Reader {
  public:
   Reader() = default;
-  Reader(Participant& p, const std::string& topic, Qos qos);
+  /// `partition`: the DDS partition of the reader ("": the default one;
+  /// a pattern such as "robot_*" reads every matching partition).
+  Reader(Participant& p, const std::string& topic, Qos qos, const std::string& partition = "");
   Reader(Reader&& o) noexcept { *this = std::move(o); }
   Reader& operator=(Reader&& o) noexcept {
     if (this != &o) {
@@ -252,9 +275,19 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   fdds::DomainParticipant* get() const { return participant_; }
-  fdds::Publisher* publisher() const { return publisher_; }
-  fdds::Subscriber* subscriber() const { return subscriber_; }
+  /// The publisher (subscriber) of a partition, made on first use.
+  fdds::Publisher* publisher(const std::string& partition = "");
+  fdds::Subscriber* subscriber(const std::string& partition = "");
   Transport transport() const { return transport_; }
+  bool secure() const { return secure_; }
+
+  /// Deletes an endpoint made through this participant.
+  void remove(fdds::DataWriter* w);
+  void remove(fdds::DataReader* r);
+
+  /// Whether the writer of a sample (its SampleInfo) speaks for robot `id`:
+  /// see sender_check.hpp.
+  SenderVerdict sender(const fdds::SampleInfo& info, std::uint16_t id) const;
 
   /// Finds or creates the topic, registering the type on first use.
   template <typename T>
@@ -274,10 +307,15 @@ class Participant {
  private:
   fdds::Topic* create_topic(const std::string& name, fdds::TypeSupport type);
 
+  class DiscoveryListener;
+
+  std::unique_ptr<DiscoveryListener> listener_;  // outlives participant_ (deleted first)
   fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, fdds::Publisher*> publishers_;
+  std::map<std::string, fdds::Subscriber*> subscribers_;
   Transport transport_;
+  bool secure_ = false;
+  WriterRobots writer_robots_;
   std::map<std::string, fdds::Topic*> topics_;
   TrafficCounter traffic_;
   double inject_loss_ = 0.0;
@@ -316,19 +354,22 @@ bool wait_until(const std::function<bool()>& done, std::chrono::duration<double>
 
 // ---- implementation of the templates ------------------------------------
 
-fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos);
-fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos);
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition);
+fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition);
 void delete_writer(Participant& p, fdds::DataWriter* w);
+/// ": not permitted by ... permissions" on a secure participant, else "".
+std::string not_permitted_hint(const Participant& p);
 void delete_reader(Participant& p, fdds::DataReader* r);
 
 template <typename T>
-Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class)
+Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::string& traffic_class,
+                  const std::string& partition)
     : participant_(&p),
       traffic_class_(traffic_class.empty() ? topic : traffic_class),
       lossy_(qos == Qos::Lockstep || qos == Qos::LockstepKeyed) {
   fdds::Topic* t = p.template topic<T>(topic);
-  writer_ = create_writer(p, t, qos);
-  if (!writer_) throw std::runtime_error("cannot create DataWriter on " + topic);
+  writer_ = create_writer(p, t, qos, partition);
+  if (!writer_) throw std::runtime_error("cannot create DataWriter on " + topic + not_permitted_hint(p));
   type_ = p.get()->find_type(t->get_type_name()).get();
 }
 
@@ -375,10 +416,11 @@ void Writer<T>::reset() {
 }
 
 template <typename T>
-Reader<T>::Reader(Participant& p, const std::string& topic, Qos qos) : participant_(&p) {
+Reader<T>::Reader(Participant& p, const std::string& topic, Qos qos, const std::string& partition)
+    : participant_(&p) {
   fdds::Topic* t = p.template topic<T>(topic);
-  reader_ = create_reader(p, t, qos);
-  if (!reader_) throw std::runtime_error("cannot create DataReader on " + topic);
+  reader_ = create_reader(p, t, qos, partition);
+  if (!reader_) throw std::runtime_error("cannot create DataReader on " + topic + not_permitted_hint(p));
 }
 
 template <typename T>

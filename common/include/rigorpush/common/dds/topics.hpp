@@ -19,6 +19,10 @@ inline constexpr const char* kNodeReport = "rp/node_report";
 /// Per-robot topics carry the id in the name, as ROS 2 namespaces do.
 inline std::string robot_state(std::uint16_t id) { return "rp/robot_" + std::to_string(id) + "/state"; }
 inline std::string robot_gc_reply(std::uint16_t id) { return "rp/robot_" + std::to_string(id) + "/gc_reply"; }
+/// The partitions robots write their commands and requests in, one each
+/// ("robot_<id>", see sender_check.hpp): the readers' pattern.
+inline constexpr const char* kRobotPartitions = "robot_*";
+
 /// Traffic classes group all robots' copies of a per-robot topic.
 inline constexpr const char* kRobotStateClass = "rp/robot_*/state";
 inline constexpr const char* kRobotGcReplyClass = "rp/robot_*/gc_reply";
