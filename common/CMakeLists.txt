@@ -7,6 +7,7 @@ add_library(rp_common STATIC
   src/reachability.cpp
   src/scenario.cpp
   src/sender_check.cpp
+  src/join_watch.cpp
   src/svg.cpp
   src/traffic.cpp)
 target_include_directories(rp_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -256,6 +256,12 @@ Participant::Participant(const ParticipantOptions& opts)
   if (opts.discovery == Discovery::Core) make_core_peer(qos, opts.domain, opts.core_host);
   qos.wire_protocol().participant_id = opts.participant_id;
   if (secure_) {
+    if (const char* dir = std::getenv("RP_SECURITY_LOG_DIR"); dir && *dir) {
+      qos.properties().properties().emplace_back("dds.sec.log.plugin", "builtin.DDS_LogTopic");
+      qos.properties().properties().emplace_back("dds.sec.log.builtin.DDS_LogTopic.logging_level", "DEBUG_LEVEL");
+      qos.properties().properties().emplace_back("dds.sec.log.builtin.DDS_LogTopic.log_file",
+                                                 std::string(dir) + "/security_" + opts.identity + ".log");
+    }
     for (const auto& [name, value] : security_properties(opts.certs_dir, opts.identity)) {
       qos.properties().properties().emplace_back(name, value);
     }
@@ -394,6 +400,11 @@ Waiter::Waiter() { waitset_.attach_condition(guard_); }
 Waiter::~Waiter() {
   for (auto* r : readers_) waitset_.detach_condition(r->get_statuscondition());
   waitset_.detach_condition(guard_);
+}
+
+void Waiter::detach_all() {
+  for (auto* r : readers_) waitset_.detach_condition(r->get_statuscondition());
+  readers_.clear();
 }
 
 void Waiter::attach_reader(fdds::DataReader* r) {

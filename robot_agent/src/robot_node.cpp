@@ -5,6 +5,7 @@
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
 #include "rigorpush/common/hop_log.hpp"
+#include "rigorpush/common/join_watch.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/robot/lockstep_follower.hpp"
@@ -14,6 +15,7 @@
 
 #include <chrono>
 #include <optional>
+#include <thread>
 
 namespace rp::robot {
 
@@ -68,10 +70,28 @@ dds::ParticipantOptions robot_participant(const RobotNodeOptions& o) {
 
 }  // namespace
 
-struct RobotNode::Impl {
-  RobotNodeOptions opts;
+// The robot's participant and endpoints: made again, whole, on a rejoin.
+struct Link {
+  explicit Link(const RobotNodeOptions& o)
+      : id(static_cast<std::uint16_t>(o.id)),
+        participant(robot_participant(o)),
+        state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
+        reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
+        status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
+        // In the robot's own partition: the one its permissions let it write
+        // in, and the one the physics server and controller take its word from.
+        request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed, "", robot_partition(id)),
+        command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, "", robot_partition(id)),
+        reporter(participant) {}
+
+  /// Every endpoint matched its peers: the controller (and `readers` readers
+  /// of the requests in all) and the physics server.
+  bool linked(int readers) const {
+    return request_writer.matched() >= readers && command_writer.matched() >= 1 && state_reader.matched() >= 1 &&
+           reply_reader.matched() >= 1 && status_reader.matched() >= 1;
+  }
+
   std::uint16_t id;
-  scenario::Scenario scenario;
   dds::Participant participant;
   dds::Reader<msg::RobotState> state_reader;
   dds::Reader<msg::GcReply> reply_reader;
@@ -79,7 +99,14 @@ struct RobotNode::Impl {
   dds::Writer<msg::GcRequest> request_writer;
   dds::Writer<msg::RobotCommand> command_writer;
   dds::NodeReporter reporter;
-  dds::Waiter waiter;
+};
+
+struct RobotNode::Impl {
+  RobotNodeOptions opts;
+  std::uint16_t id;
+  scenario::Scenario scenario;
+  std::unique_ptr<Link> link;
+  dds::Waiter waiter;  // after link: it detaches from the readers before they go
   DropCounter drops;
   std::optional<RobotBrain> brain;
   LockstepFollower lockstep;
@@ -95,32 +122,36 @@ struct RobotNode::Impl {
       : opts(o),
         id(static_cast<std::uint16_t>(o.id)),
         scenario(scenario::load_scenario(o.scenario_file)),
-        participant(robot_participant(o)),
-        state_reader(participant, topics::robot_state(id), dds::Qos::Lockstep),
-        reply_reader(participant, topics::robot_gc_reply(id), dds::Qos::Lockstep),
-        status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        // In the robot's own partition: the one its permissions let it write
-        // in, and the one the physics server and controller take its word from.
-        request_writer(participant, topics::kGcRequest, dds::Qos::LockstepKeyed, "", robot_partition(id)),
-        command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, "", robot_partition(id)),
-        reporter(participant),
+        link(std::make_unique<Link>(o)),
         lockstep(o.reply_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(), Clock::now()) {
-    waiter.attach(state_reader);
-    waiter.attach(reply_reader);
-    waiter.attach(status_reader);
+    attach_link();
+  }
+
+  void attach_link() {
+    waiter.attach(link->state_reader);
+    waiter.attach(link->reply_reader);
+    waiter.attach(link->status_reader);
+  }
+
+  // A new participant, new GUID: its authentication and matching start afresh.
+  void rejoin() {
+    waiter.detach_all();
+    link.reset();
+    link = std::make_unique<Link>(opts);
+    attach_link();
   }
 
   void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
 
   void poll_status() {
     msg::RunStatus st;
-    while (status_reader.take(st)) {
+    while (link->status_reader.take(st)) {
       if (is_terminal(static_cast<RunPhase>(st.phase()))) run_over = true;
     }
     // The controller is the run_status writer: no match, no run.
     const auto now = Clock::now();
-    watch.observe(status_reader.matched() > 0, now);
+    watch.observe(link->status_reader.matched() > 0, now);
     if (auto why = watch.give_up(now); why && !run_over) {
       leave_reason = *why;
       run_over = true;
@@ -130,32 +161,55 @@ struct RobotNode::Impl {
   // Sends a request and waits for its reply (resending if unanswered).
   std::optional<msg::GcReply> ask(std::uint32_t step, const Needs& n, const geom::Vec2& pos) {
     const msg::GcRequest q = to_request(id, step, lockstep.send(Clock::now()), n, pos);
-    request_writer.write(q);
+    link->request_writer.write(q);
     while (!run_over) {
       if (!waiter.wait(std::chrono::milliseconds(100))) return std::nullopt;
       msg::GcReply r;
-      while (reply_reader.take(r)) {
+      while (link->reply_reader.take(r)) {
         if (lockstep.answers(r.seq())) return r;
       }
       poll_status();
-      if (lockstep.resend_due(Clock::now())) request_writer.write(q);
+      if (lockstep.resend_due(Clock::now())) link->request_writer.write(q);
     }
     return std::nullopt;
   }
 
-  // A request written before a reader matched reaches nobody; the first
-  // one is re-sent anyway, but a recorder would miss it.
-  void await_request_readers() {
-    const bool all = dds::wait_until([this] { return request_writer.matched() >= opts.expect_readers; },
-                                     std::chrono::duration<double>(opts.common.peer_timeout_s), waiter);
-    if (!all && !waiter.stopped()) {
-      spdlog::warn("{} of {} readers of the requests matched after {} s; registering anyway", request_writer.matched(),
-                   opts.expect_readers, opts.common.peer_timeout_s);
+  // Every endpoint matched before the first request: a request written
+  // before a reader matched reaches nobody (it is re-sent, but a recorder
+  // would miss it), and a wedged secure participant is made again (JoinWatch).
+  void await_link() {
+    JoinWatchParams p;
+    p.rejoin_after_s = opts.rejoin_after_s >= 0.0 ? opts.rejoin_after_s : (opts.common.secure ? 10.0 : 0.0);
+    p.give_up_s = opts.common.peer_timeout_s;
+    const auto begun = Clock::now();
+    JoinWatch join(p, begun);
+    while (!waiter.stopped()) {
+      switch (join.observe(link->linked(opts.expect_readers), Clock::now())) {
+        case JoinWatch::Verdict::Linked:
+          spdlog::info("linked to its peers after {:.2f} s{}", std::chrono::duration<double>(Clock::now() - begun).count(),
+                       join.rejoins() ? " and " + std::to_string(join.rejoins()) + " restarts" : std::string());
+          return;
+        case JoinWatch::Verdict::Wait:
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          continue;
+        case JoinWatch::Verdict::Rejoin:
+          spdlog::warn("not every endpoint matched {:.0f} s after start (requests: {} readers, commands: {}; state, "
+                       "replies, status: {}, {}, {} writers): starting the participant again",
+                       p.rejoin_after_s, link->request_writer.matched(), link->command_writer.matched(),
+                       link->state_reader.matched(), link->reply_reader.matched(), link->status_reader.matched());
+          rejoin();
+          join.rejoined(Clock::now());
+          continue;
+        case JoinWatch::Verdict::GiveUp:
+          spdlog::warn("not every endpoint matched after {} s (requests: {} of {} readers); registering anyway",
+                       p.give_up_s, link->request_writer.matched(), opts.expect_readers);
+          return;
+      }
     }
   }
 
   bool register_with_controller() {
-    await_request_readers();
+    await_link();
     Needs n;
     n.queries = query::kRegister;
     while (!run_over && !waiter.stopped()) {
@@ -209,7 +263,7 @@ struct RobotNode::Impl {
     switch (lockstep.on_state(s.step())) {
       case LockstepFollower::State::Repeat:
         // Physics re-sent a stalled step: our command may have been lost.
-        if (last_command) command_writer.write(*last_command);
+        if (last_command) link->command_writer.write(*last_command);
         return;
       case LockstepFollower::State::Old:
         drop("state for an old step", "step " + std::to_string(s.step()));
@@ -251,7 +305,7 @@ struct RobotNode::Impl {
     c.force(dds::to_msg(decision->force));
     c.flags(decision->flags);
     c.behavior(static_cast<std::uint8_t>(decision->behavior));
-    command_writer.write(c);
+    link->command_writer.write(c);
     hops.record(Hop::RobotCommand, s.step());
     last_command = c;
     behavior_steps[static_cast<std::size_t>(decision->behavior)] += 1;
@@ -263,11 +317,11 @@ struct RobotNode::Impl {
       while (!run_over && waiter.wait(std::chrono::milliseconds(100))) {
         poll_status();
         msg::RobotState s;
-        while (!run_over && state_reader.take(s)) on_state(s);
+        while (!run_over && link->state_reader.take(s)) on_state(s);
         if (!run_over) probe_if_silent();
       }
     }
-    reporter.publish(dds::make_node_report("robot", id, participant.traffic(), drops.total(), behavior_steps));
+    link->reporter.publish(dds::make_node_report("robot", id, link->participant.traffic(), drops.total(), behavior_steps));
     spdlog::info("stopped after step {}", lockstep.step().value_or(0));
     if (!leave_reason.empty() && !waiter.stopped()) {
       spdlog::error("robot {} leaves: {}", id, leave_reason);

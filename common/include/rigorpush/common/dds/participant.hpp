@@ -335,6 +335,8 @@ class Waiter {
     attach_reader(r.get());
   }
   void attach_reader(fdds::DataReader* r);
+  /// Detaches every reader (before they are deleted).
+  void detach_all();
   /// Returns false once stop() was called.
   bool wait(std::chrono::microseconds timeout);
   /// Thread- and signal-thread-safe: wakes wait() for good.
