@@ -50,6 +50,8 @@ rp_unit_test(lockstep_follower_test unit/lockstep_follower_test.cpp rp_robot_cor
 # their lockstep runs do not compete for the two cores.
 add_executable(inject_bad_samples integration/inject_bad_samples.cpp)
 target_link_libraries(inject_bad_samples PRIVATE rp_dds rp_options)
+add_executable(rogue_participant integration/rogue_participant.cpp)
+target_link_libraries(rogue_participant PRIVATE rp_dds rp_options)
 
 # One integration test executable: real processes, run one test at a time;
 # every executable and tool of ours built first.
@@ -61,9 +63,10 @@ function(rp_integration_test name source)
     RP_RUNS_DIR="${CMAKE_BINARY_DIR}/test_runs"
     RP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     RP_JS_DIR="${CMAKE_BINARY_DIR}/js"
-    RP_INJECT="$<TARGET_FILE:inject_bad_samples>")
+    RP_INJECT="$<TARGET_FILE:inject_bad_samples>"
+    RP_ROGUE="$<TARGET_FILE:rogue_participant>")
   add_dependencies(${name} rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic rp_record
-    rp_replay rp_view rp_mcap_info rp_plan rp_plan_request rp_plan_bench inject_bad_samples)
+    rp_replay rp_view rp_mcap_info rp_plan rp_plan_request rp_plan_bench inject_bad_samples rogue_participant)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 30
     PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)
@@ -77,6 +80,9 @@ foreach(f package.json package-lock.json mcap_check.mjs foxglove_check.mjs view_
   configure_file(js/${f} ${CMAKE_BINARY_DIR}/js/${f} COPYONLY)
 endforeach()
 rp_integration_test(record_view_test integration/record_view_test.cpp)
+
+# DDS Security: rogue participants against a secure run.
+rp_integration_test(rogue_test integration/rogue_test.cpp)
 
 # The campaign's table tool (Python): resuming from a campaign.csv.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -23,10 +23,26 @@ using Clock = std::chrono::steady_clock;
 // far fewer contacts than that in one step).
 constexpr std::size_t kMaxContactsPerStep = 4096;
 
-struct PhysicsNode::Impl {
-  PhysicsNodeOptions opts;
-  scenario::Scenario scenario;
-  PhysicsWorld world;
+// The physics server's participant and endpoints: made again, whole, on a
+// rejoin (before the lockstep starts).
+struct Link {
+  Link(const PhysicsNodeOptions& o, int expected)
+      : participant(o.common.participant("rp_physics", true, dds::kPhysicsParticipantId)),
+        fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
+        status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
+        command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, topics::kRobotPartitions),
+        world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
+        contact_writer(participant, topics::kContact, dds::Qos::Step),
+        state_writers(participant, topics::robot_state, dds::Qos::Lockstep, topics::kRobotStateClass),
+        reporter(participant) {
+    // The state writers of the robots the run expects, now, so that their
+    // discovery overlaps the robots' start rather than following the deal
+    // (where every one of them then waited a discovery round before step 0).
+    for (int id = 1; id <= expected; ++id) state_writers[static_cast<std::uint16_t>(id)];
+  }
+  /// Matched both ways with the controller.
+  bool linked() const { return fleet_reader.matched() >= 1 && status_reader.matched() >= 1 && world_writer.matched() >= 1; }
+
   dds::Participant participant;
   dds::Reader<msg::Fleet> fleet_reader;
   dds::Reader<msg::RunStatus> status_reader;
@@ -35,7 +51,16 @@ struct PhysicsNode::Impl {
   dds::Writer<msg::Contacts> contact_writer;
   dds::PerRobotWriters<msg::RobotState> state_writers;
   dds::NodeReporter reporter;
-  dds::Waiter waiter;
+};
+
+struct PhysicsNode::Impl {
+  PhysicsNodeOptions opts;
+  scenario::Scenario scenario;
+  PhysicsWorld world;
+  int expected;  // robots the run expects
+  std::unique_ptr<Link> link;
+  dds::Waiter waiter;  // after link: it detaches from the readers before they go
+  JoinKeeper keeper;
   DropCounter drops;
 
   LockstepBarrier barrier;
@@ -55,26 +80,34 @@ struct PhysicsNode::Impl {
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         world(scenario),
-        participant(o.common.participant("rp_physics", true, dds::kPhysicsParticipantId)),
-        fleet_reader(participant, topics::kFleet, dds::Qos::Latched),
-        status_reader(participant, topics::kRunStatus, dds::Qos::Latched),
-        command_reader(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, topics::kRobotPartitions),
-        world_writer(participant, topics::kWorld, dds::Qos::Lockstep),
-        contact_writer(participant, topics::kContact, dds::Qos::Step),
-        state_writers(participant, topics::robot_state, dds::Qos::Lockstep, topics::kRobotStateClass),
-        reporter(participant),
+        expected(o.robots > 0 ? o.robots : scenario.robots.count),
+        link(std::make_unique<Link>(o, expected)),
+        keeper(o.common.join_watch(), Clock::now()),
         barrier(LockstepParams{o.robot_timeout_s, o.resend_s, LockstepParams{}.first_resend_s, o.start_timeout_s}),
         gate(o.start_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
               std::chrono::steady_clock::now()) {
-    waiter.attach(fleet_reader);
-    waiter.attach(status_reader);
-    waiter.attach(command_reader);
-    // The state writers of the robots the run expects, now, so that their
-    // discovery overlaps the robots' start rather than following the deal
-    // (where every one of them then waited a discovery round before step 0).
-    const int expected = o.robots > 0 ? o.robots : scenario.robots.count;
-    for (int id = 1; id <= expected; ++id) state_writers[static_cast<std::uint16_t>(id)];
+    attach_link();
+  }
+
+  void attach_link() {
+    waiter.attach(link->fleet_reader);
+    waiter.attach(link->status_reader);
+    waiter.attach(link->command_reader);
+  }
+
+  // Until the controller is linked: a wedged secure pair is started afresh.
+  void keep_link() {
+    keeper.step(link->linked(), Clock::now(), [this] {
+      waiter.detach_all();
+      link.reset();
+      link = std::make_unique<Link>(opts, expected);
+      attach_link();
+    }, [this] {
+      return "fleet, status: " + std::to_string(link->fleet_reader.matched()) + ", " +
+             std::to_string(link->status_reader.matched()) + " writers, world: " +
+             std::to_string(link->world_writer.matched()) + " readers";
+    });
   }
 
   void drop(const std::string& reason, const std::string& detail) { drop_sample(drops, reason, detail); }
@@ -86,7 +119,7 @@ struct PhysicsNode::Impl {
       if (world.has_robot(id)) continue;
       world.add_robot(id, dds::from_msg(m.spawn()));
       barrier.join(id);  // enters at this step boundary
-      state_writers[id];
+      link->state_writers[id];
       behavior[id] = static_cast<std::uint8_t>(Behavior::Waiting);
       spdlog::info("robot {} added at ({:.1f}, {:.1f}) at step {}", id, m.spawn().x(), m.spawn().y(),
                    world.step_count());
@@ -114,7 +147,7 @@ struct PhysicsNode::Impl {
       rk.velocity(dds::to_msg(r.velocity));
       w.robots().push_back(rk);
     }
-    world_writer.write(w);
+    link->world_writer.write(w);
     last_world = w;
     if (!world.contacts().empty()) {
       msg::Contacts c;
@@ -129,7 +162,7 @@ struct PhysicsNode::Impl {
         ev.behavior_b(e.b == kNoRobot ? 0 : behavior[e.b]);
         c.events().push_back(ev);
       }
-      contact_writer.write(c);
+      link->contact_writer.write(c);
     }
     barrier.begin_step(k, Clock::now());
     for (std::uint16_t id : barrier.active()) {
@@ -139,7 +172,7 @@ struct PhysicsNode::Impl {
       s.position(dds::to_msg(r.position));
       s.velocity(dds::to_msg(r.velocity));
       s.omega(static_cast<float>(r.omega));
-      state_writers[id].write(s);
+      link->state_writers[id].write(s);
       last_states[id] = s;
     }
   }
@@ -148,18 +181,18 @@ struct PhysicsNode::Impl {
   // state, command or world sample is repaired this way; repeats are
   // ignored by everyone who already has them).
   void resend_step(const std::vector<std::uint16_t>& silent) {
-    world_writer.write(last_world);
-    for (std::uint16_t id : silent) state_writers[id].write(last_states.at(id));
+    link->world_writer.write(last_world);
+    for (std::uint16_t id : silent) link->state_writers[id].write(last_states.at(id));
   }
 
   void take_commands() {
     using V = LockstepBarrier::Verdict;
     msg::RobotCommand c;
     dds::fdds::SampleInfo info;
-    while (command_reader.take(c, info)) {
+    while (link->command_reader.take(c, info)) {
       const std::uint16_t id = c.robot_id();
       const std::string who = "robot " + std::to_string(id);
-      if (const auto why = refused_sender(participant.sender(info, id))) {
+      if (const auto why = refused_sender(link->participant.sender(info, id))) {
         drop(std::string("command ") + why, who);
         continue;
       }
@@ -198,10 +231,10 @@ struct PhysicsNode::Impl {
     int robots = 0;
     for (std::uint16_t id : world.robot_ids()) {
       if (world.is_lost(id)) continue;
-      if (state_writers.at(id).matched() == 0) return false;
+      if (link->state_writers.at(id).matched() == 0) return false;
       ++robots;
     }
-    return command_reader.matched() >= robots;
+    return link->command_reader.matched() >= robots;
   }
 
   // Before step 0: the fleet dealt, its bodies added, every robot matched both ways.
@@ -242,16 +275,16 @@ struct PhysicsNode::Impl {
 
   void take_control() {
     msg::RunStatus st;
-    while (status_reader.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+    while (link->status_reader.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
     // The controller is the run_status writer: no match, no run.
     const auto now = std::chrono::steady_clock::now();
-    watch.observe(status_reader.matched() > 0, now);
+    watch.observe(link->status_reader.matched() > 0, now);
     if (auto why = watch.give_up(now); why && !run_over) {
       leave_reason = *why;
       run_over = true;
     }
     msg::Fleet f;
-    while (fleet_reader.take(f)) {
+    while (link->fleet_reader.take(f)) {
       for (const auto& m : f.members()) fleet[m.id()] = m;
       fleet_dealt = fleet_dealt || f.started();
     }
@@ -266,10 +299,11 @@ struct PhysicsNode::Impl {
       if (started) {
         lockstep();
       } else {
+        keep_link();
         try_start();
       }
     }
-    reporter.publish(dds::make_node_report("physics", kNoRobot, participant.traffic(), drops.total()));
+    link->reporter.publish(dds::make_node_report("physics", kNoRobot, link->participant.traffic(), drops.total()));
     spdlog::info("stopped at step {} ({} samples dropped, {} stalled steps re-sent)", world.step_count(), drops.total(),
                  barrier.resends());
     if (!leave_reason.empty() && !waiter.stopped()) {

@@ -14,27 +14,57 @@
 
 namespace rp::planner {
 
-struct PlannerNode::Impl {
-  PlannerNodeOptions opts;
-  scenario::Scenario scenario;
+// The planner's participant and endpoints: made again, whole, on a rejoin.
+struct Link {
+  explicit Link(const PlannerNodeOptions& o)
+      : participant(o.common.participant("rp_planner", true, dds::kPlannerParticipantId)),
+        requests(participant, topics::kPlanRequest, dds::Qos::Latched),
+        status(participant, topics::kRunStatus, dds::Qos::Latched),
+        replies(participant, topics::kPlanReply, dds::Qos::Latched),
+        reporter(participant) {}
+  /// Matched both ways with the controller.
+  bool linked() const { return requests.matched() >= 1 && status.matched() >= 1 && replies.matched() >= 1; }
+
   dds::Participant participant;
   dds::Reader<msg::PlanRequest> requests;
   dds::Reader<msg::RunStatus> status;
   dds::Writer<msg::PlanReply> replies;
   dds::NodeReporter reporter;
-  dds::Waiter waiter;
+};
+
+struct PlannerNode::Impl {
+  PlannerNodeOptions opts;
+  scenario::Scenario scenario;
+  std::unique_ptr<Link> link;
+  dds::Waiter waiter;  // after link: it detaches from the readers before they go
+  JoinKeeper keeper;
   std::map<std::uint32_t, msg::PlanReply> answered;
 
   explicit Impl(const PlannerNodeOptions& o)
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
-        participant(o.common.participant("rp_planner", true, dds::kPlannerParticipantId)),
-        requests(participant, topics::kPlanRequest, dds::Qos::Latched),
-        status(participant, topics::kRunStatus, dds::Qos::Latched),
-        replies(participant, topics::kPlanReply, dds::Qos::Latched),
-        reporter(participant) {
-    waiter.attach(requests);
-    waiter.attach(status);
+        link(std::make_unique<Link>(o)),
+        keeper(o.common.join_watch(), std::chrono::steady_clock::now()) {
+    attach_link();
+  }
+
+  void attach_link() {
+    waiter.attach(link->requests);
+    waiter.attach(link->status);
+  }
+
+  // Until the controller is linked: a wedged secure pair is started afresh.
+  void keep_link() {
+    keeper.step(link->linked(), std::chrono::steady_clock::now(), [this] {
+      waiter.detach_all();
+      link.reset();
+      link = std::make_unique<Link>(opts);
+      attach_link();
+    }, [this] {
+      return "requests: " + std::to_string(link->requests.matched()) + " writers, status: " +
+             std::to_string(link->status.matched()) + ", replies: " + std::to_string(link->replies.matched()) +
+             " readers";
+    });
   }
 
   // The one place this boundary converts a reply into its sample.
@@ -89,10 +119,11 @@ struct PlannerNode::Impl {
                  opts.common.transport);
     bool run_over = false;
     while (!run_over && waiter.wait(std::chrono::milliseconds(200))) {
+      keep_link();
       msg::RunStatus st;
-      while (status.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+      while (link->status.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
       msg::PlanRequest q;
-      while (requests.take(q)) {
+      while (link->requests.take(q)) {
         auto it = answered.find(q.request_id());
         if (it == answered.end()) {
           const PlanResult r = answer(q);
@@ -104,11 +135,11 @@ struct PlannerNode::Impl {
           }
           it = answered.emplace(q.request_id(), to_reply(q.request_id(), r)).first;
         }
-        replies.write(it->second);  // a retried request gets the same answer again
+        link->replies.write(it->second);  // a retried request gets the same answer again
       }
     }
     // Nothing a planner receives is dropped: a bad request gets an error reply.
-    reporter.publish(dds::make_node_report("planner", kNoRobot, participant.traffic(), 0));
+    link->reporter.publish(dds::make_node_report("planner", kNoRobot, link->participant.traffic(), 0));
     spdlog::info("stopped");
     return 0;
   }

@@ -11,6 +11,7 @@
 #include "rigorpush/robot/lockstep_follower.hpp"
 #include "rigorpush/robot/robot_brain.hpp"
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -178,34 +179,20 @@ struct RobotNode::Impl {
   // before a reader matched reaches nobody (it is re-sent, but a recorder
   // would miss it), and a wedged secure participant is made again (JoinWatch).
   void await_link() {
-    JoinWatchParams p;
-    p.rejoin_after_s = opts.rejoin_after_s >= 0.0 ? opts.rejoin_after_s : (opts.common.secure ? 10.0 : 0.0);
-    p.give_up_s = opts.common.peer_timeout_s;
+    JoinWatchParams p = opts.common.join_watch();
+    if (opts.rejoin_after_s >= 0.0) p.rejoin_after_s = opts.rejoin_after_s;
     const auto begun = Clock::now();
-    JoinWatch join(p, begun);
-    while (!waiter.stopped()) {
-      switch (join.observe(link->linked(opts.expect_readers), Clock::now())) {
-        case JoinWatch::Verdict::Linked:
-          spdlog::info("linked to its peers after {:.2f} s{}", std::chrono::duration<double>(Clock::now() - begun).count(),
-                       join.rejoins() ? " and " + std::to_string(join.rejoins()) + " restarts" : std::string());
-          return;
-        case JoinWatch::Verdict::Wait:
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
-          continue;
-        case JoinWatch::Verdict::Rejoin:
-          spdlog::warn("not every endpoint matched {:.0f} s after start (requests: {} readers, commands: {}; state, "
-                       "replies, status: {}, {}, {} writers): starting the participant again",
-                       p.rejoin_after_s, link->request_writer.matched(), link->command_writer.matched(),
-                       link->state_reader.matched(), link->reply_reader.matched(), link->status_reader.matched());
-          rejoin();
-          join.rejoined(Clock::now());
-          continue;
-        case JoinWatch::Verdict::GiveUp:
-          spdlog::warn("not every endpoint matched after {} s (requests: {} of {} readers); registering anyway",
-                       p.give_up_s, link->request_writer.matched(), opts.expect_readers);
-          return;
-      }
+    JoinKeeper keeper(p, begun);
+    const auto detail = [this] {
+      return fmt::format("requests: {} readers, commands: {}; state, replies, status: {}, {}, {} writers",
+                         link->request_writer.matched(), link->command_writer.matched(), link->state_reader.matched(),
+                         link->reply_reader.matched(), link->status_reader.matched());
+    };
+    while (!waiter.stopped() &&
+           keeper.step(link->linked(opts.expect_readers), Clock::now(), [this] { rejoin(); }, detail)) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+    spdlog::info("linked to its peers after {:.2f} s", std::chrono::duration<double>(Clock::now() - begun).count());
   }
 
   bool register_with_controller() {

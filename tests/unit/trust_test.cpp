@@ -64,17 +64,17 @@ TEST(JoinWatch, LinkedEndsTheWaitAtOnce) {
   EXPECT_EQ(w.observe(true, at(100)), V::Linked);  // linked beats every bound
 }
 
-TEST(JoinWatch, RejoinsAfterItsBoundAtMostMaxTimesThenGivesUp) {
-  JoinWatch w({10.0, 2, 60.0}, at(0));
+TEST(JoinWatch, RejoinsBackingOffAtMostMaxTimesThenGivesUp) {
+  JoinWatch w({10.0, 2, 90.0}, at(0));
   EXPECT_EQ(w.observe(false, at(9.9)), V::Wait);
   EXPECT_EQ(w.observe(false, at(10.0)), V::Rejoin);
   w.rejoined(at(10.5));
-  EXPECT_EQ(w.observe(false, at(20.0)), V::Wait);  // the bound counts from the new participant
-  EXPECT_EQ(w.observe(false, at(20.5)), V::Rejoin);
-  w.rejoined(at(20.5));
+  EXPECT_EQ(w.observe(false, at(30.0)), V::Wait);  // twice as long, from the new participant
+  EXPECT_EQ(w.observe(false, at(30.5)), V::Rejoin);
+  w.rejoined(at(30.5));
   EXPECT_EQ(w.rejoins(), 2);
-  EXPECT_EQ(w.observe(false, at(59.0)), V::Wait);  // no third
-  EXPECT_EQ(w.observe(false, at(60.0)), V::GiveUp);
+  EXPECT_EQ(w.observe(false, at(89.0)), V::Wait);  // no third
+  EXPECT_EQ(w.observe(false, at(90.0)), V::GiveUp);
 }
 
 TEST(JoinWatch, ZeroNeverRejoins) {

@@ -2,6 +2,7 @@
 // Flags every rigorpush executable shares, and its logger.
 
 #include "rigorpush/common/dds/participant.hpp"
+#include "rigorpush/common/join_watch.hpp"
 #include "rigorpush/common/peer_watch.hpp"
 #include "rigorpush/common/traffic.hpp"
 
@@ -105,6 +106,15 @@ struct CommonFlags {
   PeerWatchParams peer_watch() const {
     PeerWatchParams p;
     p.join_timeout_s = peer_timeout_s;
+    return p;
+  }
+
+  /// When a node that others wait on makes its participant again (see
+  /// join_watch.hpp): with --secure, 10 s unlinked, then 20, 40 ...; else never.
+  JoinWatchParams join_watch() const {
+    JoinWatchParams p;
+    p.rejoin_after_s = secure ? 10.0 : 0.0;
+    p.give_up_s = peer_timeout_s;
     return p;
   }
 
