@@ -81,3 +81,32 @@ TEST(Rogue, ForgedCertificateIsRefused) {
   EXPECT_NE(a->rogue.find("rogue: heard 0 world, 0 state samples"), std::string::npos) << a->rogue;
   expect_unharmed(*a, "rogue_forged");
 }
+
+TEST(Rogue, SecureWireCarriesNoUserDataInTheClear) {
+  // A secure run over UDP captured on lo: every user DATA submessage is
+  // inside an encrypted RTPS message. In the clear there are only the
+  // participant announcements (SPDP, writer 0x000100c2) and the
+  // authentication handshake (0x000201c3), which carries the identity
+  // certificate and the signed permissions, public by design.
+  if (getuid() != 0 || shell("command -v tshark").empty()) GTEST_SKIP() << "needs root and tshark";
+  const RunResult r = run_experiment(
+      "secure_wire", "--robots 3 --domain 53 --transport udp --max-steps 300 --capture --secure --certs '" + certs() + "'");
+  ASSERT_TRUE(r.summary.is_object()) << r.output;
+  EXPECT_GE(r.summary["time_steps"].get<int>(), 300) << r.output;
+  const std::string pcap = (fs::path(kRuns) / "secure_wire" / "capture.pcapng").string();
+  const auto frames = [&](const std::string& filter, const std::string& field = "frame.number") {
+    return shell("tshark -r '" + pcap + "' -Y '" + filter + "' -T fields -e " + field + " 2>/dev/null");
+  };
+  EXPECT_EQ(frames("rtps.sm.id == 0x15 && !(rtps.sm.wrEntityId.entityKind & 0xc0)"), "")
+      << "user DATA submessages in the clear";
+  std::istringstream clear(frames("rtps.sm.id == 0x15", "rtps.sm.wrEntityId"));
+  std::set<std::string> writers;
+  for (std::string w; std::getline(clear, w);) writers.insert(w);
+  for (const std::string& w : writers) {
+    EXPECT_TRUE(w.find("0x000100c2") != std::string::npos || w.find("0x000201c3") != std::string::npos)
+        << "a DATA submessage in the clear from writer " << w;
+  }
+  // Not a test that cannot fail: the run's traffic was captured, and encrypted.
+  EXPECT_GT(count_lines(frames("rtps.sm.id == 0x33")), 900u) << "too few SRTPS (encrypted) messages captured";
+  EXPECT_GT(r.summary["traffic"]["rtps_bytes"]["all_frames"].get<double>(), 1e5);
+}
