@@ -10,6 +10,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RP_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; launch_scripts/fuzz.sh)" OFF)
+set(RP_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (launch_scripts/sanitize.sh)")
+
+# Sanitizers on everything, generated code included, so that a report names
+# the true culprit; a report is fatal (no recovery), so a test that trips
+# one fails.
+if(RP_SANITIZE)
+  add_compile_options(-fsanitize=${RP_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RP_SANITIZE})
+endif()
+if(RP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RP_BUILD_FUZZERS needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -36,6 +52,10 @@ add_subdirectory(robot_agent)
 add_subdirectory(recorder)
 add_subdirectory(viewer)
 add_subdirectory(tools)
+
+if(RP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(RP_BUILD_TESTS)
   enable_testing()

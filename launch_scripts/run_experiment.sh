@@ -210,7 +210,10 @@ if [ $secure -eq 1 ]; then
     exit 2
   fi
   certs="$(cd "$certs" && pwd)"
-  common+=(--secure --certs "$certs")
+  # Every participant's handshakes take longer as the run grows (N of them
+  # for a core node; N more for each robot with simple discovery), so the
+  # wait before a rejoin does too: 10 s, and half a second per robot.
+  common+=(--secure --certs "$certs" --rejoin-after $((10 + count / 2)))
 fi
 pids=()
 names=()
@@ -331,6 +334,7 @@ if [ -n "$record_pid" ]; then
     echo "run_experiment: the recorder does not read every topic of the run after 10 s; starting the robots anyway" >&2
 fi
 core_netns_exec="$netns_exec"
+secure_wave=8
 # A robot waits for the controller as long as the controller waits for it.
 robot_args=()
 [ -n "$register_timeout" ] && robot_args=(--peer-timeout "$register_timeout")
@@ -342,6 +346,17 @@ for i in $(seq 1 "$count_here"); do
   # share of each, not a whole specialty.
   [ "$hosts" != 0 ] && netns_exec="ip netns exec $(hosts_ns "$domain" $(( (i - 1) * hosts / count + 1 )))"
   start "robot_$i" "$bin/rp_robot" "${common[@]}" --scenario "$scenario" --id "$i" "${robot_args[@]}"
+  if [ $secure -eq 1 ] && [ $((i % secure_wave)) -eq 0 ] && [ "$i" -lt "$count_here" ]; then
+    # Secure robots in waves: each handshake with the core nodes is a few
+    # messages and signatures, and a crowd of them at once made Fast DDS
+    # 2.9 wedge or time out most of them (28 of 48 never linked). The next
+    # wave starts once the controller registered this one, or after 30 s.
+    for _ in $(seq 300); do
+      [ "$(grep -c 'registered (' "$out/logs/controller.log" 2>/dev/null)" -ge "$i" ] && break
+      kill -0 "$controller_pid" 2>/dev/null || break
+      sleep 0.1
+    done
+  fi
 done
 netns_exec="$core_netns_exec"
 where=""
@@ -429,6 +444,12 @@ if [ -n "$capture_pid" ]; then
   fi
 fi
 
+if [ ! -f "$out/summary.json" ] && [ "$rc" -ne 130 ] && [ -x "$bin/rp_postmortem" ]; then
+  # The controller died before writing its summary: say so, from the trace
+  # it kept on disk (flushed twice a second).
+  if [ "$rc" -gt 128 ]; then why="the controller died (signal $((rc - 128)))"; else why="the controller exited with code $rc without a summary"; fi
+  "$bin/rp_postmortem" --out "$out" --reason "$why" --scenario "$name" --robots "$count" --seed "$seed" | sed 's/^rp_postmortem: /run_experiment: /'
+fi
 if [ -f "$out/summary.json" ]; then
   echo "run_experiment: results in $out/summary.json and $out/trace.csv (logs in $out/logs/)"
 else

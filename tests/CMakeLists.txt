@@ -66,7 +66,7 @@ function(rp_integration_test name source)
     RP_INJECT="$<TARGET_FILE:inject_bad_samples>"
     RP_ROGUE="$<TARGET_FILE:rogue_participant>")
   add_dependencies(${name} rp_planner rp_physics rp_controller rp_robot rp_scenario_check rp_traffic rp_record
-    rp_replay rp_view rp_mcap_info rp_plan rp_plan_request rp_plan_bench inject_bad_samples rogue_participant)
+    rp_replay rp_view rp_mcap_info rp_plan rp_plan_request rp_plan_bench rp_postmortem inject_bad_samples rogue_participant)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 30
     PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS integration)

@@ -21,3 +21,6 @@ target_link_libraries(rp_scenario_gen PRIVATE rp_scenario_gen_core CLI11::CLI11 
 
 add_executable(rp_mcap_info mcap_info.cpp)
 target_link_libraries(rp_mcap_info PRIVATE rp_mcap CLI11::CLI11 rp_options)
+
+add_executable(rp_postmortem postmortem.cpp)
+target_link_libraries(rp_postmortem PRIVATE rp_controller_core CLI11::CLI11 rp_options)

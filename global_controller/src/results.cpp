@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -136,6 +137,42 @@ ResultsWriter::ResultsWriter(std::string dir, bool robot_trace) : dir_(std::move
     if (!robots_) throw std::runtime_error(dir_ + "/robots.csv: cannot be written");
     robots_ << "step,id,specialty,x,y,behavior\n";
   }
+}
+
+std::optional<std::uint32_t> last_trace_step(const std::string& trace_csv) {
+  // Whole rows end with a newline and have the header's field count.
+  const auto fields = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+  const std::size_t header_end = trace_csv.find('\n');
+  if (header_end == std::string::npos) return std::nullopt;
+  const auto want = fields(trace_csv.substr(0, header_end));
+  std::size_t end = trace_csv.rfind('\n');
+  while (end != std::string::npos && end > header_end) {
+    const std::size_t begin = trace_csv.rfind('\n', end - 1) + 1;
+    const std::string line = trace_csv.substr(begin, end - begin);
+    const std::size_t comma = line.find(',');
+    if (fields(line) == want && comma > 0 && comma != std::string::npos &&
+        line.find_first_not_of("0123456789") == comma) {
+      return static_cast<std::uint32_t>(std::stoul(line.substr(0, comma)));
+    }
+    end = begin - 1;
+  }
+  return std::nullopt;
+}
+
+json postmortem_summary(const std::string& trace_csv, const std::string& reason, const std::string& scenario,
+                        int robots, int seed) {
+  const auto last = last_trace_step(trace_csv);
+  json s;
+  s["completed"] = false;
+  s["postmortem"] = true;
+  s["scenario"] = scenario;
+  s["robots"] = robots;
+  s["seed"] = seed;
+  s["time_steps"] = last ? *last + 1 : 0;
+  s["failure"] = reason + (last ? " at step " + std::to_string(*last) + " (trace.csv holds steps 0 to " +
+                                      std::to_string(*last) + ")"
+                                : std::string(" before step 0 (trace.csv holds no step)"));
+  return s;
 }
 
 void ResultsWriter::trace(const TraceRow& row) { trace_ << format_trace_row(row); }

@@ -15,10 +15,6 @@ int main(int argc, char** argv) {
                  "readers of its requests to wait for before the first (1: the controller; 2 with a recorder)")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
-  app.add_option("--rejoin-after", opts.rejoin_after_s,
-                 "seconds after which a participant whose endpoints are not all matched is made again (0: never; "
-                 "default: 10 with --secure, else never)")
-      ->check(CLI::Range(0.0, 3600.0));
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file (for the robot's own hardware only)")
       ->required();
   return rp::dds::run_node<rp::robot::RobotNode>(argc, argv, signals, app, opts,

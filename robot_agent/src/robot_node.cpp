@@ -179,8 +179,7 @@ struct RobotNode::Impl {
   // before a reader matched reaches nobody (it is re-sent, but a recorder
   // would miss it), and a wedged secure participant is made again (JoinWatch).
   void await_link() {
-    JoinWatchParams p = opts.common.join_watch();
-    if (opts.rejoin_after_s >= 0.0) p.rejoin_after_s = opts.rejoin_after_s;
+    const JoinWatchParams p = opts.common.join_watch();
     const auto begun = Clock::now();
     JoinKeeper keeper(p, begun);
     const auto detail = [this] {

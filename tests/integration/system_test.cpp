@@ -154,7 +154,34 @@ TEST(System, KilledPhysicsServerEndsTheRunCleanly) {
   EXPECT_FALSE(r->summary["completed"].get<bool>());
   EXPECT_NE(r->summary["failure"].get<std::string>().find("physics server silent"), std::string::npos)
       << r->summary["failure"];
+  // The results so far are on disk: the trace up to the physics server's last step.
+  const std::string trace = read_file(fs::path(run.out()) / "trace.csv");
+  EXPECT_GT(count_lines(trace), 10u);
+  EXPECT_EQ(count_lines(trace), r->summary["time_steps"].get<std::size_t>() + 1) << "header + one row a step";
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 87 ' || true").empty());
+}
+
+TEST(System, KilledControllerLeavesItsResultsSoFar) {
+  // The controller SIGKILLed mid-run writes no summary: the launcher says
+  // what happened, from the trace the controller kept on disk.
+  BackgroundRun run("killed_controller", "--scenario scenarios/exp6_maze.yaml --robots 3 --domain 76");
+  ASSERT_TRUE(run.wait_for_step(1000, 60s));
+  ASSERT_TRUE(kill_process("[r]p_controller --domain 76 "));
+  const auto r = run.wait(60s);
+  ASSERT_TRUE(r.has_value()) << "the run hung after the controller was killed";
+  EXPECT_NE(r->exit_code, 0);
+  ASSERT_TRUE(r->summary.is_object()) << r->output;
+  EXPECT_FALSE(r->summary["completed"].get<bool>());
+  EXPECT_TRUE(r->summary.value("postmortem", false));
+  const std::string failure = r->summary["failure"].get<std::string>();
+  EXPECT_EQ(failure.rfind("the controller died (signal 9) at step ", 0), 0u) << failure;
+  const std::string trace = read_file(fs::path(run.out()) / "trace.csv");
+  // Flushed twice a second: at most half a second of steps is missing.
+  EXPECT_GT(count_lines(trace), 500u);
+  const std::size_t steps = r->summary["time_steps"].get<std::size_t>();
+  EXPECT_NE(failure.find("holds steps 0 to " + std::to_string(steps - 1) + ")"), std::string::npos) << failure;
+  EXPECT_NE(r->output.find("the controller died (signal 9)"), std::string::npos) << r->output;
+  EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 76 ' || true").empty());
 }
 
 TEST(System, KilledRobotOfALargerTeamLeavesAFinishingRun) {

@@ -117,3 +117,27 @@ TEST(Results, AnUnwritableDirectoryIsNamed) {
     EXPECT_NE(std::string(e.what()).find("/proc/rp_cannot_write_here"), std::string::npos) << e.what();
   }
 }
+
+TEST(Results, ThePostmortemSaysWhereTheTraceEnds) {
+  const std::string header = "step,task_index,task_type,subtask,x,y,theta_deg,deviation\n";
+  const std::string rows = "0,0,reposition,none,1,2,3,0\n1,0,reposition,none,1,2,3,0\n17,2,push,none,1,2,3,0\n";
+  EXPECT_EQ(last_trace_step(header + rows), std::optional<std::uint32_t>(17));
+  // A row cut short by the dying writer does not count; nor half a field count.
+  EXPECT_EQ(last_trace_step(header + rows + "18,2,pu"), std::optional<std::uint32_t>(17));
+  EXPECT_EQ(last_trace_step(header + rows + "18,2,push\n"), std::optional<std::uint32_t>(17));
+  EXPECT_FALSE(last_trace_step(header).has_value());
+  EXPECT_FALSE(last_trace_step("").has_value());
+  EXPECT_FALSE(last_trace_step("no newline at all").has_value());
+  EXPECT_FALSE(last_trace_step(header + "x,0,push,none,1,2,3,0\n").has_value());
+
+  const auto s = postmortem_summary(header + rows, "the controller died (signal 9)", "exp6_maze", 3, 1);
+  EXPECT_FALSE(s["completed"].get<bool>());
+  EXPECT_TRUE(s["postmortem"].get<bool>());
+  EXPECT_EQ(s["time_steps"].get<int>(), 18);
+  EXPECT_EQ(s["failure"].get<std::string>(),
+            "the controller died (signal 9) at step 17 (trace.csv holds steps 0 to 17)");
+  EXPECT_EQ(s["scenario"].get<std::string>(), "exp6_maze");
+  const auto empty = postmortem_summary(header, "the controller died (signal 6)", "exp1", 3, 2);
+  EXPECT_EQ(empty["time_steps"].get<int>(), 0);
+  EXPECT_NE(empty["failure"].get<std::string>().find("before step 0"), std::string::npos);
+}

@@ -93,6 +93,16 @@ struct RobotRow {
 
 /// The results directory of one run: the traces as the run goes, the
 /// summary and pictures at its end.
+/// The last time-step a trace.csv's text holds whole (a row cut short by a
+/// dying writer does not count); nullopt when it holds none.
+std::optional<std::uint32_t> last_trace_step(const std::string& trace_csv);
+
+/// The summary of a run whose controller died before writing one: not
+/// completed, the failure `reason` and the steps `trace_csv` holds, and the
+/// run's identity. Marked "postmortem": true.
+nlohmann::json postmortem_summary(const std::string& trace_csv, const std::string& reason,
+                                  const std::string& scenario, int robots, int seed);
+
 class ResultsWriter {
  public:
   /// Creates `dir` and opens trace.csv (and robots.csv when `robot_trace`);

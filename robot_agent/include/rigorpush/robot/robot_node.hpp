@@ -26,10 +26,6 @@ struct RobotNodeOptions {
   /// controller; and a recorder, which then hears the registration too),
   /// waited for up to the peer timeout.
   int expect_readers = 1;
-  /// A participant not linked to its peers this long (s) after it was made
-  /// is made again (see join_watch.hpp); 0: never; -1: 10 s with --secure,
-  /// else never.
-  double rejoin_after_s = -1.0;
 };
 
 class RobotNode {

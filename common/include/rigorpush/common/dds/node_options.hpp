@@ -25,6 +25,7 @@ struct CommonFlags {
   double peer_timeout_s = 60.0;  ///< no controller within this: no run to join (PeerWatch)
   bool secure = false;            ///< DDS Security (authentication, access control, encryption)
   std::string certs;              ///< make_certs.sh's directory; empty: $RP_CERTS_DIR or build/certs
+  double rejoin_after_s = -1.0;   ///< see join_watch(); -1: 10 s with --secure, else never
 
   void add_to(CLI::App& app) {
     app.add_option("--domain", domain, "DDS domain id (parallel runs use different ones)")
@@ -61,6 +62,10 @@ struct CommonFlags {
                  "DDS Security: authenticate with this process's certificate, obey its signed permissions, "
                  "encrypt everything on the wire (files from launch_scripts/make_certs.sh, see --certs)");
     app.add_option("--certs", certs, "with --secure: make_certs.sh's directory (default: $RP_CERTS_DIR or build/certs)");
+    app.add_option("--rejoin-after", rejoin_after_s,
+                   "seconds after which a participant not linked to every peer is made again, then twice as long "
+                   "(0: never; default: 10 with --secure, else never)")
+        ->check(CLI::Range(0.0, 3600.0));
     app.add_option("--log-level", log_level, "trace, debug, info, warn, error")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}))
         ->capture_default_str();
@@ -110,10 +115,11 @@ struct CommonFlags {
   }
 
   /// When a node that others wait on makes its participant again (see
-  /// join_watch.hpp): with --secure, 10 s unlinked, then 20, 40 ...; else never.
+  /// join_watch.hpp): --rejoin-after, by default with --secure 10 s
+  /// unlinked, then 20, 40 ...; else never.
   JoinWatchParams join_watch() const {
     JoinWatchParams p;
-    p.rejoin_after_s = secure ? 10.0 : 0.0;
+    p.rejoin_after_s = rejoin_after_s >= 0.0 ? rejoin_after_s : (secure ? 10.0 : 0.0);
     p.give_up_s = peer_timeout_s;
     return p;
   }
