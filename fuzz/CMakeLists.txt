@@ -7,3 +7,6 @@ add_executable(fuzz_samples fuzz_samples.cpp)
 target_link_libraries(fuzz_samples PRIVATE rp_controller_boundary rp_physics_core rp_robot_core rp_options)
 target_link_options(fuzz_samples PRIVATE -fsanitize=fuzzer)
 target_compile_definitions(fuzz_samples PRIVATE RP_FUZZ_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/exp1_rectangle.yaml")
+
+add_executable(fuzz_seeds fuzz_seeds.cpp)
+target_link_libraries(fuzz_seeds PRIVATE rp_idl rp_options)

@@ -20,11 +20,12 @@ log_dir=""
 log_level=info
 secure=""
 certs=""
+restart=0
 
 usage() {
   cat <<EOF
 usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server|core] [--discovery-server IP:PORT]
-                        [--host I] [--secure [--certs DIR]]
+                        [--host I] [--secure [--certs DIR]] [--restart]
        $(basename "$0") (--join IP:PORT | --join-core IP) --scenario FILE --id N [--count M] [--domain D]
                         [--log-dir DIR] [--log-level LEVEL] [--secure --certs DIR]
 
@@ -35,6 +36,8 @@ usage: $(basename "$0") [--domain D] [--id N] [--discovery simple|server|core] [
                server it joins through the run's Discovery Server)
   --host I     with a run of run_experiment.sh --hosts K: start the robot on
                emulated robot host I (default: (id - 1) mod K + 1)
+  --restart    --id N again after robot N died (its old log is kept as
+               robot_N.K.log); refused while a robot N still runs
   --secure, --certs DIR
                DDS Security with the identity robot_<id> from DIR (made there
                with make_certs.sh if missing). The first form follows the run:
@@ -66,6 +69,7 @@ while [ $# -gt 0 ]; do
     --log-dir) log_dir="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
     --secure) secure=1; shift ;;
+    --restart) restart=1; shift ;;
     --certs) certs="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "spawn_robot: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -127,8 +131,17 @@ if [ -z "$id" ]; then
   id=$((max + 1))
 fi
 log="$RP_OUT/logs/robot_$id.log"
+if [ -e "$log" ] && [ $restart -eq 1 ]; then
+  if pgrep -f "rp_robot --domain $domain .*--id $id( |$)" >/dev/null; then
+    echo "spawn_robot: --restart: robot $id still runs on domain $domain" >&2
+    exit 2
+  fi
+  k=1
+  while [ -e "$RP_OUT/logs/robot_$id.$k.log" ]; do k=$((k + 1)); done
+  mv "$log" "$RP_OUT/logs/robot_$id.$k.log"
+fi
 if [ -e "$log" ]; then
-  echo "spawn_robot: robot $id already has a log in this run; pick another --id" >&2
+  echo "spawn_robot: robot $id already has a log in this run; pick another --id (or --restart)" >&2
   exit 2
 fi
 netns_exec=""

@@ -83,6 +83,7 @@ rp_integration_test(record_view_test integration/record_view_test.cpp)
 
 # DDS Security: rogue participants against a secure run.
 rp_integration_test(rogue_test integration/rogue_test.cpp)
+rp_integration_test(chaos_test integration/chaos_test.cpp)
 
 # The campaign's table tool (Python): resuming from a campaign.csv.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
