@@ -2,7 +2,8 @@
 // its generated type support (as a reader would deserialize them), then
 // handed to the code that takes that sample in our nodes: the controller's
 // boundary and its run core, the physics server's barrier and world, the
-// robot's lockstep follower. The first byte picks the type.
+// robot's boundary, brain and lockstep follower, the planner's boundary and
+// planner. The first byte picks the type.
 
 #include "rigorpush/common/dds/convert.hpp"
 #include "rigorpush/common/scenario.hpp"
@@ -10,7 +11,10 @@
 #include "rigorpush/controller/run.hpp"
 #include "rigorpush/physics/lockstep_barrier.hpp"
 #include "rigorpush/physics/physics_world.hpp"
+#include "rigorpush/planner/boundary.hpp"
+#include "rigorpush/robot/boundary.hpp"
 #include "rigorpush/robot/lockstep_follower.hpp"
+#include "rigorpush/robot/robot_brain.hpp"
 
 #include <rigorpushPubSubTypes.h>
 
@@ -31,6 +35,7 @@ struct Nodes {
   rp::physics::LockstepBarrier barrier{rp::physics::LockstepParams{}};
   rp::controller::Run run{scenario, rp::controller::RunParams{}, Clock::now()};
   rp::robot::LockstepFollower follower{0.2};
+  rp::robot::RobotBrain brain{rp::Specialty::Pusher, rp::robot::RobotParams::from_scenario(scenario)};
   Nodes() {
     world.add_robot(1, {100.0, 100.0});
     barrier.join(1);
@@ -71,7 +76,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t* b = data + 1;
   const std::size_t s = size - 1;
   const auto now = Clock::now();
-  switch (data[0] % 9) {
+  switch (data[0] % 11) {
     case 0:
       feed<msg::GcRequest, msg::GcRequestPubSubType>(b, s, [&](const msg::GcRequest& q) {
         if (ctl::request_valid(q)) n.run.on_request(ctl::from_msg(q));
@@ -101,6 +106,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       break;
     case 7:
       feed<msg::Fleet, msg::FleetPubSubType>(b, s, [](const msg::Fleet&) {});
+      break;
+    case 9:
+      feed<msg::GcReply, msg::GcReplyPubSubType>(b, s, [&](const msg::GcReply& r) {
+        rp::robot::ControllerInfo info;
+        rp::robot::Needs asked = n.brain.initial_needs();
+        asked.queries = 0xFF;  // as if every question was asked
+        rp::robot::merge_reply(r, asked, info);
+        n.brain.decide(rp::robot::SelfState{r.step(), {120.0, 120.0}, {0.0, 0.0}}, info);
+      });
+      break;
+    case 10:
+      feed<msg::PlanRequest, msg::PlanRequestPubSubType>(b, s, [&](const msg::PlanRequest& q) {
+        rp::planner::answer(n.scenario, q, 200, 50);
+      });
       break;
     default:
       feed<msg::RunStatus, msg::RunStatusPubSubType>(b, s, [](const msg::RunStatus&) {});

@@ -64,5 +64,13 @@ int main(int argc, char** argv) {
   f.members().push_back(msg::FleetMember());
   seed<msg::Fleet, msg::FleetPubSubType>(dir, 7, "fleet", f);
   seed<msg::RunStatus, msg::RunStatusPubSubType>(dir, 8, "run_status", msg::RunStatus());
+  msg::GcReply reply;
+  reply.targets().push_back(msg::TargetPoint());
+  reply.path().push_back(msg::Vec2());
+  seed<msg::GcReply, msg::GcReplyPubSubType>(dir, 9, "gc_reply", reply);
+  msg::PlanRequest plan;
+  plan.scenario("exp1_rectangle");
+  plan.planner("dijkstra");
+  seed<msg::PlanRequest, msg::PlanRequestPubSubType>(dir, 10, "plan_request", plan);
   return 0;
 }

@@ -11,9 +11,13 @@ target_include_directories(rp_planner_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_include_directories(rp_planner_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(rp_planner_core PUBLIC rp_common PRIVATE ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json rp_options)
 
+# Samples <-> core types (generated types only, no middleware): fuzzed.
+add_library(rp_planner_boundary STATIC src/boundary.cpp)
+target_link_libraries(rp_planner_boundary PUBLIC rp_planner_core rp_idl PRIVATE rp_options)
+
 add_library(rp_planner_node STATIC
   src/planner_node.cpp)
-target_link_libraries(rp_planner_node PUBLIC rp_planner_core rp_dds PRIVATE rp_options)
+target_link_libraries(rp_planner_node PUBLIC rp_planner_boundary rp_dds PRIVATE rp_options)
 
 add_executable(rp_planner src/main.cpp)
 target_link_libraries(rp_planner PRIVATE rp_planner_node rp_options)

@@ -5,6 +5,7 @@
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/planner/boundary.hpp"
 #include "rigorpush/planner/planner.hpp"
 
 #include <spdlog/spdlog.h>
@@ -67,53 +68,6 @@ struct PlannerNode::Impl {
     });
   }
 
-  // The one place this boundary converts a reply into its sample.
-  static msg::PlanReply to_reply(std::uint32_t id, const PlanResult& r) {
-    msg::PlanReply m;
-    m.request_id(id);
-    m.ok(r.ok);
-    m.error_code(static_cast<std::uint8_t>(r.code));
-    m.error(r.error.substr(0, 255));
-    m.planner(r.planner.substr(0, 31));
-    for (const geom::Pose& p : r.poses) m.poses().push_back(dds::to_msg(p));
-    m.cost(r.cost);
-    m.length(r.length);
-    m.segments(static_cast<std::uint32_t>(r.segments));
-    m.rotations(static_cast<std::uint32_t>(r.rotations));
-    m.planning_ms(r.planning_ms);
-    m.vertices(static_cast<std::uint32_t>(r.vertices));
-    return m;
-  }
-
-  PlanResult answer(const msg::PlanRequest& q) {
-    PlanResult bad;
-    auto finite = [](const msg::Pose2D& p) {
-      return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.theta());
-    };
-    if (q.scenario().to_string() != scenario.name) {
-      bad.code = PlanError::kUnknownScenario;
-      bad.error = "unknown scenario '" + q.scenario().to_string() + "' (this planner serves '" + scenario.name + "')";
-      return bad;
-    }
-    if (!finite(q.start()) || !finite(q.goal()) || !std::isfinite(q.grid_spacing()) || !std::isfinite(q.angle_step()) ||
-        !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
-      bad.code = PlanError::kBadRequest;
-      bad.error = "request has a non-finite pose or parameter";
-      return bad;
-    }
-    PlanOverrides o;
-    o.planner = q.planner().to_string();
-    o.grid_spacing = q.grid_spacing();
-    o.angle_step = q.angle_step();
-    o.rotation_cost = q.rotation_cost();
-    o.buffer = q.buffer();
-    o.seed = q.seed();
-    o.max_iterations = q.max_iterations();
-    o.grid_budget_ms = opts.budget_ms;
-    o.sampling_budget_ms = opts.ompl_budget_ms;
-    return PlanJob(scenario, o).run(dds::from_msg(q.start()), dds::from_msg(q.goal()));
-  }
-
   int run() {
     spdlog::info("serving plans for scenario '{}' on domain {} ({})", scenario.name, opts.common.domain,
                  opts.common.transport);
@@ -126,7 +80,7 @@ struct PlannerNode::Impl {
       while (link->requests.take(q)) {
         auto it = answered.find(q.request_id());
         if (it == answered.end()) {
-          const PlanResult r = answer(q);
+          const PlanResult r = answer(scenario, q, opts.budget_ms, opts.ompl_budget_ms);
           if (r.ok) {
             spdlog::info("request {}: {} segments, {} rotations, length {:.1f}, cost {:.1f}, {:.1f} ms", q.request_id(),
                          r.segments, r.rotations, r.length, r.cost, r.planning_ms);
