@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets with clang, ASan and UBSan (build-fuzz/) and
 # runs each for a fixed number of executions from its seed corpus; a crash
 # or sanitizer report stops the run, leaves the input as
-# build-fuzz/crash-*, and exits non-zero. Usage:
+# build-fuzz/crashes/<target>-crash-*, and exits non-zero. Usage:
 #   launch_scripts/fuzz.sh [--runs N] [--targets "fuzz_scenario fuzz_samples"]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -24,10 +24,16 @@ cmake --build "$b" -j"$(nproc)" --target $targets fuzz_seeds
 mkdir -p "$b/corpus/fuzz_scenario" "$b/corpus/fuzz_samples" "$b/seeds/fuzz_scenario"
 cp "$root"/scenarios/*.yaml "$root"/tests/integration/scenarios/*.yaml "$b/seeds/fuzz_scenario/" 2>/dev/null || true
 "$b/bin/fuzz_seeds" "$b/seeds/fuzz_samples"
+mkdir -p "$b/crashes"
 for t in $targets; do
   echo "fuzz: $t, $runs executions"
-  (cd "$b" && "$b/bin/$t" -runs="$runs" -max_len=8192 -print_final_stats=1 "corpus/$t" "seeds/$t" 2>&1 |
+  rm -f "$b/crashes/$t"-*
+  (cd "$b" && "$b/bin/$t" -runs="$runs" -max_len=8192 -print_final_stats=1 -artifact_prefix="$b/crashes/$t-" \
+    "corpus/$t" "seeds/$t" 2>&1 |
     grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY)|runtime error" || true)
-  ls "$b"/crash-* >/dev/null 2>&1 && { echo "fuzz: $t crashed; inputs: $(ls "$b"/crash-*)" >&2; exit 1; }
+  if ls "$b/crashes/$t"-* >/dev/null 2>&1; then
+    echo "fuzz: $t crashed; inputs: $(ls "$b/crashes/$t"-*)" >&2
+    exit 1
+  fi
 done
 echo "fuzz: no crash"

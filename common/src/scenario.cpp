@@ -91,6 +91,12 @@ class Reader {
 
   void check_keys(const YAML::Node& n, const std::string& field, const std::set<std::string>& allowed) const {
     for (const auto& kv : n) {
+      // A complex key ("? - [..]") is valid YAML but names nothing (found by
+      // fuzz_scenario: as<std::string>() threw past every ScenarioError).
+      if (!kv.first.IsScalar()) {
+        fail(field.empty() ? "(top level)" : field,
+             "line " + std::to_string(kv.first.Mark().line + 1) + ": a key must be a plain name");
+      }
       const std::string key = kv.first.as<std::string>();
       if (!allowed.count(key)) {
         std::string list;
@@ -235,6 +241,12 @@ void validate_geometry(const Scenario& s, const Reader& r) {
   if (geom::point_in_convex(e, m_start) || geom::distance_point_boundary(e, m_start) < rr) {
     r.fail("robots.entrance", "a robot at the entrance would overlap M at its start pose");
   }
+  const double cell = s.robots.diameter / 4.0;
+  if ((w / cell + 1.0) * (h / cell + 1.0) > kMaxReachCells) {
+    r.fail("robots.diameter", fmt_num(s.robots.diameter) + " px is too small for a " + fmt_num(w) + " x " + fmt_num(h) +
+                                  " px workspace: checking that robots reach M would take more than " +
+                                  fmt_num(kMaxReachCells) + " cells");
+  }
   if (!robots_reach_object(ReachQuery{w, h, s.obstacles, m_start, e, s.robots.diameter})) {
     r.fail("robots.entrance", "no way for a " + fmt_num(s.robots.diameter) +
                                   "-px robot from the entrance to M at its start pose (walled in by the obstacles)");
@@ -259,6 +271,9 @@ void parse_workspace(const YAML::Node& root, const Reader& r, Scenario& s) {
   r.check_keys(ws, "workspace", {"width", "height"});
   s.workspace.width = r.positive(r.require(ws, "workspace", "width"), "workspace.width");
   s.workspace.height = r.positive(r.require(ws, "workspace", "height"), "workspace.height");
+  for (const auto& [side, v] : {std::pair{"workspace.width", s.workspace.width}, {"workspace.height", s.workspace.height}}) {
+    if (v > kMaxWorkspaceSide) r.fail(side, "must be at most " + fmt_num(kMaxWorkspaceSide) + " px, got " + fmt_num(v));
+  }
 
   const YAML::Node obs = root["obstacles"];
   if (!obs) r.fail("obstacles", "missing required key (use [] for none)");

@@ -198,3 +198,19 @@ TEST(Scenario, RejectsRotationCostOutsideItsRange) {
   expect_rejected(replace(kValid, "angle_step: 10}", "angle_step: 10, rotation_cost: 1e9}"), "planner.rotation_cost",
                   "must be within");
 }
+
+TEST(Scenario, RejectsAWorkspaceTooLargeToCheck) {
+  // Regression (fuzz_scenario): a width of 1e71 overflowed the int size of
+  // the reachability grid (UBSan: float to int out of range).
+  expect_rejected(replace(kValid, "width: 1000", "width: 1e71"), "workspace.width", "must be at most 100000 px");
+  expect_rejected(replace(kValid, "height: 800", "height: 100001"), "workspace.height", "must be at most");
+  expect_rejected(replace(replace(kValid, "width: 1000", "width: 100000"), "height: 800", "height: 100000"),
+                  "robots.diameter", "too small for a 100000 x 100000 px workspace");
+}
+
+TEST(Scenario, RejectsAComplexKey) {
+  // Regression (fuzz_scenario): a YAML complex key ("? - [..]") threw a
+  // yaml-cpp conversion error past the loader instead of a ScenarioError.
+  expect_rejected(replace(kValid, "name:", "? - [1, 2]\n: 3\nname:"), "(top level)", "a key must be a plain name");
+  expect_rejected(replace(kValid, "workspace: {", "workspace: {? [1]: 2, "), "workspace", "a key must be a plain name");
+}

@@ -20,6 +20,13 @@ using rp::PushRule;
 /// The most robots a run takes (robots.count, --robots, and robots that
 /// join later). The IDL's per-robot sequences hold 1024.
 inline constexpr int kMaxRobots = 1000;
+/// The largest workspace side a scenario may have, px: 1 km at the thesis's
+/// 1 cm/px (found by fuzz_scenario: a width of 1e71 overflowed the
+/// reachability grid's size).
+inline constexpr double kMaxWorkspaceSide = 100000.0;
+/// The most cells the loader's reachability check may take (a quarter robot
+/// diameter each, one byte a cell): 50 MB.
+inline constexpr double kMaxReachCells = 5e7;
 
 /// A rejected scenario. what() is one line: "FILE: FIELD: PROBLEM".
 class ScenarioError : public std::runtime_error {
