@@ -6,6 +6,7 @@
 // planner. The first byte picks the type.
 
 #include "rigorpush/common/dds/convert.hpp"
+#include "rigorpush/common/dds/checked_type.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/controller/boundary.hpp"
 #include "rigorpush/controller/run.hpp"
@@ -49,13 +50,14 @@ Nodes& nodes() {
   return n;
 }
 
-// Deserializes `bytes` as T through its generated type support; false if
-// the bytes are not a T (what a reader then drops).
+// Deserializes `bytes` as T through its type support as our readers use it
+// (the generated one, Checked); false if the bytes are not a T (what a
+// reader then drops).
 template <typename T, typename PubSub>
 bool decode(const std::uint8_t* bytes, std::size_t size, T& out) {
-  PubSub type;
+  rp::dds::Checked<PubSub> type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
-  std::memcpy(payload.data, bytes, size);
+  if (size > 0) std::memcpy(payload.data, bytes, size);  // an empty payload has no buffer
   payload.length = static_cast<std::uint32_t>(size);
   return type.deserialize(&payload, &out);
 }

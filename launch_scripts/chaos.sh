@@ -130,8 +130,10 @@ for run in $(seq "$runs"); do
   fi
   wait "$launcher" 2>/dev/null
   # Processes of the run (a restarted planner or a spawned robot included)
-  # leave by themselves within their peer bounds once the run is over.
-  for _ in $(seq 150); do alive || break; sleep 0.1; done
+  # leave by themselves within their peer bounds once the run is over: a
+  # robot spawned as the run ended, which never met its controller, waits
+  # out its 60-s join bound.
+  for _ in $(seq 750); do alive || break; sleep 0.1; done
   if alive; then
     leftover=$((leftover + 1))
     outcome="${outcome:+$outcome,}left_behind"

@@ -251,6 +251,11 @@ Polygon minkowski_sum(const Polygon& a_in, const Polygon& b_in) {
   if (b_in.empty()) return a_in;
   const Polygon a = drop_collinear(a_in);
   const Polygon b = drop_collinear(b_in);
+  // A polygon too small to have a side (a square of side 1e-320, found by
+  // fuzz_samples through a plan request's buffer) drops to no vertex: the
+  // sum is then the other polygon, as for a point.
+  if (a.empty()) return b.empty() ? a_in : b;
+  if (b.empty()) return a;
   const std::size_t n = a.size();
   const std::size_t m = b.size();
   const std::size_t ia = lowest_index(a);

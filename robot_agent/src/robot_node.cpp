@@ -149,9 +149,12 @@ struct RobotNode::Impl {
                          link->request_writer.matched(), link->command_writer.matched(), link->state_reader.matched(),
                          link->reply_reader.matched(), link->status_reader.matched());
     };
-    while (!waiter.stopped() &&
+    // The peer bounds hold here too: a controller that was seen and left
+    // ends the wait after its idle bound, not the whole join bound.
+    while (!waiter.stopped() && !run_over &&
            keeper.step(link->linked(opts.expect_readers), Clock::now(), [this] { rejoin(); }, detail)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      poll_status();
     }
     spdlog::info("linked to its peers after {:.2f} s", std::chrono::duration<double>(Clock::now() - begun).count());
   }

@@ -126,6 +126,15 @@ TEST(Geometry, MinkowskiSumTriangleAndSquareHasAllEdges) {
 
 TEST(Geometry, MinkowskiWithEmptyIsIdentity) { EXPECT_EQ(minkowski_sum({}, square(1)).size(), 4u); }
 
+TEST(Geometry, MinkowskiWithASideLessPolygonIsTheOther) {
+  // Regression (fuzz_samples, a plan request's buffer of 1e-320): the tiny
+  // square dropped to no vertex, and the sum divided by its size.
+  const Polygon sum = minkowski_sum(square(50), square(1e-320));
+  EXPECT_EQ(sum.size(), 4u);
+  EXPECT_EQ(minkowski_sum(square(1e-320), square(50)).size(), 4u);
+  EXPECT_FALSE(minkowski_sum(square(1e-320), square(1e-320)).empty());
+}
+
 TEST(Geometry, SatOverlapSeparatedTouchingOverlapping) {
   const Polygon a = rect(2, 2);
   EXPECT_TRUE(convex_overlap(a, translate(a, {1, 1})));

@@ -3,14 +3,16 @@
 
 #include "rigorpush/common/dds/participant.hpp"
 
+#include "rigorpush/common/dds/checked_type.hpp"
+
 #include <rigorpushPubSubTypes.h>
 
 namespace rp::dds {
 
-#define RP_BIND_PUBSUB(T)                \
-  template <>                            \
-  struct PubSubOf<rp::msg::T> {          \
-    using type = rp::msg::T##PubSubType; \
+#define RP_BIND_PUBSUB(T)                         \
+  template <>                                     \
+  struct PubSubOf<rp::msg::T> {                   \
+    using type = Checked<rp::msg::T##PubSubType>; \
   };
 
 RP_BIND_PUBSUB(PlanRequest)
