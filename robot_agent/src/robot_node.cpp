@@ -47,11 +47,12 @@ struct Link {
         command_writer(participant, topics::kRobotCommand, dds::Qos::LockstepKeyed, "", robot_partition(id)),
         reporter(participant) {}
 
-  /// Every endpoint matched its peers: the controller (and `readers` readers
-  /// of the requests in all) and the physics server.
+  /// Matched with the peers that exist before the robot registers: the
+  /// controller (and `readers` readers of the requests in all) and the
+  /// physics server. Not its state and reply writers: for a robot that joins
+  /// a run, those are made only once it registered.
   bool linked(int readers) const {
-    return request_writer.matched() >= readers && command_writer.matched() >= 1 && state_reader.matched() >= 1 &&
-           reply_reader.matched() >= 1 && status_reader.matched() >= 1;
+    return request_writer.matched() >= readers && command_writer.matched() >= 1 && status_reader.matched() >= 1;
   }
 
   std::uint16_t id;
