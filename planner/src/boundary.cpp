@@ -2,7 +2,9 @@
 
 #include "rigorpush/common/dds/convert.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace rp::planner {
 
@@ -23,6 +25,22 @@ msg::PlanReply to_reply(std::uint32_t id, const PlanResult& r) {
   return m;
 }
 
+std::string override_problem(const scenario::Scenario& s, const msg::PlanRequest& q) {
+  const double side = std::min(s.workspace.width, s.workspace.height);
+  if (q.grid_spacing() > 0.0 && (q.grid_spacing() < kMinGridSpacing || q.grid_spacing() > side)) {
+    return "grid_spacing must be 0 (the scenario's) or " + std::to_string(kMinGridSpacing) + " to " +
+           std::to_string(side) + " px";
+  }
+  if (q.angle_step() > 0.0) {
+    const double layers = 2.0 * geom::kPi / q.angle_step();
+    if (q.angle_step() < kMinAngleStep || std::abs(layers - std::round(layers)) > 1e-6) {
+      return "angle_step must be 0 (the scenario's) or divide a turn into whole layers of at least 1 degree";
+    }
+  }
+  if (q.buffer() > scenario::kMaxWorkspaceSide) return "buffer must be negative (the scenario's) or at most 100000 px";
+  return "";
+}
+
 PlanResult answer(const scenario::Scenario& scenario, const msg::PlanRequest& q, int grid_budget_ms,
                   int sampling_budget_ms) {
   PlanResult bad;
@@ -36,6 +54,11 @@ PlanResult answer(const scenario::Scenario& scenario, const msg::PlanRequest& q,
       !std::isfinite(q.rotation_cost()) || !std::isfinite(q.buffer())) {
     bad.code = PlanError::kBadRequest;
     bad.error = "request has a non-finite pose or parameter";
+    return bad;
+  }
+  if (const std::string why = override_problem(scenario, q); !why.empty()) {
+    bad.code = PlanError::kBadRequest;
+    bad.error = why;
     return bad;
   }
   PlanOverrides o;
