@@ -136,7 +136,9 @@ for run in $(seq "$runs"); do
   for _ in $(seq 750); do alive || break; sleep 0.1; done
   if alive; then
     leftover=$((leftover + 1))
-    outcome="${outcome:+$outcome,}left_behind"
+    # Which ones, so that a left process can be told from the log.
+    left="$(pgrep -af "rp_[a-z]* --domain $domain " | sed -n 's/^[0-9]* [^ ]*\/\(rp_[a-z]*\) .*--id \([0-9]*\).*/\1 \2/p; t; s/^[0-9]* [^ ]*\/\(rp_[a-z]*\) .*/\1/p' | paste -sd+)"
+    outcome="${outcome:+$outcome,}left_behind($left)"
     pkill -KILL -f "rp_[a-z]* --domain $domain "
   fi
   failure=""

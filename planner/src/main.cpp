@@ -6,6 +6,7 @@ int main(int argc, char** argv) {
   rp::planner::PlannerNodeOptions opts;
   CLI::App app{"the path planning service (rp/plan_request -> rp/plan_reply)", "rp_planner"};
   opts.common.add_to(app);
+  opts.common.add_peer_timeout_to(app);
   app.add_option("--scenario", opts.scenario_file, "scenario YAML file")->required();
   app.add_option("--budget-ms", opts.budget_ms, "grid search budget per request, ms")
       ->capture_default_str()

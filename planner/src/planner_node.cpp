@@ -4,6 +4,7 @@
 #include "rigorpush/common/dds/messages.hpp"
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
+#include "rigorpush/common/peer_watch.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/planner/boundary.hpp"
 #include "rigorpush/planner/planner.hpp"
@@ -39,13 +40,17 @@ struct PlannerNode::Impl {
   std::unique_ptr<Link> link;
   dds::Waiter waiter;  // after link: it detaches from the readers before they go
   JoinKeeper keeper;
+  PeerWatch watch;  // a planner with no controller has nothing to serve
+  std::string leave_reason;
   std::map<std::uint32_t, msg::PlanReply> answered;
 
   explicit Impl(const PlannerNodeOptions& o)
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         link(std::make_unique<Link>(o)),
-        keeper(o.common.join_watch(), std::chrono::steady_clock::now()) {
+        keeper(o.common.join_watch(), std::chrono::steady_clock::now()),
+        watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
+              std::chrono::steady_clock::now()) {
     attach_link();
   }
 
@@ -68,14 +73,29 @@ struct PlannerNode::Impl {
     });
   }
 
+  // Over on the run's terminal status, or when the controller (the status
+  // writer) never came or left: a planner started after its run ended, or
+  // whose controller died, would otherwise serve nobody for ever.
+  bool watch_run() {
+    bool over = false;
+    msg::RunStatus st;
+    while (link->status.take(st)) over = over || is_terminal(static_cast<RunPhase>(st.phase()));
+    const auto now = std::chrono::steady_clock::now();
+    watch.observe(link->status.matched() > 0, now);
+    if (auto why = watch.give_up(now); why && !over) {
+      leave_reason = *why;
+      over = true;
+    }
+    return over;
+  }
+
   int run() {
     spdlog::info("serving plans for scenario '{}' on domain {} ({})", scenario.name, opts.common.domain,
                  opts.common.transport);
     bool run_over = false;
     while (!run_over && waiter.wait(std::chrono::milliseconds(200))) {
       keep_link();
-      msg::RunStatus st;
-      while (link->status.take(st)) run_over = run_over || is_terminal(static_cast<RunPhase>(st.phase()));
+      run_over = watch_run();
       msg::PlanRequest q;
       while (link->requests.take(q)) {
         auto it = answered.find(q.request_id());
@@ -95,6 +115,10 @@ struct PlannerNode::Impl {
     // Nothing a planner receives is dropped: a bad request gets an error reply.
     link->reporter.publish(dds::make_node_report("planner", kNoRobot, link->participant.traffic(), 0));
     spdlog::info("stopped");
+    if (!leave_reason.empty() && !waiter.stopped()) {
+      spdlog::error("planner leaves: {}", leave_reason);
+      return 3;
+    }
     return 0;
   }
 };

@@ -314,7 +314,7 @@ TEST(System, ARunThatRePlansGivesTheSameTraceEveryTime) {
   EXPECT_EQ(a.summary["recoveries"], b.summary["recoveries"]);
 }
 
-TEST(System, RobotWithNoRunToJoinLeavesWithAReason) {
+TEST(System, NodeWithNoRunToJoinLeavesWithAReason) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string said = shell("'" + std::string(RP_BIN_DIR) + "/rp_robot' --id 9 --scenario '" + kSource +
                                  "/scenarios/exp1_rectangle.yaml' --domain 80 --peer-timeout 2 2>&1; echo exit $?");
@@ -327,6 +327,11 @@ TEST(System, RobotWithNoRunToJoinLeavesWithAReason) {
                                     "/scenarios/exp1_rectangle.yaml' --domain 80 --peer-timeout 2 2>&1; echo exit $?");
   EXPECT_NE(physics.find("physics leaves: no controller on domain 80"), std::string::npos) << physics;
   EXPECT_NE(physics.find("exit 3"), std::string::npos) << physics;
+  // A planner restarted after its run ended (chaos: one left behind in CI).
+  const std::string planner = shell("'" + std::string(RP_BIN_DIR) + "/rp_planner' --scenario '" + kSource +
+                                    "/scenarios/exp1_rectangle.yaml' --domain 80 --peer-timeout 2 2>&1; echo exit $?");
+  EXPECT_NE(planner.find("planner leaves: no controller on domain 80 within 2 s"), std::string::npos) << planner;
+  EXPECT_NE(planner.find("exit 3"), std::string::npos) << planner;
 }
 
 TEST(System, RobotSpawnedAfterTheRunEndedLeavesWithinTheBound) {
