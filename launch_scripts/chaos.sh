@@ -56,9 +56,11 @@ read -r -a kind_list <<<"$kinds"
 alive() { pgrep -f "rp_[a-z]* --domain $domain " >/dev/null; }
 robot_pid() { pgrep -f "rp_robot --domain $domain .*--id $1( |$)" | head -1; }
 
-# fault KIND: one fault now, on a random robot; prints what it did.
+# fault KIND ID R1 R2: one fault now, on robot ID (R1, R2: its random
+# draws); prints what it did. It runs in $(...), and a subshell reseeds
+# RANDOM: every draw is the caller's, so that --seed replays a campaign.
 fault() {
-  local kind="$1" id=$((RANDOM % robots + 1)) pid
+  local kind="$1" id="$2" r1="$3" r2="$4" pid
   pid="$(robot_pid "$id")"
   case "$kind" in
     kill|restart|pause_short|pause_long)
@@ -68,7 +70,7 @@ fault() {
     kill) kill -KILL "$pid"; echo "kill robot $id" ;;
     pause_short|pause_long)
       local s
-      if [ "$kind" = pause_short ]; then s=$((RANDOM % 2 + 1)); else s=$((robot_timeout + 2 + RANDOM % 3)); fi
+      if [ "$kind" = pause_short ]; then s=$((r1 % 2 + 1)); else s=$((robot_timeout + 2 + r1 % 3)); fi
       kill -STOP "$pid"
       (sleep "$s"; kill -CONT "$pid" 2>/dev/null) &
       echo "$kind robot $id ${s}s" ;;
@@ -88,7 +90,7 @@ fault() {
       (sleep 1; $cmd >>"$dir/logs/planner.restarted.log" 2>&1 &) &
       echo "planner killed and restarted" ;;
     link)
-      local h=$((RANDOM % hosts + 1)) s=$((RANDOM % 8 + 1))
+      local h=$((r1 % hosts + 1)) s=$((r2 % 8 + 1))
       "$here/partition_host.sh" --domain "$domain" --host "$h" --seconds "$s" >/dev/null 2>&1 &
       echo "link host $h ${s}s" ;;
   esac
@@ -117,7 +119,8 @@ for run in $(seq "$runs"); do
   did=()
   for _ in $(seq $((RANDOM % 3 + 1))); do
     kill -0 "$launcher" 2>/dev/null || break
-    did+=("$(fault "${kind_list[$((RANDOM % ${#kind_list[@]}))]}")")
+    fkind="${kind_list[$((RANDOM % ${#kind_list[@]}))]}"
+    did+=("$(fault "$fkind" $((RANDOM % robots + 1)) "$RANDOM" "$RANDOM")")
     faults=$((faults + 1))
     sleep "0.$((RANDOM % 9 + 1))"
   done

@@ -99,9 +99,7 @@ struct PhysicsNode::Impl {
   // Until the controller is linked: a wedged secure pair is started afresh.
   void keep_link() {
     keeper.step(link->linked(), Clock::now(), [this] {
-      waiter.detach_all();
-      link.reset();
-      link = std::make_unique<Link>(opts, expected);
+      dds::remake_link(waiter, link, opts, expected);
       attach_link();
     }, [this] {
       return "fleet, status: " + std::to_string(link->fleet_reader.matched()) + ", " +

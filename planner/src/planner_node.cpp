@@ -62,9 +62,7 @@ struct PlannerNode::Impl {
   // Until the controller is linked: a wedged secure pair is started afresh.
   void keep_link() {
     keeper.step(link->linked(), std::chrono::steady_clock::now(), [this] {
-      waiter.detach_all();
-      link.reset();
-      link = std::make_unique<Link>(opts);
+      dds::remake_link(waiter, link, opts);
       attach_link();
     }, [this] {
       return "requests: " + std::to_string(link->requests.matched()) + " writers, status: " +

@@ -26,45 +26,45 @@ struct Republisher {
   virtual void linger(std::chrono::milliseconds timeout) = 0;
 };
 
+// One topic's samples, written as recorded. A robot's commands and
+// requests (`by_robot`) go in its robot's partition as the robot wrote
+// them: one writer per robot, made at its first sample; every other topic
+// has one writer, made at once so that its readers match before the first.
 template <typename T>
 struct TypedRepublisher final : Republisher {
-  TypedRepublisher(dds::Participant& p, const std::string& topic, dds::Qos qos) : writer(p, topic, qos, dds::kUncounted) {}
-  bool publish(std::string_view cdr) override {
-    T sample;
-    if (!from_cdr(cdr, sample)) return false;
-    writer.write(sample);
-    return true;
+  TypedRepublisher(dds::Participant& part, std::string name, dds::Qos role, bool by_robot = false)
+      : p(part), topic(std::move(name)), qos(role), per_robot(by_robot) {
+    if (!per_robot) writer_for(T{});
   }
-  int matched() const override { return writer.matched(); }
-  void linger(std::chrono::milliseconds timeout) override { writer.wait_for_acks(timeout); }
-  dds::Writer<T> writer;
-};
-
-// Robots' commands and requests, each written in its robot's partition as
-// the robot wrote it: one writer per robot, made at its first sample.
-template <typename T>
-struct PerRobotRepublisher final : Republisher {
-  PerRobotRepublisher(dds::Participant& part, std::string name, dds::Qos role)
-      : p(part), topic(std::move(name)), qos(role) {}
   bool publish(std::string_view cdr) override {
     T sample;
     if (!from_cdr(cdr, sample)) return false;
-    auto it = writers.find(sample.robot_id());
-    if (it == writers.end()) {
-      it = writers.emplace(sample.robot_id(), dds::Writer<T>(p, topic, qos, dds::kUncounted,
-                                                             robot_partition(sample.robot_id()))).first;
-    }
-    it->second.write(sample);
+    writer_for(sample).write(sample);
     return true;
   }
   int matched() const override { return writers.empty() ? 0 : writers.begin()->second.matched(); }
   void linger(std::chrono::milliseconds timeout) override {
-    for (auto& [id, w] : writers) w.wait_for_acks(timeout);
+    for (auto& [key, w] : writers) w.wait_for_acks(timeout);
   }
+
+  dds::Writer<T>& writer_for(const T& sample) {
+    int key = -1;  // the one writer of a topic not by robot
+    if constexpr (requires { sample.robot_id(); }) {
+      if (per_robot) key = sample.robot_id();
+    }
+    auto it = writers.find(key);
+    if (it == writers.end()) {
+      const std::string partition = key < 0 ? std::string() : robot_partition(static_cast<std::uint16_t>(key));
+      it = writers.emplace(key, dds::Writer<T>(p, topic, qos, dds::kUncounted, partition)).first;
+    }
+    return it->second;
+  }
+
   dds::Participant& p;
   std::string topic;
   dds::Qos qos;
-  std::map<std::uint16_t, dds::Writer<T>> writers;
+  bool per_robot;
+  std::map<int, dds::Writer<T>> writers;
 };
 
 // The system's QoS role of each of our topics, so that every reader of a
@@ -74,8 +74,8 @@ std::unique_ptr<Republisher> republisher(dds::Participant& p, const std::string&
   if (type == "rp::msg::World") return std::make_unique<TypedRepublisher<msg::World>>(p, topic, Qos::Lockstep);
   if (type == "rp::msg::RobotState") return std::make_unique<TypedRepublisher<msg::RobotState>>(p, topic, Qos::Lockstep);
   if (type == "rp::msg::GcReply") return std::make_unique<TypedRepublisher<msg::GcReply>>(p, topic, Qos::Lockstep);
-  if (type == "rp::msg::RobotCommand") return std::make_unique<PerRobotRepublisher<msg::RobotCommand>>(p, topic, Qos::LockstepKeyed);
-  if (type == "rp::msg::GcRequest") return std::make_unique<PerRobotRepublisher<msg::GcRequest>>(p, topic, Qos::LockstepKeyed);
+  if (type == "rp::msg::RobotCommand") return std::make_unique<TypedRepublisher<msg::RobotCommand>>(p, topic, Qos::LockstepKeyed, true);
+  if (type == "rp::msg::GcRequest") return std::make_unique<TypedRepublisher<msg::GcRequest>>(p, topic, Qos::LockstepKeyed, true);
   if (type == "rp::msg::Contacts") return std::make_unique<TypedRepublisher<msg::Contacts>>(p, topic, Qos::Step);
   if (type == "rp::msg::PlanRequest") return std::make_unique<TypedRepublisher<msg::PlanRequest>>(p, topic, Qos::Latched);
   if (type == "rp::msg::PlanReply") return std::make_unique<TypedRepublisher<msg::PlanReply>>(p, topic, Qos::Latched);

@@ -100,9 +100,7 @@ struct RobotNode::Impl {
 
   // A new participant, new GUID: its authentication and matching start afresh.
   void rejoin() {
-    waiter.detach_all();
-    link.reset();
-    link = std::make_unique<Link>(opts);
+    dds::remake_link(waiter, link, opts);
     attach_link();
   }
 

@@ -27,14 +27,11 @@ std::string to_cdr(const T& sample) {
 template <typename T>
 bool from_cdr(std::string_view bytes, T& out) {
   static thread_local typename dds::PubSubOf<T>::type type;
+  if (bytes.empty()) return false;  // no encapsulation header (and no buffer to copy from: UBSan)
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(bytes.size()));
   std::memcpy(payload.data, bytes.data(), bytes.size());
   payload.length = static_cast<std::uint32_t>(bytes.size());
-  try {
-    return type.deserialize(&payload, &out);
-  } catch (const std::exception&) {
-    return false;  // fastcdr throws on a buffer too short
-  }
+  return type.deserialize(&payload, &out);  // Checked: bytes that are not a T return false
 }
 
 /// The IDL type name a topic of ours carries ("rp::msg::World"), or "".

@@ -349,6 +349,17 @@ class Waiter {
   std::vector<fdds::DataReader*> readers_;
 };
 
+/// Makes a node's link (its participant and endpoints, one struct) again,
+/// whole: a new participant, with a new GUID, authenticates afresh
+/// (join_watch.hpp). The waiter lets go of the old readers before they go;
+/// the caller attaches the new ones.
+template <typename Link, typename... Args>
+void remake_link(Waiter& waiter, std::unique_ptr<Link>& link, const Args&... args) {
+  waiter.detach_all();
+  link.reset();  // the old participant leaves before the new one comes
+  link = std::make_unique<Link>(args...);
+}
+
 /// Waits in 5-ms slices until `done()` holds, `timeout` passes or the
 /// waiter is stopped; returns done(). For waits on matching (a robot's
 /// first readers), which no condition signals.
