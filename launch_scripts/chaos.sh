@@ -14,11 +14,15 @@
 # 1-8 s, then up). The faults of a run come from --seed and the run's number.
 #
 # usage: chaos.sh --runs N [--out DIR] [--seed S] [--robots R] [--scenario FILE]
-#                 [--hosts K] [--domain D] [--secure]
+#                 [--hosts K] [--domain D] [--secure] [--transport shm|udp]
+#                 [--kinds "kill restart ..."]
 # Prints one line per run and a table; exits non-zero if any run hung, wrote
-# no summary, left a process behind, failed without a reason or completed
-# outside the bounds. A run that fails with a reason (too few robots left
-# for a specialty, say) has failed cleanly.
+# no summary, left a process behind, completed outside the bounds, or failed
+# for any reason but the one the faults may cause: a robot lost that left
+# the team unable to move M ("robot 4 lost at step 812; 5 pusher(s) of ...",
+# the controller's own judgement of manning). Such a run has failed cleanly;
+# one that failed otherwise ("physics server silent", "stalled") had its
+# team and is a violation.
 set -uo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -31,6 +35,8 @@ scenario="$root/scenarios/exp6_maze.yaml"
 hosts=0
 domain=98
 secure=()
+transport=shm
+kinds=""
 robot_timeout=3
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -42,6 +48,8 @@ while [ $# -gt 0 ]; do
     --hosts) hosts="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --secure) secure=(--secure); shift ;;
+    --kinds) kinds="$2"; shift 2 ;;
+    --transport) transport="$2"; shift 2 ;;
     -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "chaos: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -50,8 +58,17 @@ for n in "$runs" "$seed" "$robots" "$hosts" "$domain"; do
   case "$n" in ''|*[!0-9]*) echo "chaos: --runs N is required; --runs, --seed, --robots, --hosts, --domain take whole numbers" >&2; exit 2 ;; esac
 done
 mkdir -p "$out"
-kinds="kill pause_short pause_long restart spawn planner"
-[ "$hosts" != 0 ] && kinds="$kinds link"
+if [ -z "$kinds" ]; then
+  kinds="kill pause_short pause_long restart spawn planner"
+  [ "$hosts" != 0 ] && kinds="$kinds link"
+fi
+for k in $kinds; do
+  case "$k" in
+    kill|pause_short|pause_long|restart|spawn|planner) ;;
+    link) [ "$hosts" != 0 ] || { echo "chaos: --kinds: link needs --hosts" >&2; exit 2; } ;;
+    *) echo "chaos: --kinds: unknown fault '$k' (kill pause_short pause_long restart spawn planner link)" >&2; exit 2 ;;
+  esac
+done
 read -r -a kind_list <<<"$kinds"
 alive() { pgrep -f "rp_[a-z]* --domain $domain " >/dev/null; }
 robot_pid() { pgrep -f "rp_robot --domain $domain .*--id $1( |$)" | head -1; }
@@ -105,7 +122,7 @@ for run in $(seq "$runs"); do
   dir="$out/run_$run"
   rm -rf "$dir"
   args=(--scenario "$scenario" --robots "$robots" --domain "$domain" --out "$dir" --quiet --seed "$run"
-    --robot-timeout "$robot_timeout" --timeout 240 "${secure[@]}")
+    --robot-timeout "$robot_timeout" --timeout 240 --transport "$transport" "${secure[@]}")
   [ "$hosts" != 0 ] && args+=(--hosts "$hosts" --discovery core)
   "$here/run_experiment.sh" "${args[@]}" >"$dir.log" 2>&1 &
   launcher=$!
@@ -117,10 +134,11 @@ for run in $(seq "$runs"); do
     sleep 0.1
   done
   did=()
-  for _ in $(seq $((RANDOM % 3 + 1))); do
+  nf=$((RANDOM % 3 + 1))
+  for _ in $(seq "$nf"); do
     kill -0 "$launcher" 2>/dev/null || break
-    fkind="${kind_list[$((RANDOM % ${#kind_list[@]}))]}"
-    did+=("$(fault "$fkind" $((RANDOM % robots + 1)) "$RANDOM" "$RANDOM")")
+    fkind="${kind_list[$((RANDOM % ${#kind_list[@]}))]}" fid=$((RANDOM % robots + 1)) r1=$RANDOM r2=$RANDOM
+    did+=("$(fault "$fkind" "$fid" "$r1" "$r2")")
     faults=$((faults + 1))
     sleep "0.$((RANDOM % 9 + 1))"
   done
@@ -149,7 +167,7 @@ for run in $(seq "$runs"); do
     nosummary=$((nosummary + 1)); outcome="${outcome:+$outcome,}no_summary"
   else
     verdict="$(python3 - "$dir/summary.json" <<'PY'
-import json, sys
+import json, re, sys
 s = json.load(open(sys.argv[1]))
 d = s.get("object_diameter") or 1.0
 def pct(v):
@@ -162,7 +180,12 @@ if s.get("completed"):
     print("completed" if within else "completed_out_of_bounds", "")
 else:
     f = (s.get("failure") or "").replace("\t", " ")
-    print("failed" if f else "failed_without_reason", f)
+    if not f:
+        print("failed_without_reason", f)
+    elif re.match(r"robot [0-9]+ lost at step [0-9]+; ", f):
+        print("failed", f)
+    else:
+        print("failed_though_manned", f)
 PY
 )"
     kind="${verdict%% *}"
@@ -180,7 +203,7 @@ PY
 done
 
 echo
-echo "| runs | faults injected | completed | failed cleanly | out of bounds or no reason | hangs | without a summary | left processes |"
+echo "| runs | faults injected | completed | failed cleanly | manned but failed, out of bounds or no reason | hangs | without a summary | left processes |"
 echo "|---:|---:|---:|---:|---:|---:|---:|---:|"
 echo "| $runs | $faults | $completed | $clean | $violations | $hangs | $nosummary | $leftover |"
 echo "chaos: per run in $results"
