@@ -35,7 +35,7 @@ scenario="$root/scenarios/exp6_maze.yaml"
 hosts=0
 domain=98
 secure=()
-transport=shm
+transport=""  # run_experiment.sh's own: shm, or udp with --hosts
 kinds=""
 robot_timeout=3
 while [ $# -gt 0 ]; do
@@ -122,7 +122,8 @@ for run in $(seq "$runs"); do
   dir="$out/run_$run"
   rm -rf "$dir"
   args=(--scenario "$scenario" --robots "$robots" --domain "$domain" --out "$dir" --quiet --seed "$run"
-    --robot-timeout "$robot_timeout" --timeout 240 --transport "$transport" "${secure[@]}")
+    --robot-timeout "$robot_timeout" --timeout 240 "${secure[@]}")
+  [ -n "$transport" ] && args+=(--transport "$transport")
   [ "$hosts" != 0 ] && args+=(--hosts "$hosts" --discovery core)
   "$here/run_experiment.sh" "${args[@]}" >"$dir.log" 2>&1 &
   launcher=$!
