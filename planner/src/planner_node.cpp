@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace rp::planner {
 
@@ -40,7 +41,7 @@ struct PlannerNode::Impl {
   std::unique_ptr<Link> link;
   dds::Waiter waiter;  // after link: it detaches from the readers before they go
   JoinKeeper keeper;
-  PeerWatch watch;  // a planner with no controller has nothing to serve
+  std::optional<PeerWatch> watch;  // with --peer-timeout: a planner of one run
   std::string leave_reason;
   std::map<std::uint32_t, msg::PlanReply> answered;
 
@@ -48,9 +49,11 @@ struct PlannerNode::Impl {
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         link(std::make_unique<Link>(o)),
-        keeper(o.common.join_watch(), std::chrono::steady_clock::now()),
-        watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
-              std::chrono::steady_clock::now()) {
+        keeper(o.common.join_watch(), std::chrono::steady_clock::now()) {
+    if (o.common.peer_timeout_s > 0) {
+      watch.emplace("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(),
+                    std::chrono::steady_clock::now());
+    }
     attach_link();
   }
 
@@ -71,16 +74,18 @@ struct PlannerNode::Impl {
     });
   }
 
-  // Over on the run's terminal status, or when the controller (the status
-  // writer) never came or left: a planner started after its run ended, or
-  // whose controller died, would otherwise serve nobody for ever.
+  // Over on the run's terminal status, or, with --peer-timeout, when the
+  // controller (the status writer) never came or left: a planner restarted
+  // after its run ended, or whose controller died, would otherwise serve
+  // nobody for ever. Without it the planner is a service (rp_plan_request).
   bool watch_run() {
     bool over = false;
     msg::RunStatus st;
     while (link->status.take(st)) over = over || is_terminal(static_cast<RunPhase>(st.phase()));
+    if (!watch) return over;
     const auto now = std::chrono::steady_clock::now();
-    watch.observe(link->status.matched() > 0, now);
-    if (auto why = watch.give_up(now); why && !over) {
+    watch->observe(link->status.matched() > 0, now);
+    if (auto why = watch->give_up(now); why && !over) {
       leave_reason = *why;
       over = true;
     }

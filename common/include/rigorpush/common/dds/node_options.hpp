@@ -120,7 +120,7 @@ struct CommonFlags {
   JoinWatchParams join_watch() const {
     JoinWatchParams p;
     p.rejoin_after_s = rejoin_after_s >= 0.0 ? rejoin_after_s : (secure ? 10.0 : 0.0);
-    p.give_up_s = peer_timeout_s;
+    p.give_up_s = peer_timeout_s > 0.0 ? peer_timeout_s : 60.0;  // a planner serving until stopped: 60 s
     return p;
   }
 
