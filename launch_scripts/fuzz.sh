@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang, ASan and UBSan (build-fuzz/) and
 # runs each for a fixed number of executions from its seed corpus; a crash
-# or sanitizer report stops the run, leaves the input as
-# build-fuzz/crashes/<target>-crash-*, and exits non-zero. Usage:
+# or sanitizer report, or an input that runs for a minute, stops the run,
+# leaves the input as build-fuzz/crashes/<target>-{crash,leak,timeout,oom}-*,
+# and exits non-zero. Usage:
 #   launch_scripts/fuzz.sh [--runs N] [--targets "fuzz_scenario fuzz_samples"]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -28,11 +29,17 @@ mkdir -p "$b/crashes"
 for t in $targets; do
   echo "fuzz: $t, $runs executions"
   rm -f "$b/crashes/$t"-*
-  (cd "$b" && "$b/bin/$t" -runs="$runs" -max_len=8192 -print_final_stats=1 -artifact_prefix="$b/crashes/$t-" \
-    "corpus/$t" "seeds/$t" 2>&1 |
+  # -timeout: an input that takes a minute is a hang, and fails the run.
+  (cd "$b" && "$b/bin/$t" -runs="$runs" -max_len=8192 -timeout=60 -print_final_stats=1 \
+    -artifact_prefix="$b/crashes/$t-" "corpus/$t" "seeds/$t" 2>&1 |
     grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss_mb|==[0-9]+==ERROR|SUMMARY)|runtime error" || true)
-  if ls "$b/crashes/$t"-* >/dev/null 2>&1; then
-    echo "fuzz: $t crashed; inputs: $(ls "$b/crashes/$t"-*)" >&2
+  # A slow unit (over 10 s) is reported, not failed: the sanitizers slow
+  # the code 10-100 times, so time it in the release build (rp_scenario_check).
+  if ls "$b/crashes/$t"-slow-unit-* >/dev/null 2>&1; then
+    echo "fuzz: $t: slow inputs (over 10 s under the sanitizers): $(ls "$b/crashes/$t"-slow-unit-*)"
+  fi
+  if ls "$b/crashes/$t"-{crash,leak,timeout,oom}-* >/dev/null 2>&1; then
+    echo "fuzz: $t failed; inputs: $(ls "$b/crashes/$t"-{crash,leak,timeout,oom}-* 2>/dev/null)" >&2
     exit 1
   fi
 done
