@@ -9,7 +9,7 @@ packages=(
   libbox2d-dev libompl-dev libboost-filesystem-dev libboost-system-dev
   libeigen3-dev libgtest-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
-  python3 procps tshark iproute2 openssl
+  python3 procps tshark iproute2 openssl gdb
   zlib1g-dev libzstd-dev libwebsocketpp-dev libasio-dev chromium
 )
 

@@ -359,9 +359,12 @@ std::string Participant::profile(Qos qos, bool writer) const {
   return qos_profile_name(qos, writer, transport_, outlives_writers_, secure_);
 }
 
-fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition) {
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition,
+                                bool sharing_off) {
   fdds::DataWriterQos wq;
-  const std::string name = p.profile(qos, true);
+  std::string name = p.profile(qos, true);
+  const std::string off = "_no_sharing";
+  if (sharing_off && !name.ends_with(off)) name += off;
   fdds::Publisher* pub = p.publisher(partition);
   if (pub->get_datawriter_qos_from_profile(name, wq) != ReturnCode_t::RETCODE_OK) {
     throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
@@ -377,6 +380,16 @@ fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos, con
     throw std::runtime_error("QoS profile '" + name + "' missing from the QoS file");
   }
   return sub->create_datareader(topic, rq);
+}
+
+fdds::DataWriter* remake_without_sharing(Participant& p, fdds::DataWriter* w, Qos qos, const std::string& partition) {
+  if (w->get_qos().data_sharing().kind() == fdds::DataSharingKind::OFF) return nullptr;
+  fdds::Topic* topic = w->get_topic();
+  spdlog::warn("{}: a reader's process died holding its data-sharing lock; this writer goes on without "
+               "data-sharing",
+               topic->get_name());
+  p.remove(w);
+  return create_writer(p, topic, qos, partition, true);
 }
 
 void delete_writer(Participant& p, fdds::DataWriter* w) { p.remove(w); }

@@ -155,7 +155,12 @@ struct RobotNode::Impl {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       poll_status();
     }
-    spdlog::info("linked to its peers after {:.2f} s", std::chrono::duration<double>(Clock::now() - begun).count());
+    const double s = std::chrono::duration<double>(Clock::now() - begun).count();
+    if (link->linked(opts.expect_readers)) {
+      spdlog::info("linked to its peers after {:.2f} s", s);
+    } else {
+      spdlog::warn("not linked to its peers after {:.2f} s ({})", s, detail());
+    }
   }
 
   bool register_with_controller() {

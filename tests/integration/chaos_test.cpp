@@ -38,3 +38,31 @@ TEST(Chaos, ShortCampaignHasNoHangNoMissingSummaryNoOrphan) {
   }
   EXPECT_TRUE(shell("pgrep -f '[r]p_[a-z]* --domain 55 ' || true").empty());
 }
+
+// A robot SIGKILLed while it holds its state reader's data-sharing lock
+// (tools/gdb/kill_in_lock.py stops it there): the physics server's next
+// write to it waits out Fast DDS's 1-s lock timeout and fails, and the
+// writer is made again without data-sharing, so that no later write waits.
+// Before that, every write to a dead reader's writer waited 1 s until its
+// lease ran out, and a robot restarted with the same id stalled the run.
+TEST(Chaos, RobotKilledInsideItsDataSharingLockCostsOneWrite) {
+  BackgroundRun run("kill_in_lock", "--scenario scenarios/exp6_maze.yaml --robots 6 --domain 56 --robot-timeout 3");
+  ASSERT_TRUE(run.wait_for_step(50, std::chrono::seconds(120))) << read_file(run.out() + ".launcher.log");
+  const std::string pid = shell("pgrep -f 'rp_robot --domain 56 .*--id 3( |$)' | head -1");
+  ASSERT_FALSE(pid.empty());
+  // The state reader is the first endpoint a robot makes: entity 0.0.1.4.
+  const std::string said = shell("cd '" + kSource + "' && KIL_TARGET=fast_datasharing KIL_ENTITY=0.0.1.4 timeout 60 " +
+                                 "gdb -q -p " + pid.substr(0, pid.find('\n')) +
+                                 " -batch -x tools/gdb/kill_in_lock.py 2>&1");
+  ASSERT_NE(said.find("kill_in_lock: "), std::string::npos) << said;
+  const auto r = run.wait(std::chrono::seconds(240));
+  ASSERT_TRUE(r.has_value());
+  ASSERT_TRUE(r->summary.is_object()) << r->output;
+  EXPECT_TRUE(r->summary["completed"].get<bool>()) << r->summary.dump(2);
+  EXPECT_EQ(r->summary["lost_robots"], json::array({3}));
+  const std::string physics = read_file(fs::path(run.out()) / "logs" / "physics.log");
+  EXPECT_NE(physics.find("rp/robot_3/state: a reader's process died holding its data-sharing lock; this writer goes on "
+                         "without data-sharing"),
+            std::string::npos)
+      << physics;
+}

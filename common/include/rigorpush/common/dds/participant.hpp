@@ -179,7 +179,9 @@ class Writer {
       std::swap(writer_, o.writer_);
       std::swap(type_, o.type_);
       std::swap(lossy_, o.lossy_);
+      std::swap(qos_, o.qos_);
       traffic_class_ = std::move(o.traffic_class_);
+      partition_ = std::move(o.partition_);
     }
     return *this;
   }
@@ -202,6 +204,8 @@ class Writer {
   fdds::TopicDataType* type_ = nullptr;
   std::string traffic_class_;
   bool lossy_ = false;  ///< a lockstep writer: subject to injected loss
+  Qos qos_ = Qos::Latched;
+  std::string partition_;
 };
 
 /// A typed DataReader owned for its lifetime.
@@ -367,7 +371,11 @@ bool wait_until(const std::function<bool()>& done, std::chrono::duration<double>
 
 // ---- implementation of the templates ------------------------------------
 
-fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition);
+fdds::DataWriter* create_writer(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition,
+                                bool sharing_off = false);
+/// `w` made again without data-sharing (and deleted), or nullptr if it had
+/// none. For a write that threw: see Writer::write.
+fdds::DataWriter* remake_without_sharing(Participant& p, fdds::DataWriter* w, Qos qos, const std::string& partition);
 fdds::DataReader* create_reader(Participant& p, fdds::Topic* topic, Qos qos, const std::string& partition);
 void delete_writer(Participant& p, fdds::DataWriter* w);
 /// ": not permitted by ... permissions" on a secure participant, else "".
@@ -379,7 +387,9 @@ Writer<T>::Writer(Participant& p, const std::string& topic, Qos qos, const std::
                   const std::string& partition)
     : participant_(&p),
       traffic_class_(traffic_class.empty() ? topic : traffic_class),
-      lossy_(qos == Qos::Lockstep || qos == Qos::LockstepKeyed) {
+      lossy_(qos == Qos::Lockstep || qos == Qos::LockstepKeyed),
+      qos_(qos),
+      partition_(partition) {
   fdds::Topic* t = p.template topic<T>(topic);
   writer_ = create_writer(p, t, qos, partition);
   if (!writer_) throw std::runtime_error("cannot create DataWriter on " + topic + not_permitted_hint(p));
@@ -394,14 +404,25 @@ template <typename T>
 bool Writer<T>::write(const T& sample) {
   const uint32_t bytes = type_->getSerializedSizeProvider(const_cast<T*>(&sample))();
   if (!(lossy_ && participant_->lose_sample())) {
-    // Fast DDS's shared-memory transport throws when a peer died holding its
-    // port's interprocess lock (a SIGKILLed robot): that sample is lost, as
-    // on a lossy wire, and the lockstep protocol re-sends what matters.
+    // Fast DDS 2.9 throws when a reader's process died holding an
+    // interprocess lock the write takes (a robot SIGKILLed inside its
+    // data-sharing notification lock): that sample is lost, as on a lossy
+    // wire, and the lockstep protocol re-sends what matters. Every later
+    // write would wait out the 1-s lock timeout again until the dead
+    // reader's lease ends, so a data-sharing writer is made again without
+    // data-sharing, and tries the sample once more.
     try {
       if (!writer_->write(const_cast<T*>(&sample))) return false;
     } catch (const std::exception& e) {
       report_transport_failure("writing", traffic_class_, e.what());
-      return false;
+      fdds::DataWriter* again = remake_without_sharing(*participant_, writer_, qos_, partition_);
+      if (!again) return false;
+      writer_ = again;
+      try {
+        if (!writer_->write(const_cast<T*>(&sample))) return false;
+      } catch (const std::exception&) {
+        return false;
+      }
     }
   }
   if (traffic_class_ != kUncounted) participant_->traffic().add(traffic_class_, bytes);
