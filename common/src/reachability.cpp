@@ -16,11 +16,18 @@ struct Blocker {
   geom::Aabb box;  // grown by a robot radius
 };
 
+double cell_of(const ReachQuery& q) { return 0.25 * q.robot_diameter; }
+
 }  // namespace
+
+double reach_cells(const ReachQuery& q) {
+  const double h = cell_of(q);
+  return (std::floor(q.width / h) + 1.0) * (std::floor(q.height / h) + 1.0);
+}
 
 bool robots_reach_object(const ReachQuery& q) {
   const double r = 0.5 * q.robot_diameter;
-  const double h = 0.25 * q.robot_diameter;
+  const double h = cell_of(q);
   const int nx = static_cast<int>(std::floor(q.width / h)) + 1;
   const int ny = static_cast<int>(std::floor(q.height / h)) + 1;
   std::vector<Blocker> blockers;

@@ -241,13 +241,13 @@ void validate_geometry(const Scenario& s, const Reader& r) {
   if (geom::point_in_convex(e, m_start) || geom::distance_point_boundary(e, m_start) < rr) {
     r.fail("robots.entrance", "a robot at the entrance would overlap M at its start pose");
   }
-  const double cell = s.robots.diameter / 4.0;
-  if ((w / cell + 1.0) * (h / cell + 1.0) > kMaxReachCells) {
+  const ReachQuery reach{w, h, s.obstacles, m_start, e, s.robots.diameter};
+  if (reach_cells(reach) > kMaxReachCells) {
     r.fail("robots.diameter", fmt_num(s.robots.diameter) + " px is too small for a " + fmt_num(w) + " x " + fmt_num(h) +
                                   " px workspace: checking that robots reach M would take more than " +
                                   fmt_num(kMaxReachCells) + " cells");
   }
-  if (!robots_reach_object(ReachQuery{w, h, s.obstacles, m_start, e, s.robots.diameter})) {
+  if (!robots_reach_object(reach)) {
     r.fail("robots.entrance", "no way for a " + fmt_num(s.robots.diameter) +
                                   "-px robot from the entrance to M at its start pose (walled in by the obstacles)");
   }

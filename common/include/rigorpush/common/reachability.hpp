@@ -22,6 +22,10 @@ struct ReachQuery {
   double robot_diameter = 10.0;          ///< px
 };
 
+/// The cells the flood's grid has, a quarter of a robot diameter apart; a
+/// double, for a scenario's may not fit an int.
+double reach_cells(const ReachQuery& q);
+
 /// True if a robot at the entrance can drive to within a grid cell of
 /// touching M.
 bool robots_reach_object(const ReachQuery& q);
