@@ -34,7 +34,7 @@ template <typename T>
 struct TypedRepublisher final : Republisher {
   TypedRepublisher(dds::Participant& part, std::string name, dds::Qos role, bool by_robot = false)
       : p(part), topic(std::move(name)), qos(role), per_robot(by_robot) {
-    if (!per_robot) writer_for(T{});
+    if (!per_robot) writer_at(kShared);
   }
   bool publish(std::string_view cdr) override {
     T sample;
@@ -47,14 +47,19 @@ struct TypedRepublisher final : Republisher {
     for (auto& [key, w] : writers) w.wait_for_acks(timeout);
   }
 
+  static constexpr int kShared = -1;  ///< the key of the one writer of a topic not by robot
+
   dds::Writer<T>& writer_for(const T& sample) {
-    int key = -1;  // the one writer of a topic not by robot
     if constexpr (requires { sample.robot_id(); }) {
-      if (per_robot) key = sample.robot_id();
+      if (per_robot) return writer_at(sample.robot_id());
     }
+    return writer_at(kShared);
+  }
+
+  dds::Writer<T>& writer_at(int key) {
     auto it = writers.find(key);
     if (it == writers.end()) {
-      const std::string partition = key < 0 ? std::string() : robot_partition(static_cast<std::uint16_t>(key));
+      const std::string partition = key == kShared ? std::string() : robot_partition(static_cast<std::uint16_t>(key));
       it = writers.emplace(key, dds::Writer<T>(p, topic, qos, dds::kUncounted, partition)).first;
     }
     return it->second;
