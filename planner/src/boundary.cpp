@@ -2,6 +2,8 @@
 
 #include "rigorpush/common/dds/convert.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -28,8 +30,7 @@ msg::PlanReply to_reply(std::uint32_t id, const PlanResult& r) {
 std::string override_problem(const scenario::Scenario& s, const msg::PlanRequest& q) {
   const double side = std::min(s.workspace.width, s.workspace.height);
   if (q.grid_spacing() > 0.0 && (q.grid_spacing() < kMinGridSpacing || q.grid_spacing() > side)) {
-    return "grid_spacing must be 0 (the scenario's) or " + std::to_string(kMinGridSpacing) + " to " +
-           std::to_string(side) + " px";
+    return fmt::format("grid_spacing must be 0 (the scenario's) or {:g} to {:g} px", kMinGridSpacing, side);
   }
   if (q.angle_step() > 0.0) {
     const double layers = 2.0 * geom::kPi / q.angle_step();
@@ -37,7 +38,9 @@ std::string override_problem(const scenario::Scenario& s, const msg::PlanRequest
       return "angle_step must be 0 (the scenario's) or divide a turn into whole layers of at least 1 degree";
     }
   }
-  if (q.buffer() > scenario::kMaxWorkspaceSide) return "buffer must be negative (the scenario's) or at most 100000 px";
+  if (q.buffer() > scenario::kMaxWorkspaceSide) {
+    return fmt::format("buffer must be negative (the scenario's) or at most {:g} px", scenario::kMaxWorkspaceSide);
+  }
   return "";
 }
 

@@ -120,7 +120,8 @@ struct CommonFlags {
   JoinWatchParams join_watch() const {
     JoinWatchParams p;
     p.rejoin_after_s = rejoin_after_s >= 0.0 ? rejoin_after_s : (secure ? 10.0 : 0.0);
-    p.give_up_s = peer_timeout_s > 0.0 ? peer_timeout_s : 60.0;  // a planner serving until stopped: 60 s
+    // A planner serving until stopped (--peer-timeout 0) waits the default join bound.
+    p.give_up_s = peer_timeout_s > 0.0 ? peer_timeout_s : PeerWatchParams{}.join_timeout_s;
     return p;
   }
 
