@@ -57,8 +57,15 @@ try {
   result.frames = Number(await page.getAttribute("body", "data-frames"));
   result.deviationPoints = await page.$eval("#deviation polyline.devline", (p) => p.points.numberOfItems);
   if (seek) {
-    // The slider as a person drags it: pause, then move it.
-    if ((await page.textContent("#play")) === "pause") await page.click("#play");
+    // The slider as a person drags it: pause, then move it. Pausing is a
+    // toggle, and a recording that reaches its end stops by itself: a click
+    // on a stale "pause" then starts it again from the top (a CI flake), so
+    // click until the button says "play" and stays so.
+    for (let i = 0; i < 20; i++) {
+      if ((await page.textContent("#play")) === "pause") await page.click("#play");
+      await page.waitForTimeout(50);
+      if ((await page.textContent("#play")) === "play") break;
+    }
     await page.$eval("#seek", (s, f) => {
       s.value = Math.round(Number(s.max) * f);
       s.dispatchEvent(new Event("input"));
