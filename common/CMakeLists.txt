@@ -2,6 +2,7 @@
 add_library(rp_common STATIC
   src/geometry.cpp
   src/hop_log.cpp
+  src/noise.cpp
   src/peer_watch.cpp
   src/push_rule.cpp
   src/reachability.cpp

@@ -145,6 +145,14 @@ class Reader {
     return static_cast<int>(v);
   }
 
+  bool boolean(const YAML::Node& n, const std::string& field) const {
+    if (n.IsScalar()) {
+      if (n.Scalar() == "true") return true;
+      if (n.Scalar() == "false") return false;
+    }
+    fail(field, "must be true or false");
+  }
+
   std::string string(const YAML::Node& n, const std::string& field) const {
     if (!n.IsScalar()) fail(field, "must be a string");
     return n.Scalar();
@@ -309,7 +317,7 @@ void parse_robots(const YAML::Node& root, const Reader& r, Scenario& s) {
   r.expect_map(rob, "robots");
   r.check_keys(rob, "robots",
                {"count", "diameter", "entrance", "mass", "max_speed", "max_force", "boost_factor", "spin_rate",
-                "linear_damping"});
+                "linear_damping", "force_noise"});
   s.robots.count = r.integer(r.require(rob, "robots", "count"), "robots.count", 2);
   if (s.robots.count > kMaxRobots) {
     r.fail("robots.count", "at most " + std::to_string(kMaxRobots) + " robots are supported");
@@ -326,6 +334,41 @@ void parse_robots(const YAML::Node& root, const Reader& r, Scenario& s) {
   });
   r.optional(rob, "robots", "spin_rate", s.robots.spin_rate, nonneg);
   r.optional(rob, "robots", "linear_damping", s.robots.linear_damping, nonneg);
+  r.optional(rob, "robots", "force_noise", s.robots.force_noise, [&](const YAML::Node& n, const std::string& f) {
+    const double v = r.non_negative(n, f);
+    if (v > RobotSpec::kMaxForceNoise) {
+      r.fail(f, "must be within [0, " + fmt_num(RobotSpec::kMaxForceNoise) + "] (a share of the commanded force), got " +
+                    fmt_num(v));
+    }
+    return v;
+  });
+}
+
+// sensing (optional): the camera's noise. A camera that errs by more than a
+// robot's diameter cannot tell the robots apart, so that is the bound.
+void parse_sensing(const YAML::Node& root, const Reader& r, Scenario& s) {
+  const YAML::Node se = root["sensing"];
+  if (!se) return;
+  r.expect_map(se, "sensing");
+  r.check_keys(se, "sensing", {"position_noise", "heading_noise", "filter"});
+  r.optional(se, "sensing", "position_noise", s.sensing.position_noise, [&](const YAML::Node& n, const std::string& f) {
+    const double v = r.non_negative(n, f);
+    if (v > s.robots.diameter) {
+      r.fail(f, "must be at most a robot diameter (" + fmt_num(s.robots.diameter) + " px), got " + fmt_num(v));
+    }
+    return v;
+  });
+  r.optional(se, "sensing", "heading_noise", s.sensing.heading_noise, [&](const YAML::Node& n, const std::string& f) {
+    const double v = r.non_negative(n, f);
+    if (v > geom::rad_to_deg(SensingSpec::kMaxHeadingNoise)) {
+      r.fail(f, "must be within [0, " + fmt_num(geom::rad_to_deg(SensingSpec::kMaxHeadingNoise)) + "] degrees, got " +
+                    fmt_num(v));
+    }
+    return geom::deg_to_rad(v);
+  });
+  r.optional(se, "sensing", "filter", s.sensing.filter, [&](const YAML::Node& n, const std::string& f) {
+    return r.boolean(n, f);
+  });
 }
 
 // planner: grid spacing, angle step and the optional rest.
@@ -419,7 +462,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (!root || !root.IsMap()) r.fail("(top level)", "must be a mapping of the scenario keys");
   r.check_keys(
       root, "",
-      {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller"});
+      {"name", "workspace", "obstacles", "object", "start", "goal", "robots", "planner", "physics", "controller", "sensing"});
 
   Scenario s;
   s.file = file;
@@ -432,6 +475,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   parse_planner(root, r, s);
   parse_physics(root, r, s);
   parse_controller(root, r, s);
+  parse_sensing(root, r, s);
   validate_geometry(s, r);
   return s;
 }

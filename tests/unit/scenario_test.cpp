@@ -214,3 +214,36 @@ TEST(Scenario, RejectsAComplexKey) {
   expect_rejected(replace(kValid, "name:", "? - [1, 2]\n: 3\nname:"), "(top level)", "a key must be a plain name");
   expect_rejected(replace(kValid, "workspace: {", "workspace: {? [1]: 2, "), "workspace", "a key must be a plain name");
 }
+
+TEST(Scenario, NoiseDefaultsToAnExactCameraAndExactForces) {
+  const auto s = parse_scenario(kValid, "ok.yaml");
+  EXPECT_TRUE(s.sensing.exact());
+  EXPECT_TRUE(s.sensing.filter);
+  EXPECT_EQ(s.robots.force_noise, 0.0);
+}
+
+TEST(Scenario, NoiseKeysLoadInTheirUnits) {
+  const auto s = parse_scenario(
+      replace(kValid, "entrance: {x: 20, y: 20}", "entrance: {x: 20, y: 20}, force_noise: 0.05") +
+          "sensing: {position_noise: 0.5, heading_noise: 0.25, filter: false}\n",
+      "ok.yaml");
+  EXPECT_DOUBLE_EQ(s.sensing.position_noise, 0.5);
+  EXPECT_NEAR(s.sensing.heading_noise, rp::geom::deg_to_rad(0.25), 1e-15);  // degrees in the file
+  EXPECT_FALSE(s.sensing.filter);
+  EXPECT_DOUBLE_EQ(s.robots.force_noise, 0.05);
+}
+
+TEST(Scenario, RejectsBadNoise) {
+  const std::string robots = "entrance: {x: 20, y: 20}";
+  expect_rejected(kValid + "sensing: {position_noise: -0.5}\n", "sensing.position_noise", "must not be negative");
+  expect_rejected(kValid + "sensing: {position_noise: 11}\n", "sensing.position_noise", "at most a robot diameter");
+  expect_rejected(kValid + "sensing: {position_noise: .nan}\n", "sensing.position_noise", "finite");
+  expect_rejected(kValid + "sensing: {heading_noise: 46}\n", "sensing.heading_noise", "within [0, 45] degrees");
+  expect_rejected(kValid + "sensing: {heading_noise: lots}\n", "sensing.heading_noise", "must be a number");
+  expect_rejected(kValid + "sensing: {filter: maybe}\n", "sensing.filter", "true or false");
+  expect_rejected(kValid + "sensing: {jitter: 1}\n", "sensing.jitter", "unknown key");
+  expect_rejected(kValid + "sensing: 0.5\n", "sensing", "");
+  expect_rejected(replace(kValid, robots, robots + ", force_noise: 1.5"), "robots.force_noise", "within [0, 1]");
+  expect_rejected(replace(kValid, robots, robots + ", force_noise: -0.1"), "robots.force_noise",
+                  "must not be negative");
+}

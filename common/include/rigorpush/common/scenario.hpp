@@ -63,6 +63,10 @@ struct RobotSpec {
   double boost_factor = 2.0;    ///< force multiplier of the avoiding behaviour's boost
   double spin_rate = 12.0;      ///< rad/s of the avoiding behaviour's spin
   double linear_damping = 1.0;  ///< 1/s, rolling resistance on the floor
+  /// Relative standard deviation of the force a drive applies against the
+  /// commanded one, along it and across it (noise.hpp); 0: exact.
+  double force_noise = 0.0;
+  static constexpr double kMaxForceNoise = 1.0;
 };
 
 struct PlannerSpec {
@@ -86,6 +90,19 @@ struct PhysicsSpec {
   double gravity = 9.81;        ///< m/s², only to turn friction coefficients into forces
   int velocity_iterations = 8;
   int position_iterations = 3;
+};
+
+/// The overhead camera's error (noise.hpp): Gaussian, drawn afresh every
+/// time-step from the run's seed, on the pose the controller sees of M and
+/// the position each robot (and the controller) sees of each robot.
+struct SensingSpec {
+  double position_noise = 0.0;  ///< px, standard deviation of each coordinate
+  double heading_noise = 0.0;   ///< rad (degrees in the file), standard deviation of M's heading
+  /// The controller filters a noisy camera (pose_filter.hpp); false hands it
+  /// the raw measurement (to measure what the filter buys).
+  bool filter = true;
+  static constexpr double kMaxHeadingNoise = 0.7853981633974483;  ///< rad (45°)
+  bool exact() const { return position_noise == 0.0 && heading_noise == 0.0; }
 };
 
 struct ControllerSpec {
@@ -122,6 +139,7 @@ struct Scenario {
   PlannerSpec planner;
   PhysicsSpec physics;
   ControllerSpec controller;
+  SensingSpec sensing;
 
   /// Diameter of M's smallest enclosing circle, px.
   double object_diameter() const;
