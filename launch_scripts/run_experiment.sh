@@ -320,7 +320,7 @@ fi
 # This run's planner: it leaves by the robots' bound if no controller comes
 # (or 10 s after it left), as one restarted after the run would.
 start planner "$bin/rp_planner" "${common[@]}" --scenario "$scenario" --peer-timeout "${register_timeout:-60}"
-start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robots "$count" --robot-timeout "$robot_timeout"
+start physics "$bin/rp_physics" "${common[@]}" --scenario "$scenario" --robots "$count" --seed "$seed" --robot-timeout "$robot_timeout"
 controller_args=(--scenario "$scenario" --robots "$count" --seed "$seed" --out "$out")
 [ -n "$max_steps" ] && controller_args+=(--max-steps "$max_steps")
 [ -n "$robot_trace" ] && controller_args+=(--robot-trace)

@@ -7,8 +7,8 @@
 #include <spdlog/fmt/fmt.h>
 
 #include <algorithm>
-#include <tuple>
 #include <cmath>
+#include <tuple>
 
 namespace rp::controller {
 
@@ -858,6 +858,12 @@ void PathMonitor::settle(std::uint32_t step, const Vec2& c, const Vec2& velocity
   }
 }
 
+std::pair<double, bool> PathMonitor::deviation_at(const Vec2& c) const {
+  const Task& ft = frame_task();
+  if (ft.type == TaskType::Push) return {std::abs(geom::cross(ft.axis, c - ft.from)), false};
+  return {(c - ft.from).norm(), ft.type == TaskType::Rotate};
+}
+
 void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
   const Task& ft = frame_task();
   Measure& m = measure_;
@@ -868,8 +874,6 @@ void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
     m.oblique_push = pushers_edge_oblique();
     m.remaining = (ft.to - c).dot(ft.axis);
     m.heading_error = geom::wrap_angle(theta - ft.theta);
-    m.deviation = std::abs(m.lateral);
-    m.deviation_rotate = false;
     m.cruise = cruise_share(params_.force, team_workers(Specialty::Pusher));
     m.clear_ahead = clear_ahead(ft.axis);
   } else {
@@ -879,11 +883,10 @@ void PathMonitor::measure(const Vec2& c, double theta, const Vec2& velocity) {
     m.remaining = 0.0;
     m.heading_error = geom::wrap_angle(theta - ft.target_theta);
     m.rotation_remaining = ft.rotation_dir != 0 ? -m.heading_error * ft.rotation_dir : std::abs(m.heading_error);
-    m.deviation = (c - ft.from).norm();
-    m.deviation_rotate = ft.type == TaskType::Rotate;
     // A rotation's temporary push is a push of its own, to its leg's end.
     if (subtask_ == SubTask::TemporaryPush) m.remaining = temp_leg_remaining(c);
   }
+  std::tie(m.deviation, m.deviation_rotate) = deviation_at(c);
   // The sense M must turn to reach its target heading: the rotation's, or
   // back against the heading error. Let go now, it turns ω²/2α that way.
   const double towards = ft.type != TaskType::Push && ft.rotation_dir != 0 ? ft.rotation_dir

@@ -18,7 +18,10 @@ Run::Run(scenario::Scenario scenario, RunParams params, TimePoint launched)
       params_(params),
       fleet_(scenario_),
       navigator_(scenario_.obstacles, NavigationParams::from_scenario(scenario_)),
-      launched_(launched) {}
+      launched_(launched),
+      camera_{params.seed, scenario_.sensing.position_noise, scenario_.sensing.heading_noise} {
+  if (!scenario_.sensing.exact() && scenario_.sensing.filter) filter_.emplace(PoseFilterParams::from_scenario(scenario_));
+}
 
 void Run::begin(TimePoint now) {
   publish_status();
@@ -146,7 +149,7 @@ void Run::register_robot(const Request& r) {
 void Run::answer(const Request& r) {
   // Only a request for an applied world is answered, and a world is applied
   // only once the plan made the monitor and the provider.
-  Answer a = provider_->answer(r.query, object_poly_, object_pose_, positions_);
+  Answer a = provider_->answer(r.query, object_poly_, estimate_, positions_);
   if (over()) a.status = ReplyStatus::RunOver;
   if (a.status == ReplyStatus::Ok) thesis_model_.add(r.query.robot_id, thesis_model_bytes(r.query, a));
   outbox_.emplace_back(Reply{r.query.robot_id, r.query.step, r.seq, std::move(a), false});
@@ -254,6 +257,7 @@ nlohmann::json Run::summary(const std::map<std::string, TopicTraffic>& own_traff
                              discovery_s_, metrics_, thesis_model_, object_pose_, plan_, lost_robots_, fleet_,
                              joined_step_, reports_, expected, own_traffic, drops_});
   j["step_limit"] = step_limit_;
+  j["sensing"] = sensing_json();
   // Against the first plan: the task the user set, not a re-plan's remainder.
   if (physical_bound_ > 0.0) {
     j["physical_bound_steps"] = std::ceil(physical_bound_);
@@ -280,7 +284,7 @@ std::optional<Progress> Run::progress(TimePoint now) {
   p.task = std::min(monitor_->task_index() + 1, monitor_->task_count());
   p.tasks = monitor_->task_count();
   p.path_fraction = path_progress_->update({object_pose_.x, object_pose_.y});
-  p.deviation_px = monitor_->deviation();
+  p.deviation_px = monitor_->deviation_at(object_pose_.position()).first;
   p.diameter_px = scenario_.object_diameter();
   const double s = seconds(*started_at_, now);
   p.steps_per_second = s > 0.0 ? (p.step + 1) / s : 0.0;
@@ -297,10 +301,9 @@ void Run::on_world(const WorldView& w, TimePoint now) {
     return;
   }
   applied_step_ = k;
-  object_pose_ = w.object;
-  object_poly_ = geom::transform(scenario_.object.vertices, object_pose_);
+  sense(w);
   std::vector<RobotView> views = robot_views(w);
-  monitor_->update(k, object_pose_, w.object_velocity, views, w.object_omega);
+  monitor_->update(k, estimate_, w.object_velocity, views, w.object_omega);
   call_couple_now(k);
   redeal_for_reposition(k);
   switch_roles_now(k);
@@ -342,6 +345,28 @@ void Run::on_world(const WorldView& w, TimePoint now) {
   answer_pending(k);
 }
 
+nlohmann::json Run::sensing_json() const {
+  const scenario::SensingSpec& se = scenario_.sensing;
+  return {{"position_noise", se.position_noise},
+          {"heading_noise_deg", geom::rad_to_deg(se.heading_noise)},
+          {"force_noise", scenario_.robots.force_noise},
+          {"filter", filter_.has_value()},
+          {"filter_gain", filter_ ? nlohmann::json{{"position", filter_->position_gain()},
+                                                   {"heading", filter_->heading_gain()}}
+                                  : nlohmann::json(nullptr)},
+          {"subtask_switches", subtask_switches_},
+          {"prediction_rms", {{"position_px", residual_.position_rms()},
+                              {"heading_deg", geom::rad_to_deg(residual_.heading_rms())}}}};
+}
+
+void Run::sense(const WorldView& w) {
+  object_pose_ = w.object;
+  residual_.observe(w.object, w.object_velocity, w.object_omega, kStepSeconds);
+  const geom::Pose seen = camera_.object(w.step, w.object);
+  estimate_ = filter_ ? filter_->update(seen, w.object_velocity, w.object_omega) : seen;
+  object_poly_ = geom::transform(scenario_.object.vertices, estimate_);
+}
+
 std::vector<RobotView> Run::robot_views(const WorldView& w) {
   positions_.clear();
   std::vector<RobotView> views;
@@ -350,13 +375,16 @@ std::vector<RobotView> Run::robot_views(const WorldView& w) {
     const Member* m = fleet_.find(rk.id);
     if (!m || !m->specialty) continue;
     if (rk.lost && !m->lost) lose(rk.id, w.step);
-    const RobotView v{rk.id, *m->specialty, rk.position, rk.lost, rk.behavior == Behavior::Taxiing};
+    // Where the camera sees it: the position the physics server told the
+    // robot itself (one camera, one draw).
+    const RobotView v{rk.id, *m->specialty, camera_.robot(w.step, rk.id, rk.position), rk.lost,
+                      rk.behavior == Behavior::Taxiing};
     views.push_back(v);
     if (rk.lost) continue;
     positions_[rk.id] = v.position;
     metrics_.add_behavior(rk.behavior);
     thesis_model_.commit(rk.id, rk.behavior);
-    if (record_robots_) robot_rows_.push_back({w.step, rk.id, v.specialty, v.position, rk.behavior});
+    if (record_robots_) robot_rows_.push_back({w.step, rk.id, v.specialty, rk.position, rk.behavior});
     taxiing = taxiing || rk.behavior == Behavior::Taxiing;
   }
   if (taxiing) taxi_steps_ = w.step + 1;
@@ -470,10 +498,14 @@ void Run::record_step(std::uint32_t k) {
   row.x = object_pose_.x;
   row.y = object_pose_.y;
   row.theta = object_pose_.theta;
-  row.deviation = monitor_->deviation();
-  metrics_.add_deviation(row.deviation, monitor_->deviation_is_rotate());
+  // Rigor is measured on the truth; the monitor steered by the estimate.
+  const auto [deviation, rotate] = monitor_->deviation_at(object_pose_.position());
+  row.deviation = deviation;
+  metrics_.add_deviation(deviation, rotate);
   trace_.push_back(row);
-  samples_.push_back({k, object_pose_, row.deviation, monitor_->deviation_is_rotate()});
+  samples_.push_back({k, object_pose_, deviation, rotate});
+  if (monitor_->subtask() != last_subtask_) ++subtask_switches_;
+  last_subtask_ = monitor_->subtask();
 }
 
 void Run::answer_pending(std::uint32_t k) {

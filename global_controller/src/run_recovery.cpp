@@ -86,7 +86,7 @@ void Run::request_replan() {
   replan_pending_ = next_request_id_++;
   replan_due_ = applied_step_.value_or(0) + params_.replan_wait_steps;
   replan_answer_.reset();
-  outbox_.emplace_back(PlanRequestOut{replan_pending_, object_pose_, scenario_.goal, replan_buffer_});
+  outbox_.emplace_back(PlanRequestOut{replan_pending_, estimate_, scenario_.goal, replan_buffer_});
 }
 
 void Run::apply_replan() {

@@ -5,10 +5,6 @@
 
 namespace rp::controller {
 
-namespace {
-constexpr double kStepSeconds = 1.0 / 60.0;  // DESIGN.md: one time-step is 1/60 s
-}  // namespace
-
 StallParams StallParams::from_scenario(const scenario::Scenario& s) {
   StallParams p;
   if (s.controller.stall_steps > 0) {

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.add_option("--robots", opts.robots,
                  "robots the run expects (default: the scenario's robots.count); their state writers are made at once")
       ->check(CLI::Range(1, rp::scenario::kMaxRobots));
+  app.add_option("--seed", opts.seed, "the run's seed: draws the camera's and the drives' noise")->capture_default_str();
   app.add_option("--robot-timeout", opts.robot_timeout_s, "seconds a robot may take for one step before it is lost")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

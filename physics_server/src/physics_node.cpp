@@ -5,6 +5,7 @@
 #include "rigorpush/common/dds/node_report.hpp"
 #include "rigorpush/common/dds/topics.hpp"
 #include "rigorpush/common/hop_log.hpp"
+#include "rigorpush/common/noise.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/physics/lockstep_barrier.hpp"
@@ -57,6 +58,7 @@ struct PhysicsNode::Impl {
   PhysicsNodeOptions opts;
   scenario::Scenario scenario;
   PhysicsWorld world;
+  noise::Camera camera;  // what each robot is told of where it is
   int expected;  // robots the run expects
   std::unique_ptr<Link> link;
   dds::Waiter waiter;  // after link: it detaches from the readers before they go
@@ -79,7 +81,8 @@ struct PhysicsNode::Impl {
   explicit Impl(const PhysicsNodeOptions& o)
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
-        world(scenario),
+        world(scenario, PhysicsWorldDef::from_scenario(scenario, o.seed)),
+        camera{o.seed, scenario.sensing.position_noise, scenario.sensing.heading_noise},
         expected(o.robots > 0 ? o.robots : scenario.robots.count),
         link(std::make_unique<Link>(o, expected)),
         keeper(o.common.join_watch(), Clock::now()),
@@ -167,7 +170,9 @@ struct PhysicsNode::Impl {
       const BodyState r = world.robot(id);
       msg::RobotState s;
       s.step(k);
-      s.position(dds::to_msg(r.position));
+      // A robot knows where it is from the overhead camera; World keeps
+      // the truth (the controller draws the same camera error itself).
+      s.position(dds::to_msg(camera.robot(k, id, r.position)));
       s.velocity(dds::to_msg(r.velocity));
       s.omega(static_cast<float>(r.omega));
       link->state_writers[id].write(s);

@@ -1,5 +1,7 @@
 #include "rigorpush/physics/physics_world.hpp"
 
+#include "rigorpush/common/noise.hpp"
+
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -12,7 +14,7 @@ namespace rp::physics {
 using geom::Polygon;
 using geom::Vec2;
 
-PhysicsWorldDef PhysicsWorldDef::from_scenario(const scenario::Scenario& s) {
+PhysicsWorldDef PhysicsWorldDef::from_scenario(const scenario::Scenario& s, std::uint64_t seed) {
   PhysicsWorldDef d;
   d.px_per_metre = s.physics.px_per_metre;
   d.velocity_iterations = s.physics.velocity_iterations;
@@ -28,6 +30,8 @@ PhysicsWorldDef PhysicsWorldDef::from_scenario(const scenario::Scenario& s) {
   d.robot_boost_factor = s.robots.boost_factor;
   d.robot_spin_rate = s.robots.spin_rate;
   d.robot_linear_damping = s.robots.linear_damping;
+  d.force_noise = s.robots.force_noise;
+  d.noise_seed = seed;
   return d;
 }
 
@@ -243,7 +247,10 @@ void PhysicsWorld::step() {
   const float dt = static_cast<float>(def_.time_step);
   for (auto& [id, r] : m.robots) {  // std::map: ascending id, a fixed order
     if (!r.commanded) continue;
-    r.body->ApplyForceToCenter(r.force, true);
+    // The drive carries the command out with its error; the limit was
+    // checked on the command (set_command), as a real drive is told it.
+    const Vec2 f = noise::carried_out(def_.noise_seed, def_.force_noise, steps_, id, {r.force.x, r.force.y});
+    r.body->ApplyForceToCenter(b2Vec2(static_cast<float>(f.x()), static_cast<float>(f.y())), true);
     // The spin of the avoiding behaviour: a wheel torque towards spin_rate,
     // limited to what the drive's force can produce at the rim.
     const float target = (r.flags & command_flags::kSpin) ? static_cast<float>(def_.robot_spin_rate) : 0.0f;

@@ -10,6 +10,9 @@
 
 namespace rp {
 
+/// s per time-step (DESIGN.md: one time-step is 1/60 s).
+inline constexpr double kStepSeconds = 1.0 / 60.0;
+
 enum class Specialty : std::uint8_t { Pusher = 0, LeftAdjuster = 1, RightAdjuster = 2 };
 inline constexpr std::array<Specialty, 3> kSpecialties{Specialty::Pusher, Specialty::LeftAdjuster,
                                                        Specialty::RightAdjuster};

@@ -198,6 +198,10 @@ class PathMonitor {
   /// Deviation of C this step and which measure it belongs to.
   double deviation() const { return measure_.deviation; }
   bool deviation_is_rotate() const { return measure_.deviation_rotate; }
+  /// The deviation C at `c` (px) would have against the current frame, as
+  /// deviation() takes it, and whether it is a rotation's: the run measures
+  /// the true C this way while the monitor steers by the camera's.
+  std::pair<double, bool> deviation_at(const geom::Vec2& c) const;
   /// A couple whose second side cannot get to its point (a wall, a jam)
   /// starts anyway after this many steps rather than wait for ever; the
   /// balance feedback then holds C.

@@ -10,6 +10,7 @@
 // in its outbox, in order.
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/noise.hpp"
 #include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/common/traffic.hpp"
@@ -17,6 +18,7 @@
 #include "rigorpush/controller/metrics.hpp"
 #include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/path_monitor.hpp"
+#include "rigorpush/controller/pose_filter.hpp"
 #include "rigorpush/controller/progress.hpp"
 #include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/results.hpp"
@@ -198,6 +200,10 @@ class Run {
   void call_couple_now(std::uint32_t k);
   void lose(std::uint16_t id, std::uint32_t step);
   void record_step(std::uint32_t k);
+  /// The camera's view of step `w.step`, filtered: sets estimate_.
+  void sense(const WorldView& w);
+  /// summary.json's "sensing": the noise, the filter, and what they did.
+  nlohmann::json sensing_json() const;
   // Recovery (run_recovery.cpp).
   /// The physics check before the start: can the pushers slide M at all?
   std::optional<std::string> push_force_problem() const;
@@ -240,9 +246,18 @@ class Run {
   double wall_s_ = 0.0;
   std::optional<std::uint32_t> applied_step_;  ///< last world applied (the run's last step)
   std::uint32_t taxi_steps_ = 0;
-  geom::Pose object_pose_{};
+  geom::Pose object_pose_{};  ///< M's true pose: what the results measure
+  /// What the controller knows of M: the camera's pose, filtered. M's
+  /// polygon there, and the robots where the camera sees them, are what it
+  /// steers by (Run::sense).
+  geom::Pose estimate_{};
   geom::Polygon object_poly_;
   RobotPositions positions_;
+  noise::Camera camera_;
+  std::optional<PoseFilter> filter_;
+  PredictionResidual residual_;
+  std::uint64_t subtask_switches_ = 0;  ///< the monitor's sub-task changes: where chatter shows
+  SubTask last_subtask_ = SubTask::None;
   std::map<std::uint16_t, Request> pending_;  ///< requests for a step not applied yet
   std::vector<std::uint16_t> lost_robots_;
   std::vector<std::uint16_t> couple_called_;  ///< pushers lent to the current rotation's couple

@@ -14,6 +14,9 @@ struct PhysicsNodeOptions {
   dds::CommonFlags common;
   std::string scenario_file;
   double robot_timeout_s = 5.0;  ///< a robot silent this long for one step is lost
+  /// The run's seed: it draws the camera's error on what each robot is told
+  /// of itself and the drives' error on its forces (noise.hpp).
+  std::uint32_t seed = 1;
   /// A step still waiting after this long is published again to the robots
   /// that have not answered (lockstep samples are best-effort; a repeat is
   /// idempotent), and again each interval after.

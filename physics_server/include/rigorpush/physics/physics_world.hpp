@@ -42,8 +42,13 @@ struct PhysicsWorldDef {
   double robot_linear_damping = 1.0;   ///< 1/s
   double robot_angular_damping = 5.0;  ///< 1/s
   double robot_friction = 0.2;         ///< robot-robot and robot-obstacle surface friction
+  /// Relative error of a carried-out command (noise::carried_out), drawn
+  /// from `noise_seed`, the step and the robot; 0: forces are exact.
+  double force_noise = 0.0;
+  std::uint64_t noise_seed = 1;
 
-  static PhysicsWorldDef from_scenario(const scenario::Scenario& s);
+  /// `seed` is the run's: it draws the force noise.
+  static PhysicsWorldDef from_scenario(const scenario::Scenario& s, std::uint64_t seed = 1);
 };
 
 struct BodyState {

@@ -1,0 +1,74 @@
+#pragma once
+// The controller's estimate of M's pose from a noisy overhead camera
+// (issue 17). Each step it predicts M's pose from the last estimate and the
+// velocity the World sample reports, then moves towards the camera's
+// measurement by the steady-state Kalman gain of that prediction: a random
+// walk whose step-to-step error is `q` observed with error `r`. The
+// thresholds the path monitor and the stall detector apply then see an
+// error a fraction of the camera's (pose_filter_test; docs/controller.md
+// "Noise").
+//
+// Units: px, radians, px/s, rad/s, time-steps of kStepSeconds.
+
+#include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/scenario.hpp"
+
+#include <cstddef>
+#include <optional>
+
+namespace rp::controller {
+
+/// The steady-state gain of a scalar Kalman filter tracking a random walk of
+/// step standard deviation `q` measured with standard deviation `r`: 1 when
+/// the measurement is exact (r = 0), towards q/r when it is poor.
+double steady_gain(double q, double r);
+/// The standard deviation of that filter's error, in the units of q and r.
+double steady_error(double q, double r);
+
+struct PoseFilterParams {
+  double position_sd = 0.0;  ///< px, the camera's error on each coordinate
+  double heading_sd = 0.0;   ///< rad, the camera's error on the heading
+  /// px and rad per step the velocity prediction may miss (from_scenario).
+  double position_q = 0.05;
+  double heading_q = 0.0008;
+  double step_seconds = 1.0 / 60.0;
+  /// The prediction is trusted to this share of the fastest a robot moves
+  /// M: a velocity off by 6% of MAX_SPEED, 3 px/s in the thesis's
+  /// experiments, is a step error of 0.05 px. Box2D's own prediction misses
+  /// by 0.0002 px a step (summary.json sensing.prediction_rms), so the
+  /// margin is for velocities that, on hardware, are estimates too.
+  static constexpr double kVelocityTrust = 0.06;
+  /// q from MAX_SPEED: along, and round M's enclosing circle for the heading.
+  static PoseFilterParams from_scenario(const scenario::Scenario& s);
+};
+
+/// What M did against its velocity prediction, measured on the truth: the
+/// RMS of truth_k - (truth_{k-1} + v_k dt), px and rad a step. It is the q a
+/// run met (PoseFilterParams' defaults come from these figures).
+class PredictionResidual {
+ public:
+  void observe(const geom::Pose& truth, const geom::Vec2& velocity, double omega, double step_seconds);
+  double position_rms() const;  ///< px, per coordinate
+  double heading_rms() const;   ///< rad
+ private:
+  std::optional<geom::Pose> last_;
+  double sum_xy_ = 0.0, sum_theta_ = 0.0;
+  std::size_t n_ = 0;
+};
+
+class PoseFilter {
+ public:
+  explicit PoseFilter(PoseFilterParams p);
+  /// The estimate after the camera saw `seen`, M moving at `velocity` (px/s)
+  /// and `omega` (rad/s) this step. The first call returns `seen`.
+  geom::Pose update(const geom::Pose& seen, const geom::Vec2& velocity, double omega);
+  double position_gain() const { return gain_xy_; }
+  double heading_gain() const { return gain_theta_; }
+
+ private:
+  PoseFilterParams p_;
+  double gain_xy_ = 1.0, gain_theta_ = 1.0;
+  std::optional<geom::Pose> estimate_;
+};
+
+}  // namespace rp::controller
