@@ -111,23 +111,9 @@ run_one() {  # index slot "file robots"
   echo "campaign: [$(( k + 1 ))/$total] $name at $n robots: $verdict ($(( $(date +%s) - t0 )) s)" >&2
 }
 
-# Each slot is one DDS domain; a run takes a free slot, so two runs never
-# share a domain however long one of them takes.
-slots=()
-for (( j = 0; j < jobs; j++ )); do slots[j]=""; done
-for k in "${!plan[@]}"; do
-  while true; do
-    free=-1
-    for (( j = 0; j < jobs; j++ )); do
-      if [ -z "${slots[j]}" ] || ! kill -0 "${slots[j]}" 2>/dev/null; then free=$j; break; fi
-    done
-    [ "$free" -ge 0 ] && break
-    wait -n 2>/dev/null || sleep 1
-  done
-  run_one "$k" "$free" "${plan[$k]}" &
-  slots[free]=$!
-done
-wait
+# shellcheck source=launch_scripts/job_slots.sh
+. "$here/job_slots.sh"
+slots_run "$jobs" run_one "${plan[@]}"
 wall=$(( $(date +%s) - start ))
 shopt -s nullglob
 dirs=("$out"/runs/*/)
