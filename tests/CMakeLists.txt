@@ -88,6 +88,9 @@ rp_integration_test(record_view_test integration/record_view_test.cpp)
 rp_integration_test(rogue_test integration/rogue_test.cpp)
 rp_integration_test(chaos_test integration/chaos_test.cpp)
 
+# Noise and repeatability (issue 17).
+rp_integration_test(repeat_test integration/repeat_test.cpp)
+
 # The campaign's table tool (Python): resuming from a campaign.csv.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME campaign_table_test

@@ -1,6 +1,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
 #include "rigorpush/common/push_rule.hpp"
+#include "rigorpush/controller/pose_filter.hpp"
 #include "rigorpush/controller/role_switch.hpp"
 #include "rigorpush/controller/team_sizing.hpp"
 
@@ -59,8 +60,12 @@ TemporaryLeg temporary_leg(const geom::Polygon& shape, const geom::Pose& object,
 
 MonitorParams MonitorParams::from_scenario(const scenario::Scenario& s) {
   MonitorParams p;
-  p.align_epsilon = s.controller.align_epsilon;
-  p.orient_epsilon = s.controller.orient_epsilon;
+  // The sub-tasks' thresholds as the controller can test them: past the
+  // estimate's noise (kNoiseMargin). Everything drawn from ε below (where
+  // the pushers stand still, a sub-task's release) follows.
+  const EstimateError noise = estimate_error(s);
+  p.align_epsilon = s.controller.align_epsilon + kNoiseMargin * noise.position;
+  p.orient_epsilon = s.controller.orient_epsilon + kNoiseMargin * noise.heading;
   // The thesis recentres a rotation 10 px off p_i, more than the rotation
   // bound (5% of M's diameter) of an M under 200 px: recentre at half the
   // bound instead, the other half for the overshoot while the pusher gets

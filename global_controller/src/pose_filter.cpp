@@ -52,6 +52,12 @@ PoseFilterParams PoseFilterParams::from_scenario(const scenario::Scenario& s) {
   return p;
 }
 
+EstimateError estimate_error(const scenario::Scenario& s) {
+  if (!s.sensing.filter) return {s.sensing.position_noise, s.sensing.heading_noise};
+  const PoseFilterParams p = PoseFilterParams::from_scenario(s);
+  return {steady_error(p.position_q, p.position_sd), steady_error(p.heading_q, p.heading_sd)};
+}
+
 PoseFilter::PoseFilter(PoseFilterParams p)
     : p_(p), gain_xy_(steady_gain(p.position_q, p.position_sd)), gain_theta_(steady_gain(p.heading_q, p.heading_sd)) {}
 

@@ -1,5 +1,7 @@
 #include "rigorpush/controller/stall.hpp"
 
+#include "rigorpush/controller/pose_filter.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -15,8 +17,11 @@ StallParams StallParams::from_scenario(const scenario::Scenario& s) {
   }
   // Progress is what a sub-task's threshold can see: half the alignment
   // epsilon, a fifth of the orientation one.
-  p.length_epsilon = 0.5 * s.controller.align_epsilon;
-  p.angle_epsilon = 0.2 * s.controller.orient_epsilon;
+  // On a noisy estimate, not less than three of its deviations: a new best
+  // by less is mostly the noise's record low.
+  const EstimateError noise = estimate_error(s);
+  p.length_epsilon = std::max(0.5 * s.controller.align_epsilon, 3.0 * noise.position);
+  p.angle_epsilon = std::max(0.2 * s.controller.orient_epsilon, 3.0 * noise.heading);
   p.crawl_length = s.robots.diameter;
   p.crawl_angle = s.robots.diameter / std::max(1e-9, 0.5 * s.object_diameter());
   return p;

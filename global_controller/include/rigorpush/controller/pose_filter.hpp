@@ -56,6 +56,22 @@ class PredictionResidual {
   std::size_t n_ = 0;
 };
 
+/// The standard deviation of the error of what the controller steers by:
+/// 0 for an exact camera, the camera's own without the filter, and the
+/// filter's steady state with it. px and rad.
+struct EstimateError {
+  double position = 0.0;
+  double heading = 0.0;
+};
+EstimateError estimate_error(const scenario::Scenario& s);
+
+/// A threshold tested on a noisy estimate moves this many of its standard
+/// deviations past its noise-free value (MonitorParams, StallParams): a
+/// true error at the threshold still starts the sub-task, while one a
+/// noise-free run would leave alone (exp3 drifts 0.3 px under a 0.5-px
+/// epsilon) needs more than 3 deviations of bad luck, not 1.3.
+inline constexpr double kNoiseMargin = 2.0;
+
 class PoseFilter {
  public:
   explicit PoseFilter(PoseFilterParams p);
