@@ -7,6 +7,7 @@ OUT/fig5{2,3,4,5}_*.svg. Plain SVG, no plotting library.
 
 Exit 1 if a run did not complete (its row says why), 2 on bad input."""
 import argparse
+import html
 import json
 import math
 import os
@@ -92,14 +93,14 @@ def summary_table(teams):
 
 def bar_chart(title, groups, xlabel, series, refs=()):
     """Grouped bars: `groups` labels along x; series [(name, colour, [value per group])]; refs
-    [(value, label)] drawn as dashed lines across. Returns the SVG text."""
+    [(value, label, colour)] drawn as dashed lines across. Returns the SVG text."""
     W, H, L, R, T, B = 760, 420, 70, 200, 40, 50
     pw, ph = W - L - R, H - T - B
-    top = max([v for _, _, vs in series for v in vs if v is not None] + [r for r, _ in refs] + [1e-6]) * 1.12
+    top = max([v for _, _, vs in series for v in vs if v is not None] + [r for r, _, _ in refs] + [1e-6]) * 1.12
     ly = lambda v: T + ph * (1 - v / top)
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" '
            f'font-size="12"><rect width="{W}" height="{H}" fill="white"/>',
-           f'<text x="{W / 2}" y="22" text-anchor="middle" font-size="15">{title}</text>',
+           f'<text x="{W / 2}" y="22" text-anchor="middle" font-size="15">{html.escape(title)}</text>',
            f'<rect x="{L}" y="{T}" width="{pw}" height="{ph}" fill="none" stroke="#444"/>']
     step = sweep_figures._nice(top / 5)
     v = 0.0
@@ -123,12 +124,13 @@ def bar_chart(title, groups, xlabel, series, refs=()):
     for i, (name, colour, _) in enumerate(series):
         y = T + 14 + 18 * i
         out.append(f'<rect x="{W - R + 12}" y="{y - 10}" width="14" height="12" fill="{colour}"/>'
-                   f'<text x="{W - R + 32}" y="{y}">{name}</text>')
-    for j, (value, label) in enumerate(refs):
+                   f'<text x="{W - R + 32}" y="{y}">{html.escape(name)}</text>')
+    for j, (value, label, colour) in enumerate(refs):
         y = T + 14 + 18 * (len(series) + j)
-        out.append(f'<line x1="{L}" y1="{ly(value):.1f}" x2="{L + pw}" y2="{ly(value):.1f}" stroke="#000" '
-                   f'stroke-dasharray="6 4"/><line x1="{W - R + 12}" y1="{y - 4}" x2="{W - R + 26}" y2="{y - 4}" '
-                   f'stroke="#000" stroke-dasharray="4 2"/><text x="{W - R + 32}" y="{y}">{label}</text>')
+        out.append(f'<line x1="{L}" y1="{ly(value):.1f}" x2="{L + pw}" y2="{ly(value):.1f}" stroke="{colour}" '
+                   f'stroke-width="1.5" stroke-dasharray="6 4"/><line x1="{W - R + 12}" y1="{y - 4}" '
+                   f'x2="{W - R + 26}" y2="{y - 4}" stroke="{colour}" stroke-width="1.5" stroke-dasharray="4 2"/>'
+                   f'<text x="{W - R + 32}" y="{y}">{html.escape(label)}</text>')
     out.append(f'<text x="{L + pw / 2}" y="{H - 12}" text-anchor="middle">{xlabel}</text>'
                f'<text x="16" y="{T + ph / 2}" text-anchor="middle" transform="rotate(-90 16 {T + ph / 2})">'
                f'deviation (px)</text></svg>')
@@ -143,7 +145,7 @@ def figures(teams):
     out = {}
     for fig, kind, word, bound, thesis in (("52", "push", "pushing", bounds.PUSH_PCT, THESIS_PUSH_AVG_PX),
                                            ("53", "rotate", "rotating", bounds.ROTATE_PCT, THESIS_ROTATE_AVG_PX)):
-        refs = [(bound * diam / 100.0, f"bound {bound:g}% of M")] if diam else []
+        refs = [(bound * diam / 100.0, f"bound {bound:g}% of M", "#000")] if diam else []
         per_run = [(f"{n} robots", TEAM_COLOURS[i % len(TEAM_COLOURS)],
                     [(teams[n].get(s) or {}).get(kind, (None,))[0] for s in seeds]) for i, n in enumerate(sizes)]
         out[f"fig{fig}_{kind}.svg"] = bar_chart(f"Figure {fig}: maximum deviation while {word}, per run", seeds,
@@ -151,7 +153,7 @@ def figures(teams):
         stats = [summarise(teams[n], kind) for n in sizes]
         series = [(name, STAT_COLOURS[i], [s[i] if s else None for s in stats])
                   for i, name in enumerate(("maximum of maxima", "average of averages", "max standard deviation"))]
-        summary_refs = refs + [(thesis, f"thesis average {'≤' if kind == 'push' else '<'} {thesis:g} px")]
+        summary_refs = refs + [(thesis, f"thesis average {'≤' if kind == 'push' else '<'} {thesis:g} px", "#ff7f0e")]
         out[f"fig{int(fig) + 2}_{kind}_summary.svg"] = bar_chart(
             f"Figure {int(fig) + 2}: {word} deviation over the runs", [f"{n} robots" for n in sizes], "team",
             series, summary_refs)

@@ -81,6 +81,10 @@ TEST(Repeat, WritesTheTablesAndTheThesisFiguresForASmallCase) {
     EXPECT_EQ(svg.rfind("<svg", 0), 0u) << f;
     EXPECT_NE(svg.find("</svg>"), std::string::npos) << f;
   }
+  // Well-formed XML, as a browser reads it.
+  const std::string parse = shell("cd '" + out + "' && python3 -c 'import sys, xml.dom.minidom as m; "
+                                  "[m.parse(f) for f in sys.argv[1:]]' fig5*.svg 2>&1; echo exit=$?");
+  EXPECT_NE(parse.find("exit=0"), std::string::npos) << parse;
   EXPECT_EQ(bars(read_file(fs::path(out) / "fig52_push.svg")), 4);
   EXPECT_EQ(bars(read_file(fs::path(out) / "fig54_push_summary.svg")), 6);
   EXPECT_NE(read_file(fs::path(out) / "fig54_push_summary.svg").find("thesis average"), std::string::npos);
