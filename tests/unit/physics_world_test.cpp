@@ -188,3 +188,28 @@ TEST(PhysicsWorld, GoldenHash) {
   }
   EXPECT_EQ(w.state_hash(), 5136476906621344778ull) << "state hash is " << w.state_hash();
 }
+
+TEST(PhysicsWorld, ForceNoiseIsTheSeedsAndNoneIsExact) {
+  // Robot 1 pushes M along +x for 2 s: what M does under the drive's error.
+  auto run = [](double force_noise, std::uint64_t seed) {
+    physics::PhysicsWorldDef d = golden_def();
+    d.force_noise = force_noise;
+    d.noise_seed = seed;
+    physics::PhysicsWorld w(open_field(), d);
+    w.add_robot(1, {340, 400});
+    push_for(w, 120);
+    return std::pair{w.state_hash(), w.object()};
+  };
+  const auto exact = run(0.0, 1);
+  EXPECT_EQ(exact.first, run(0.0, 2).first);  // no noise: the seed does nothing
+  const auto noisy = run(0.1, 1);
+  EXPECT_EQ(noisy.first, run(0.1, 1).first);  // one seed, one world
+  EXPECT_NE(noisy.first, run(0.1, 2).first);
+  EXPECT_NE(noisy.first, exact.first);
+  // The error is a 10% wobble, not a different push: M still goes +x about
+  // as far, and sideways a little.
+  EXPECT_GT(noisy.second.position.x(), 400.0);
+  EXPECT_NEAR(noisy.second.position.x() - 400.0, exact.second.position.x() - 400.0,
+              0.3 * (exact.second.position.x() - 400.0));
+  EXPECT_NE(noisy.second.position.y(), exact.second.position.y());
+}

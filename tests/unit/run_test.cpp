@@ -647,3 +647,44 @@ TEST(Run, APlannerThatNeverAnswersARePlanFailsTheHeldRunWithinItsBound) {
   ASSERT_EQ(run.phase(), RunPhase::Failed);
   EXPECT_EQ(run.failure(), "planner did not answer re-plan request 2 within 20 steps and 3 s");
 }
+
+TEST(Run, ANoisyCameraSteersTheRunWhileTheResultsHoldTheTruth) {
+  auto s = small_scenario();
+  s.sensing.position_noise = 0.5;
+  s.sensing.heading_noise = geom::deg_to_rad(0.25);
+  RunCore run(s, RunParams{}, t0);
+  run.begin(t0);
+  start(run);
+  run.record_robots(true);
+  for (std::uint32_t k = 0; k < 50; ++k) {
+    WorldView w = world(k, run);
+    w.object = {300.0, 300.8, 0.0};  // 0.8 px off the push's line, at rest
+    run.on_world(w, t0 + seconds(1));
+  }
+  const auto rows = run.take_trace();
+  ASSERT_EQ(rows.size(), 50u);
+  for (const TraceRow& r : rows) {
+    EXPECT_EQ(r.x, 300.0);
+    EXPECT_EQ(r.y, 300.8);
+    EXPECT_EQ(r.theta, 0.0);
+    EXPECT_NEAR(r.deviation, 0.8, 1e-9);  // C's true distance from the line
+  }
+  for (const RobotRow& r : run.take_robot_rows()) EXPECT_EQ(r.position.y(), 100.0);  // where it is, not was seen
+  const auto j = run.summary({});
+  EXPECT_NEAR(j["deviation"]["push"]["max"].get<double>(), 0.8, 1e-9);
+  EXPECT_TRUE(j["sensing"]["filter"].get<bool>());
+  const double gain = j["sensing"]["filter_gain"]["position"].get<double>();
+  EXPECT_GT(gain, 0.0);
+  EXPECT_LT(gain, 0.5);
+  EXPECT_EQ(j["sensing"]["prediction_rms"]["position_px"].get<double>(), 0.0);  // at rest: predicted exactly
+}
+
+TEST(Run, ARunWithoutNoiseSaysSo) {
+  RunCore run = running();
+  run.on_world(world(0, run), t0 + seconds(1));
+  const auto j = run.summary({})["sensing"];
+  EXPECT_FALSE(j["filter"].get<bool>());
+  EXPECT_TRUE(j["filter_gain"].is_null());
+  EXPECT_EQ(j["position_noise"].get<double>(), 0.0);
+  EXPECT_EQ(j["subtask_switches"].get<std::uint64_t>(), 0u);
+}
