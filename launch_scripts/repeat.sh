@@ -17,11 +17,12 @@ jobs=""
 domain=70
 timeout=1800
 max_steps=""
+baseline=""
 
 usage() {
   cat <<EOF2
 usage: $(basename "$0") [--scenario FILE] [--robots "3 12 24"] [--seeds N] [--out DIR]
-                        [--jobs J] [--domain D] [--timeout SECONDS] [--max-steps N]
+                        [--jobs J] [--domain D] [--timeout SECONDS] [--max-steps N] [--baseline DIR]
 
   --scenario FILE  scenario YAML (default: scenarios/exp3_uneven.yaml, the thesis's choice)
   --robots "..."   team sizes (default "3 12 24", the thesis's)
@@ -31,6 +32,8 @@ usage: $(basename "$0") [--scenario FILE] [--robots "3 12 24"] [--seeds N] [--ou
   --domain D       first DDS domain; the J runs at a time use D .. D+J-1 (default 70)
   --timeout S      wall-clock limit of one run (default 1800)
   --max-steps N    end every run after N time-steps (a short check; such runs fail)
+  --baseline DIR   another repeat.sh OUT (the same runs without noise, say): the summary
+                   gives each team's time-steps against it
 
 Writes OUT/runs/<N>r_s<seed>/ (each run's results), OUT/repeatability.md,
 OUT/fig52_push.svg, OUT/fig53_rotate.svg, OUT/fig54_push_summary.svg and
@@ -49,6 +52,7 @@ while [ $# -gt 0 ]; do
     --domain) domain="$2"; shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
     --max-steps) max_steps="$2"; shift 2 ;;
+    --baseline) baseline="$2"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "repeat: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -58,6 +62,7 @@ for n in "$seeds" "$domain" "$timeout" ${jobs:+"$jobs"} ${max_steps:+"$max_steps
 done
 [ "$seeds" -ge 1 ] || { echo "repeat: --seeds must be at least 1" >&2; exit 2; }
 [ -n "$counts" ] || { echo "repeat: --robots names no team size" >&2; exit 2; }
+[ -z "$baseline" ] || [ -d "$baseline/runs" ] || { echo "repeat: --baseline $baseline: no runs/ there (not a repeat.sh OUT)" >&2; exit 2; }
 [ -x "$bin/rp_scenario_check" ] || { echo "repeat: $bin/rp_scenario_check not found; build first" >&2; exit 2; }
 for n in $counts; do
   "$bin/rp_scenario_check" "$scenario" --robots "$n" --print-count >/dev/null || exit 2
@@ -105,4 +110,4 @@ print(("completed" if s.get("completed") else "failed: %s" % s.get("failure")) +
 . "$here/job_slots.sh"
 slots_run "$jobs" run_one "${plan[@]}"
 echo "repeat: $total runs in $(( $(date +%s) - start )) s" >&2
-python3 "$here/repeat_table.py" --title "$name" "$out"
+python3 "$here/repeat_table.py" --title "$name" ${baseline:+--baseline "$baseline"} "$out"

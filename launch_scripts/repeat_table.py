@@ -72,10 +72,40 @@ def summarise(runs, kind):
     return max(v[0] for v in vals), statistics.fmean(v[1] for v in vals), max(v[2] for v in vals)
 
 
-def summary_table(teams):
+def load_teams(root):
+    """{robots: {seed: row}} of a repeat campaign's OUT/runs/, or None if it holds none."""
+    runs_dir = os.path.join(root, "runs")
+    if not os.path.isdir(runs_dir):
+        return None
+    teams = {}
+    for name in os.listdir(runs_dir):
+        full = os.path.join(runs_dir, name)
+        parts = name.split("r_s")
+        if not os.path.isdir(full) or len(parts) != 2 or not all(p.isdigit() for p in parts):
+            continue
+        teams.setdefault(int(parts[0]), {})[int(parts[1])] = load(full)
+    return teams or None
+
+
+def against(runs, base):
+    """Time-steps against a baseline campaign's runs of the same team: the
+    ratio of the medians and the largest ratio of one seed's two runs."""
+    if not base:
+        return "–"
+    done = lambda rs: {s: r["time_steps"] for s, r in rs.items() if r["completed"] and r.get("time_steps")}
+    ours, theirs = done(runs), done(base)
+    paired = [ours[s] / theirs[s] for s in ours if s in theirs]
+    if not paired:
+        return "–"
+    ratio = statistics.median(ours.values()) / statistics.median(theirs.values())
+    return f"{ratio:.3f} (seed at most {max(paired):.3f})"
+
+
+def summary_table(teams, baseline=None):
+    extra = " time-steps / baseline's: medians (one seed's worst) |" if baseline is not None else ""
     out = ["| robots | runs | completed | time-steps median (min–max) | push: max of max | avg of avg | max std | "
-           "rotate: max of max | avg of avg | max std | within the bounds |",
-           "|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|"]
+           "rotate: max of max | avg of avg | max std | within the bounds |" + extra,
+           "|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|" + ("---|" if extra else "")]
     for n, runs in sorted(teams.items()):
         steps = [r["time_steps"] for r in runs.values() if r["completed"] and r.get("time_steps")]
         diam = next((r["diameter"] for r in runs.values() if r.get("diameter")), None)
@@ -87,7 +117,8 @@ def summary_table(teams):
         done = sum(r["completed"] for r in runs.values())
         good = sum(bool(r.get("good")) for r in runs.values())
         span = f"{statistics.median(steps):.0f} ({min(steps)}–{max(steps)})" if steps else "–"
-        out.append(f"| {n} | {len(runs)} | {done} | {span} | {' | '.join(cells)} | {good} of {len(runs)} |")
+        tail = f" {against(runs, baseline.get(n))} |" if baseline is not None else ""
+        out.append(f"| {n} | {len(runs)} | {done} | {span} | {' | '.join(cells)} | {good} of {len(runs)} |{tail}")
     return out + [""]
 
 
@@ -164,25 +195,24 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dir", help="repeat.sh's output: DIR/runs/<N>r_s<seed>/")
     ap.add_argument("--title", default="")
+    ap.add_argument("--baseline", help="another repeat campaign's DIR (the same runs without noise, say): "
+                                       "the summary compares time-steps with it")
     args = ap.parse_args()
-    runs_dir = os.path.join(args.dir, "runs")
-    if not os.path.isdir(runs_dir):
-        print(f"repeat_table: {runs_dir}: no such directory", file=sys.stderr)
+    teams = load_teams(args.dir)
+    if teams is None:
+        print(f"repeat_table: {args.dir}/runs: no run directories (<N>r_s<seed>)", file=sys.stderr)
         return 2
-    teams = {}
-    for name in os.listdir(runs_dir):
-        full = os.path.join(runs_dir, name)
-        parts = name.split("r_s")
-        if not os.path.isdir(full) or len(parts) != 2 or not all(p.isdigit() for p in parts):
-            continue
-        teams.setdefault(int(parts[0]), {})[int(parts[1])] = load(full)
-    if not teams:
-        print(f"repeat_table: {runs_dir}: no run directories (<N>r_s<seed>)", file=sys.stderr)
-        return 2
+    baseline = None
+    if args.baseline:
+        baseline = load_teams(args.baseline)
+        if baseline is None:
+            print(f"repeat_table: --baseline {args.baseline}/runs: no run directories (<N>r_s<seed>)", file=sys.stderr)
+            return 2
     md = [f"# Repeatability{': ' + args.title if args.title else ''}", "",
           "Thesis §5.7. Deviation in px of C (the truth, not what the controller saw); % of M's diameter in brackets. "
+          + (f"Baseline: {args.baseline}. " if args.baseline else "") +
           f"The thesis: on average push ≤ {THESIS_PUSH_AVG_PX:g} px, rotate < {THESIS_ROTATE_AVG_PX:g} px.", "",
-          "## Summary (Figures 54 and 55)", ""] + summary_table(teams)
+          "## Summary (Figures 54 and 55)", ""] + summary_table(teams, baseline)
     md += ["![Figure 52](fig52_push.svg) ![Figure 53](fig53_rotate.svg)", "",
            "![Figure 54](fig54_push_summary.svg) ![Figure 55](fig55_rotate_summary.svg)", "", "## Runs", ""]
     for n in sorted(teams):
