@@ -4,6 +4,7 @@ add_library(rp_common STATIC
   src/hop_log.cpp
   src/noise.cpp
   src/peer_watch.cpp
+  src/pose_filter.cpp
   src/push_rule.cpp
   src/reachability.cpp
   src/scenario.cpp

@@ -13,7 +13,6 @@ add_library(rp_controller_core STATIC
   src/report.cpp
   src/results.cpp
   src/stall.cpp
-  src/pose_filter.cpp
   src/team_sizing.cpp
   src/role_switch.cpp
   src/run.cpp

@@ -1,7 +1,7 @@
 #include "rigorpush/controller/path_monitor.hpp"
 
 #include "rigorpush/common/push_rule.hpp"
-#include "rigorpush/controller/pose_filter.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 #include "rigorpush/controller/role_switch.hpp"
 #include "rigorpush/controller/team_sizing.hpp"
 

@@ -19,9 +19,8 @@ Run::Run(scenario::Scenario scenario, RunParams params, TimePoint launched)
       fleet_(scenario_),
       navigator_(scenario_.obstacles, NavigationParams::from_scenario(scenario_)),
       launched_(launched),
-      camera_{params.seed, scenario_.sensing.position_noise, scenario_.sensing.heading_noise} {
-  if (!scenario_.sensing.exact() && scenario_.sensing.filter) filter_.emplace(PoseFilterParams::from_scenario(scenario_));
-}
+      camera_{params.seed, scenario_.sensing.position_noise, scenario_.sensing.heading_noise},
+      filter_(camera_filter(scenario_)) {}
 
 void Run::begin(TimePoint now) {
   publish_status();

@@ -1,6 +1,6 @@
 #include "rigorpush/controller/stall.hpp"
 
-#include "rigorpush/controller/pose_filter.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,6 +7,7 @@
 #include "rigorpush/common/hop_log.hpp"
 #include "rigorpush/common/join_watch.hpp"
 #include "rigorpush/common/protocol.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 #include "rigorpush/common/scenario.hpp"
 #include "rigorpush/robot/boundary.hpp"
 #include "rigorpush/robot/lockstep_follower.hpp"
@@ -69,6 +70,7 @@ struct RobotNode::Impl {
   RobotNodeOptions opts;
   std::uint16_t id;
   scenario::Scenario scenario;
+  std::optional<PoseFilter> self_filter;  // where the camera's noise calls for one
   std::unique_ptr<Link> link;
   dds::Waiter waiter;  // after link: it detaches from the readers before they go
   DropCounter drops;
@@ -86,6 +88,7 @@ struct RobotNode::Impl {
       : opts(o),
         id(static_cast<std::uint16_t>(o.id)),
         scenario(scenario::load_scenario(o.scenario_file)),
+        self_filter(camera_filter(scenario)),
         link(std::make_unique<Link>(o)),
         lockstep(o.reply_timeout_s),
         watch("controller", "domain " + std::to_string(o.common.domain), o.common.peer_watch(), Clock::now()) {
@@ -228,7 +231,10 @@ struct RobotNode::Impl {
         hops.record(Hop::RobotState, s.step());
         break;
     }
-    const SelfState self{s.step(), dds::from_msg(s.position()), dds::from_msg(s.velocity())};
+    // The camera's position of us, filtered against our own velocity as the
+    // controller filters M (pose_filter.hpp); exact cameras pass through.
+    const geom::Vec2 seen = dds::from_msg(s.position()), velocity = dds::from_msg(s.velocity());
+    const SelfState self{s.step(), self_filter ? self_filter->update(seen, velocity) : seen, velocity};
     ControllerInfo info;
     Needs needs = brain->initial_needs();
     std::optional<Decision> decision;

@@ -88,6 +88,12 @@ TEST(Repeat, WritesTheTablesAndTheThesisFiguresForASmallCase) {
   EXPECT_EQ(bars(read_file(fs::path(out) / "fig52_push.svg")), 4);
   EXPECT_EQ(bars(read_file(fs::path(out) / "fig54_push_summary.svg")), 6);
   EXPECT_NE(read_file(fs::path(out) / "fig54_push_summary.svg").find("thesis average"), std::string::npos);
+
+  // Against a baseline (here itself): every team's time-steps at ratio 1.
+  const std::string cmp = shell("cd '" + kSource + "' && python3 launch_scripts/repeat_table.py '" + out +
+                                "' --baseline '" + out + "' 2>&1; echo exit=$?");
+  EXPECT_NE(cmp.find("exit=0"), std::string::npos) << cmp;
+  EXPECT_EQ(matches(read_file(fs::path(out) / "repeatability.md"), R"(\| 1\.000 \(seed at most 1\.000\) \|)"), 2);
 }
 
 TEST(Repeat, RefusesBadArgumentsWithAReason) {

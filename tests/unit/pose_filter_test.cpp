@@ -1,4 +1,4 @@
-#include "rigorpush/controller/pose_filter.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 
 #include "rigorpush/common/noise.hpp"
 #include "rigorpush/common/scenario.hpp"
@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-namespace rp::controller {
+namespace rp {
 namespace {
 
 TEST(PoseFilter, AnExactCameraIsTakenAsItIs) {
@@ -95,4 +95,4 @@ TEST(PredictionResidual, IsWhatTheVelocityDidNotPredict) {
 }
 
 }  // namespace
-}  // namespace rp::controller
+}  // namespace rp

@@ -18,7 +18,7 @@
 #include "rigorpush/controller/metrics.hpp"
 #include "rigorpush/controller/navigation.hpp"
 #include "rigorpush/controller/path_monitor.hpp"
-#include "rigorpush/controller/pose_filter.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 #include "rigorpush/controller/progress.hpp"
 #include "rigorpush/controller/report.hpp"
 #include "rigorpush/controller/results.hpp"

@@ -1,10 +1,10 @@
-#include "rigorpush/controller/pose_filter.hpp"
+#include "rigorpush/common/pose_filter.hpp"
 
 #include "rigorpush/common/protocol.hpp"
 
 #include <cmath>
 
-namespace rp::controller {
+namespace rp {
 
 namespace {
 // The prior variance P⁻ of the steady state: P⁻ = P + q², P = (1 - K) P⁻,
@@ -58,6 +58,11 @@ EstimateError estimate_error(const scenario::Scenario& s) {
   return {steady_error(p.position_q, p.position_sd), steady_error(p.heading_q, p.heading_sd)};
 }
 
+std::optional<PoseFilter> camera_filter(const scenario::Scenario& s) {
+  if (s.sensing.exact() || !s.sensing.filter) return std::nullopt;
+  return PoseFilter(PoseFilterParams::from_scenario(s));
+}
+
 PoseFilter::PoseFilter(PoseFilterParams p)
     : p_(p), gain_xy_(steady_gain(p.position_q, p.position_sd)), gain_theta_(steady_gain(p.heading_q, p.heading_sd)) {}
 
@@ -77,4 +82,4 @@ geom::Pose PoseFilter::update(const geom::Pose& seen, const geom::Vec2& velocity
   return e;
 }
 
-}  // namespace rp::controller
+}  // namespace rp

@@ -1,6 +1,6 @@
 #pragma once
-// The controller's estimate of M's pose from a noisy overhead camera
-// (issue 17). Each step it predicts M's pose from the last estimate and the
+// An estimate of a pose from a noisy overhead camera (issue 17): the
+// controller's of M, and each robot's of itself. Each step it predicts M's pose from the last estimate and the
 // velocity the World sample reports, then moves towards the camera's
 // measurement by the steady-state Kalman gain of that prediction: a random
 // walk whose step-to-step error is `q` observed with error `r`. The
@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <optional>
 
-namespace rp::controller {
+namespace rp {
 
 /// The steady-state gain of a scalar Kalman filter tracking a random walk of
 /// step standard deviation `q` measured with standard deviation `r`: 1 when
@@ -78,6 +78,10 @@ class PoseFilter {
   /// The estimate after the camera saw `seen`, M moving at `velocity` (px/s)
   /// and `omega` (rad/s) this step. The first call returns `seen`.
   geom::Pose update(const geom::Pose& seen, const geom::Vec2& velocity, double omega);
+  /// The same for a position alone (a robot's of itself), px and px/s.
+  geom::Vec2 update(const geom::Vec2& seen, const geom::Vec2& velocity) {
+    return update(geom::Pose{seen.x(), seen.y(), 0.0}, velocity, 0.0).position();
+  }
   double position_gain() const { return gain_xy_; }
   double heading_gain() const { return gain_theta_; }
 
@@ -87,4 +91,8 @@ class PoseFilter {
   std::optional<geom::Pose> estimate_;
 };
 
-}  // namespace rp::controller
+/// The filter a scenario's camera calls for: none when the camera is exact
+/// or sensing.filter is false.
+std::optional<PoseFilter> camera_filter(const scenario::Scenario& s);
+
+}  // namespace rp
