@@ -9,7 +9,7 @@ COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e
 W, H, L, R, T, B = 720, 440, 70, 190, 40, 50
 
 
-def _axes(title, xs, ymax, ylabel, log):
+def _axes(title, xs, ymax, ylabel, log, xlabel="robots"):
     out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" '
            f'font-size="12"><rect width="{W}" height="{H}" fill="white"/>',
            f'<text x="{W / 2}" y="22" text-anchor="middle" font-size="15">{title}</text>']
@@ -28,7 +28,7 @@ def _axes(title, xs, ymax, ylabel, log):
         out.append(f'<line x1="{L - 5}" y1="{ly(v):.1f}" x2="{L + pw}" y2="{ly(v):.1f}" stroke="#ddd"/>'
                    f'<text x="{L - 8}" y="{ly(v) + 4:.1f}" text-anchor="end">{_label(v)}</text>')
         v += step
-    out.append(f'<text x="{L + pw / 2}" y="{H - 12}" text-anchor="middle">robots</text>'
+    out.append(f'<text x="{L + pw / 2}" y="{H - 12}" text-anchor="middle">{xlabel}</text>'
                f'<text x="16" y="{T + ph / 2}" text-anchor="middle" transform="rotate(-90 16 {T + ph / 2})">'
                f'{ylabel}</text>')
     return out, lx, ly

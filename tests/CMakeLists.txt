@@ -96,3 +96,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME campaign_table_test
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/campaign_table_test.py
           ${PROJECT_SOURCE_DIR}/launch_scripts/campaign_table.py)
+
+# The repeatability and noise-sweep table tools (Python), on made-up campaigns.
+add_test(NAME noise_tables_test
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/noise_tables_test.py
+          ${PROJECT_SOURCE_DIR}/launch_scripts)
