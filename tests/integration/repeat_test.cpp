@@ -28,6 +28,11 @@ TEST(Noise, ASeedGivesOneNoisyRunAndAnotherSeedAnother) {
   ASSERT_GT(ta.size(), 1000u);
   EXPECT_TRUE(ta == trace_of("noise_b")) << "two noisy runs of one seed differ";
   EXPECT_EQ(a.summary["sensing"], b.summary["sensing"]);
+  // On another transport too: the noise is a function of (seed, step, id),
+  // not of the order samples arrive in.
+  const RunResult udp = run_experiment("noise_udp", kNoisy + " --seed 3 --transport udp");
+  ASSERT_EQ(udp.exit_code, 0) << udp.output;
+  EXPECT_TRUE(ta == trace_of("noise_udp")) << "the noisy run differs over UDP";
 
   // The noise is on: the controller filtered a camera that erred.
   const json& se = a.summary["sensing"];
