@@ -1,7 +1,7 @@
 # Experiment 3 (exp3_uneven) under eight times exp3_noisy's noise (issue 17):
 # a camera that errs by 4 px on each coordinate and 2° on M's heading, and
 # drives within 40%. Where rigor breaks: at 12 robots the push deviation
-# passes 2% of M's diameter here (2.3%, 3 seeds) and not at four times
+# passes 2% of M's diameter here (2.3%, 5 seeds) and not at four times
 # (1.9%); the camera's share alone does it (2.2%), the drives' alone does
 # not (1.1%). docs/results.md "Repeatability and noise".
 name: exp3_noisy_x8
