@@ -35,7 +35,7 @@ struct PoseFilterParams {
   /// The prediction is trusted to this share of the fastest a robot moves
   /// M: a velocity off by 6% of MAX_SPEED, 3 px/s in the thesis's
   /// experiments, is a step error of 0.05 px. Box2D's own prediction misses
-  /// by 0.0002 px a step (summary.json sensing.prediction_rms), so the
+  /// by at most 0.001 px a step (summary.json sensing.prediction_rms), so the
   /// margin is for velocities that, on hardware, are estimates too.
   static constexpr double kVelocityTrust = 0.06;
   /// q from MAX_SPEED: along, and round M's enclosing circle for the heading.
