@@ -351,7 +351,15 @@ std::string qos_profile_name(Qos qos, bool writer, Transport transport, bool out
       base = writer ? "lockstep" : "record";
       break;
   }
-  const bool sharing = transport == Transport::Shm && !secure && (writer || !outlives_writers);
+  // A reliable writer never shares: its heartbeats re-notify data-sharing
+  // readers from Fast DDS's event thread, and a reader's process that died
+  // holding its notification lock makes that notify throw there, out of any
+  // catch of ours (the controller aborted so in CI's chaos test). Its
+  // topics are a sample per second or rarer; the per-step ones are
+  // best-effort and written only from our threads (Writer::write).
+  const bool reliable_writer = writer && (qos == Qos::Step || qos == Qos::Latched || qos == Qos::Collect);
+  const bool sharing =
+      transport == Transport::Shm && !secure && !reliable_writer && (writer || !outlives_writers);
   return std::string("rp_") + (writer ? "writer_" : "reader_") + base + (sharing ? "" : "_no_sharing");
 }
 

@@ -61,9 +61,22 @@ TEST_F(QosProfiles, EveryRoleHasAProfileOnEveryTransportForEveryKindOfNode) {
   });
 }
 
-TEST_F(QosProfiles, DataSharingIsOffOnUdpAndForTheReadersOfNodesThatOutliveTheirWriters) {
+bool reliable(Qos role) { return role == Qos::Step || role == Qos::Latched || role == Qos::Collect; }
+
+TEST_F(QosProfiles, DataSharingIsOffOnUdpForReliableWritersAndForTheReadersOfNodesThatOutliveTheirWriters) {
+  for (Qos role : kRoles) {
+    for (Transport t : {Transport::Shm, Transport::Udp}) {
+      for (bool outlives : {true, false}) {
+        const std::string name = rp::dds::qos_profile_name(role, true, t, outlives);
+        const auto kind = sharing(name, true);
+        ASSERT_TRUE(kind.has_value()) << name;
+        EXPECT_EQ(*kind == DataSharingKind::OFF, t == Transport::Udp || reliable(role)) << name;
+      }
+    }
+  }
   for_each_profile([](const std::string& name, bool writer, Transport t, bool outlives) {
-    const bool expect_sharing = t == Transport::Shm && (writer || !outlives);
+    if (writer) return;
+    const bool expect_sharing = t == Transport::Shm && !outlives;
     const auto kind = sharing(name, writer);
     ASSERT_TRUE(kind.has_value()) << name;
     EXPECT_EQ(*kind == DataSharingKind::OFF, !expect_sharing) << name;
