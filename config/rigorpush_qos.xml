@@ -149,22 +149,6 @@
     <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
   </data_reader>
 
-  <data_writer profile_name="rp_writer_step">
-    <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-    </topic>
-    <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>VOLATILE</kind></durability>
-      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
-    </qos>
-    <times>
-      <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
-      <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
-    </times>
-    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-  </data_writer>
-
   <data_reader profile_name="rp_reader_step">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
@@ -180,23 +164,8 @@
   <!-- Latched: late joiners get the last sample (their readers keep 1). The
        writer keeps 8 so that a status that quickly follows another (planning,
        then running) does not replace it before every reader had it: a
-       recorder hears every status. -->
-  <data_writer profile_name="rp_writer_latched">
-    <topic>
-      <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
-    </topic>
-    <qos>
-      <reliability><kind>RELIABLE</kind></reliability>
-      <durability><kind>TRANSIENT_LOCAL</kind></durability>
-      <data_sharing><kind>AUTOMATIC</kind></data_sharing>
-    </qos>
-    <times>
-      <heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod>
-      <nackResponseDelay><sec>0</sec><nanosec>1000000</nanosec></nackResponseDelay>
-    </times>
-    <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
-  </data_writer>
-
+       recorder hears every status. Reliable writers never share data
+       (qos_profile_name): the writers are the _no_sharing profiles below. -->
   <data_reader profile_name="rp_reader_latched">
     <topic>
       <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
