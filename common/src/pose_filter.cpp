@@ -1,7 +1,5 @@
 #include "rigorpush/common/pose_filter.hpp"
 
-#include "rigorpush/common/protocol.hpp"
-
 #include <cmath>
 
 namespace rp {
@@ -46,7 +44,6 @@ PoseFilterParams PoseFilterParams::from_scenario(const scenario::Scenario& s) {
   PoseFilterParams p;
   p.position_sd = s.sensing.position_noise;
   p.heading_sd = s.sensing.heading_noise;
-  p.step_seconds = kStepSeconds;
   p.position_q = kVelocityTrust * s.robots.max_speed * kStepSeconds;
   p.heading_q = p.position_q / (0.5 * s.object_diameter());
   return p;

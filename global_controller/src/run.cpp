@@ -19,7 +19,7 @@ Run::Run(scenario::Scenario scenario, RunParams params, TimePoint launched)
       fleet_(scenario_),
       navigator_(scenario_.obstacles, NavigationParams::from_scenario(scenario_)),
       launched_(launched),
-      camera_{params.seed, scenario_.sensing.position_noise, scenario_.sensing.heading_noise},
+      camera_(noise::Camera::of(scenario_, params.seed)),
       filter_(camera_filter(scenario_)) {}
 
 void Run::begin(TimePoint now) {

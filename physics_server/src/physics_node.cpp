@@ -82,7 +82,7 @@ struct PhysicsNode::Impl {
       : opts(o),
         scenario(scenario::load_scenario(o.scenario_file)),
         world(scenario, PhysicsWorldDef::from_scenario(scenario, o.seed)),
-        camera{o.seed, scenario.sensing.position_noise, scenario.sensing.heading_noise},
+        camera(noise::Camera::of(scenario, o.seed)),
         expected(o.robots > 0 ? o.robots : scenario.robots.count),
         link(std::make_unique<Link>(o, expected)),
         keeper(o.common.join_watch(), Clock::now()),

@@ -13,6 +13,7 @@
 // commanded force).
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/scenario.hpp"
 
 #include <cstdint>
 
@@ -40,6 +41,11 @@ struct Camera {
   double position_sd = 0.0;  ///< px
   double heading_sd = 0.0;   ///< rad
 
+  /// The scenario's camera (sensing.*) for a run's `seed`: every process
+  /// that sees through it makes it here, so they all draw alike.
+  static Camera of(const scenario::Scenario& s, std::uint64_t seed) {
+    return {seed, s.sensing.position_noise, s.sensing.heading_noise};
+  }
   bool exact() const { return position_sd == 0.0 && heading_sd == 0.0; }
   /// M's pose as the camera sees it at step `step`.
   geom::Pose object(std::uint32_t step, const geom::Pose& truth) const;

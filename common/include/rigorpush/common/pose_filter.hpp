@@ -1,9 +1,10 @@
 #pragma once
 // An estimate of a pose from a noisy overhead camera (issue 17): the
-// controller's of M, and each robot's of itself. Each step it predicts M's pose from the last estimate and the
-// velocity the World sample reports, then moves towards the camera's
-// measurement by the steady-state Kalman gain of that prediction: a random
-// walk whose step-to-step error is `q` observed with error `r`. The
+// controller's of M, and each robot's of itself. Each step it predicts the
+// pose from the last estimate and the reported velocity, then moves towards
+// the camera's measurement by the steady-state Kalman gain of that
+// prediction: a random walk whose step-to-step error is `q` observed with
+// error `r`. The
 // thresholds the path monitor and the stall detector apply then see an
 // error a fraction of the camera's (pose_filter_test; docs/controller.md
 // "Noise").
@@ -11,6 +12,7 @@
 // Units: px, radians, px/s, rad/s, time-steps of kStepSeconds.
 
 #include "rigorpush/common/geometry.hpp"
+#include "rigorpush/common/protocol.hpp"
 #include "rigorpush/common/scenario.hpp"
 
 #include <cstddef>
@@ -31,7 +33,7 @@ struct PoseFilterParams {
   /// px and rad per step the velocity prediction may miss (from_scenario).
   double position_q = 0.05;
   double heading_q = 0.0008;
-  double step_seconds = 1.0 / 60.0;
+  double step_seconds = kStepSeconds;
   /// The prediction is trusted to this share of the fastest a robot moves
   /// M: a velocity off by 6% of MAX_SPEED, 3 px/s in the thesis's
   /// experiments, is a step error of 0.05 px. Box2D's own prediction misses
